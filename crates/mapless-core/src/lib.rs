@@ -1,0 +1,17 @@
+//! mapless-core: navigation in unfamiliar geometric terrain.
+//!
+//! Blum, Raghavan and Schieber, *Navigating in Unfamiliar Geometric Terrain* (SIAM J. Comput.
+//! 26(1), 1997). The flow is one-way: [`scene::Scene`] (data, validated) → [`world::World`]
+//! (hidden truth, motions, sensors, odometer, budget) → [`robot::Robot`] (the only door a
+//! strategy gets) → [`strategy::Strategy`] → [`run::RunResult`].
+
+pub mod error;
+pub mod geom;
+pub mod scene;
+
+pub use error::{Error, Result};
+pub use geom::{p2, Aabb, P2};
+pub use scene::{Obstacle, Scene, Shape, Target, Touching};
+
+/// The library version, recorded in every run result.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -1,0 +1,732 @@
+//! Scenes in the `mapless/scene@1` format (`shared/scene-format.md`): parsing with errors
+//! that name the place, validation, and writing back (unknown fields are kept).
+
+use crate::error::{Error, Result};
+use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, P2};
+use rstar::{RTree, RTreeObject, AABB};
+use serde_json::{json, Map, Value};
+use std::cmp::Ordering;
+
+pub const SCENE_FORMAT: &str = "mapless/scene@1";
+
+/// What happens where obstacles touch (scene-format.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Touching {
+    /// The paper's model (§1.1): the robot squeezes through wherever obstacles touch.
+    #[default]
+    Squeeze,
+    /// The grid-map convention: touching obstacles form one solid.
+    Sealed,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Target {
+    Point(Vec<f64>),
+    /// The line (2-D) or plane (3-D) through `point` with normal `normal`.
+    Wall { point: Vec<f64>, normal: Vec<f64> },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    Rect { min: P2, max: P2 },
+    /// A simple polygon, stored counter-clockwise whatever the file's order
+    /// (`reversed` remembers the file's order for writing back).
+    Polygon { vertices: Vec<P2>, reversed: bool },
+    Segment { from: P2, to: P2 },
+    Box { min: [f64; 3], max: [f64; 3] },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Obstacle {
+    pub shape: Shape,
+    /// Fields of the obstacle object that mapless does not interpret, kept for writing back.
+    pub extra: Map<String, Value>,
+}
+
+impl Obstacle {
+    pub fn new(shape: Shape) -> Obstacle {
+        Obstacle { shape, extra: Map::new() }
+    }
+    pub fn kind(&self) -> &'static str {
+        match self.shape {
+            Shape::Rect { .. } => "rect",
+            Shape::Polygon { .. } => "polygon",
+            Shape::Segment { .. } => "segment",
+            Shape::Box { .. } => "box",
+        }
+    }
+    /// The 2-D outline, counter-clockwise (two points for a segment). Empty for a box.
+    pub fn outline(&self) -> Vec<P2> {
+        match &self.shape {
+            Shape::Rect { min, max } => vec![*min, p2(max.x, min.y), *max, p2(min.x, max.y)],
+            Shape::Polygon { vertices, .. } => vertices.clone(),
+            Shape::Segment { from, to } => vec![*from, *to],
+            Shape::Box { .. } => vec![],
+        }
+    }
+    pub fn aabb(&self) -> Aabb {
+        match &self.shape {
+            Shape::Rect { min, max } => Aabb::new(*min, *max),
+            Shape::Box { min, max } => Aabb::new(p2(min[0], min[1]), p2(max[0], max[1])),
+            _ => Aabb::of_points(&self.outline()),
+        }
+    }
+    pub fn is_segment(&self) -> bool {
+        matches!(self.shape, Shape::Segment { .. })
+    }
+    /// Strictly inside (exact). Segments have no interior.
+    pub fn contains_strictly(&self, c: P2) -> bool {
+        match &self.shape {
+            Shape::Rect { min, max } => c.x > min.x && c.x < max.x && c.y > min.y && c.y < max.y,
+            Shape::Polygon { vertices, .. } => point_in_polygon(vertices, c) == Some(true),
+            _ => false,
+        }
+    }
+    /// Does the obstacle contain a disc of diameter 1 (the paper's thickness assumption)?
+    /// Exact for rects and segments; for polygons, a sufficient test by the largest inscribed
+    /// circle centred at a vertex-average is not attempted: polygons report `true` when their
+    /// inradius bound 2·area/perimeter is at least 1/2 (a necessary condition), documented.
+    pub fn holds_unit_disc(&self) -> bool {
+        match &self.shape {
+            Shape::Rect { min, max } => max.x - min.x >= 1.0 && max.y - min.y >= 1.0,
+            Shape::Box { min, max } => (0..3).all(|k| max[k] - min[k] >= 1.0),
+            Shape::Segment { .. } => false,
+            Shape::Polygon { vertices, .. } => {
+                let area = signed_area_2(vertices).abs() / 2.0;
+                let per = crate::geom::polyline_length(vertices) + vertices[0].dist(*vertices.last().unwrap());
+                2.0 * area / per >= 0.5
+            }
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub name: String,
+    pub dim: usize,
+    pub start: Vec<f64>,
+    pub target: Target,
+    pub bounds: Option<(Vec<f64>, Vec<f64>)>,
+    pub obstacles: Vec<Obstacle>,
+    pub touching: Touching,
+    /// Top-level fields that mapless does not interpret, kept for writing back.
+    pub extra: Map<String, Value>,
+}
+
+fn loc(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+fn describe(v: &Value) -> String {
+    let s = match v {
+        Value::Null => "null".to_string(),
+        Value::Bool(b) => b.to_string(),
+        Value::Number(n) => n.to_string(),
+        Value::String(s) => format!("{s:?}"),
+        Value::Array(a) => format!("an array of {}", a.len()),
+        Value::Object(_) => "an object".to_string(),
+    };
+    if s.len() > 40 {
+        format!("{}…", &s[..40])
+    } else {
+        s
+    }
+}
+
+fn num(v: &Value, at: &str) -> Result<f64> {
+    match v {
+        Value::Number(n) => {
+            let x = n.as_f64().ok_or_else(|| Error::invalid(at, "number out of range"))?;
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(Error::invalid(at, "must be finite"))
+            }
+        }
+        // JSON has no NaN or infinity; some writers emit these strings.
+        Value::String(s) if ["nan", "inf", "-inf", "infinity", "-infinity"].contains(&s.to_lowercase().as_str()) => {
+            Err(Error::invalid(at, format!("must be a finite number, got {s:?}")))
+        }
+        other => Err(Error::invalid(at, format!("expected a number, got {}", describe(other)))),
+    }
+}
+
+fn point(v: &Value, at: &str, dim: usize) -> Result<Vec<f64>> {
+    let a = v
+        .as_array()
+        .ok_or_else(|| Error::invalid(at, format!("expected a point of {dim} numbers, got {}", describe(v))))?;
+    if a.len() != dim {
+        return Err(Error::invalid(at, format!("expected {dim} coordinates, got {}", a.len())));
+    }
+    a.iter().enumerate().map(|(k, x)| num(x, &format!("{at}[{k}]"))).collect()
+}
+
+fn point2(v: &Value, at: &str) -> Result<P2> {
+    let c = point(v, at, 2)?;
+    Ok(p2(c[0], c[1]))
+}
+
+fn field<'a>(o: &'a Map<String, Value>, key: &str, path: &str) -> Result<&'a Value> {
+    o.get(key).ok_or_else(|| Error::invalid(loc(path, key), "missing"))
+}
+
+/// Pre-parse NaN/Infinity literals, which are not JSON: serde_json rejects them with a
+/// position only; we say what they are.
+fn non_json_literal(text: &str) -> Option<&'static str> {
+    for lit in ["NaN", "Infinity", "-Infinity"] {
+        if let Some(pos) = text.find(lit) {
+            let before = text[..pos].chars().rev().find(|c| !c.is_whitespace());
+            if matches!(before, Some(':') | Some(',') | Some('[') | Some('-')) {
+                return Some(lit);
+            }
+        }
+    }
+    None
+}
+
+impl Scene {
+    /// Parse and validate a scene from JSON text.
+    pub fn from_json(text: &str) -> Result<Scene> {
+        let v: Value = match serde_json::from_str(text) {
+            Ok(v) => v,
+            Err(e) => {
+                if let Some(lit) = non_json_literal(text) {
+                    return Err(Error::Parse(format!(
+                        "line {} column {}: {lit} is not a number in JSON; coordinates must be finite",
+                        e.line(),
+                        e.column()
+                    )));
+                }
+                let what = match e.classify() {
+                    serde_json::error::Category::Eof => "truncated JSON (unexpected end of file)".to_string(),
+                    _ => format!("not valid JSON ({e})"),
+                };
+                return Err(Error::Parse(if e.classify() == serde_json::error::Category::Eof {
+                    format!("line {} column {}: {what}", e.line(), e.column())
+                } else {
+                    what
+                }));
+            }
+        };
+        Scene::from_value(&v)
+    }
+
+    pub fn from_value(v: &Value) -> Result<Scene> {
+        let o = v
+            .as_object()
+            .ok_or_else(|| Error::Parse(format!("expected a JSON object, got {}", describe(v))))?;
+        let fmt = field(o, "format", "")?;
+        if fmt.as_str() != Some(SCENE_FORMAT) {
+            return Err(Error::invalid("format", format!("expected \"{SCENE_FORMAT}\", got {}", describe(fmt))));
+        }
+        let dim = match o.get("dim") {
+            None => 2,
+            Some(d) => match d.as_u64() {
+                Some(2) => 2,
+                Some(3) => 3,
+                _ => return Err(Error::invalid("dim", format!("must be 2 or 3, got {}", describe(d)))),
+            },
+        };
+        let name = match o.get("name") {
+            None => String::new(),
+            Some(Value::String(s)) => s.clone(),
+            Some(x) => return Err(Error::invalid("name", format!("expected a string, got {}", describe(x)))),
+        };
+        let start = point(field(o, "start", "")?, "start", dim)?;
+        let tv = field(o, "target", "")?;
+        let to = tv
+            .as_object()
+            .ok_or_else(|| Error::invalid("target", format!("expected an object, got {}", describe(tv))))?;
+        let tkind = field(to, "kind", "target")?;
+        let target = match tkind.as_str() {
+            Some("point") => Target::Point(point(field(to, "at", "target")?, "target.at", dim)?),
+            Some("wall") => {
+                let pt = point(field(to, "point", "target")?, "target.point", dim)?;
+                let n = point(field(to, "normal", "target")?, "target.normal", dim)?;
+                if n.iter().all(|x| *x == 0.0) {
+                    return Err(Error::invalid("target.normal", "must not be the zero vector"));
+                }
+                Target::Wall { point: pt, normal: n }
+            }
+            _ => {
+                return Err(Error::invalid(
+                    "target.kind",
+                    format!("unknown target kind {}; expected \"point\" or \"wall\"", describe(tkind)),
+                ))
+            }
+        };
+        let bounds = match o.get("bounds") {
+            None | Some(Value::Null) => None,
+            Some(b) => {
+                let bo = b
+                    .as_object()
+                    .ok_or_else(|| Error::invalid("bounds", format!("expected an object, got {}", describe(b))))?;
+                let mn = point(field(bo, "min", "bounds")?, "bounds.min", dim)?;
+                let mx = point(field(bo, "max", "bounds")?, "bounds.max", dim)?;
+                for k in 0..dim {
+                    if mn[k] >= mx[k] {
+                        return Err(Error::invalid(
+                            "bounds",
+                            format!("min[{k}] = {} must be less than max[{k}] = {}", mn[k], mx[k]),
+                        ));
+                    }
+                }
+                Some((mn, mx))
+            }
+        };
+        let touching = match o.get("touching") {
+            None => Touching::Squeeze,
+            Some(t) => match t.as_str() {
+                Some("squeeze") => Touching::Squeeze,
+                Some("sealed") => Touching::Sealed,
+                _ => {
+                    return Err(Error::invalid(
+                        "touching",
+                        format!("expected \"squeeze\" or \"sealed\", got {}", describe(t)),
+                    ))
+                }
+            },
+        };
+        let ov = field(o, "obstacles", "")?;
+        let oa = ov
+            .as_array()
+            .ok_or_else(|| Error::invalid("obstacles", format!("expected an array, got {}", describe(ov))))?;
+        let mut obstacles = Vec::with_capacity(oa.len());
+        for (i, ob) in oa.iter().enumerate() {
+            obstacles.push(parse_obstacle(ob, i, dim)?);
+        }
+        let mut extra = Map::new();
+        for (k, v) in o {
+            if !["format", "name", "dim", "start", "target", "bounds", "obstacles", "touching"].contains(&k.as_str()) {
+                extra.insert(k.clone(), v.clone());
+            }
+        }
+        let scene = Scene { name, dim, start, target, bounds, obstacles, touching, extra };
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    pub fn to_value(&self) -> Value {
+        let mut o = Map::new();
+        o.insert("format".into(), json!(SCENE_FORMAT));
+        o.insert("name".into(), json!(self.name));
+        o.insert("dim".into(), json!(self.dim));
+        o.insert("start".into(), json!(self.start));
+        o.insert(
+            "target".into(),
+            match &self.target {
+                Target::Point(at) => json!({"kind": "point", "at": at}),
+                Target::Wall { point, normal } => json!({"kind": "wall", "point": point, "normal": normal}),
+            },
+        );
+        if let Some((mn, mx)) = &self.bounds {
+            o.insert("bounds".into(), json!({"min": mn, "max": mx}));
+        }
+        if self.touching == Touching::Sealed {
+            o.insert("touching".into(), json!("sealed"));
+        }
+        let obs: Vec<Value> = self
+            .obstacles
+            .iter()
+            .map(|ob| {
+                let mut m = Map::new();
+                m.insert("kind".into(), json!(ob.kind()));
+                match &ob.shape {
+                    Shape::Rect { min, max } => {
+                        m.insert("min".into(), json!([min.x, min.y]));
+                        m.insert("max".into(), json!([max.x, max.y]));
+                    }
+                    Shape::Polygon { vertices, reversed } => {
+                        let mut vs: Vec<[f64; 2]> = vertices.iter().map(|p| [p.x, p.y]).collect();
+                        if *reversed {
+                            vs.reverse();
+                        }
+                        m.insert("vertices".into(), json!(vs));
+                    }
+                    Shape::Segment { from, to } => {
+                        m.insert("from".into(), json!([from.x, from.y]));
+                        m.insert("to".into(), json!([to.x, to.y]));
+                    }
+                    Shape::Box { min, max } => {
+                        m.insert("min".into(), json!(min));
+                        m.insert("max".into(), json!(max));
+                    }
+                }
+                for (k, v) in &ob.extra {
+                    m.insert(k.clone(), v.clone());
+                }
+                Value::Object(m)
+            })
+            .collect();
+        o.insert("obstacles".into(), Value::Array(obs));
+        for (k, v) in &self.extra {
+            o.insert(k.clone(), v.clone());
+        }
+        Value::Object(o)
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.to_value()).expect("scene serializes")
+    }
+
+    pub fn start2(&self) -> P2 {
+        p2(self.start[0], self.start[1])
+    }
+
+    pub fn bounds2(&self) -> Option<Aabb> {
+        self.bounds.as_ref().map(|(a, b)| Aabb::new(p2(a[0], a[1]), p2(b[0], b[1])))
+    }
+
+    /// Euclidean distance from the start to the target (the paper's n).
+    pub fn n(&self) -> f64 {
+        match &self.target {
+            Target::Point(t) => self.start.iter().zip(t).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt(),
+            Target::Wall { point, normal } => {
+                let nn = normal.iter().map(|x| x * x).sum::<f64>().sqrt();
+                self.start.iter().zip(point).zip(normal).map(|((s, p), n)| (s - p) * n).sum::<f64>().abs() / nn
+            }
+        }
+    }
+
+    /// Does every obstacle contain a unit-diameter disc (the paper's assumption, §1.1)?
+    pub fn assumptions_met(&self) -> bool {
+        self.obstacles.iter().all(|o| o.holds_unit_disc())
+    }
+
+    /// Check everything that parsing alone does not: geometry of each obstacle, overlaps,
+    /// start and target placement.
+    pub fn validate(&self) -> Result<()> {
+        for (i, ob) in self.obstacles.iter().enumerate() {
+            validate_obstacle(ob, i, self.dim)?;
+        }
+        if self.dim == 2 {
+            check_overlaps(&self.obstacles)?;
+            let b = self.bounds2();
+            let s = self.start2();
+            if let Some(b) = b {
+                if !b.contains(s) {
+                    return Err(Error::invalid("start", format!("({}, {}) is outside the bounds", s.x, s.y)));
+                }
+            }
+            let tpt = match &self.target {
+                Target::Point(t) => Some(p2(t[0], t[1])),
+                Target::Wall { .. } => None,
+            };
+            if let (Some(b), Some(t)) = (b, tpt) {
+                if !b.contains(t) {
+                    return Err(Error::invalid("target.at", format!("({}, {}) is outside the bounds", t.x, t.y)));
+                }
+            }
+            for (i, ob) in self.obstacles.iter().enumerate() {
+                if ob.contains_strictly(s) {
+                    return Err(Error::invalid("start", format!("({}, {}) is inside obstacles[{i}]", s.x, s.y)));
+                }
+                if let Some(t) = tpt {
+                    if ob.contains_strictly(t) {
+                        return Err(Error::invalid("target.at", format!("({}, {}) is inside obstacles[{i}]", t.x, t.y)));
+                    }
+                }
+            }
+        } else {
+            let inside = |c: &[f64], ob: &Obstacle| match &ob.shape {
+                Shape::Box { min, max } => (0..3).all(|k| c[k] > min[k] && c[k] < max[k]),
+                _ => false,
+            };
+            for (i, ob) in self.obstacles.iter().enumerate() {
+                if inside(&self.start, ob) {
+                    return Err(Error::invalid("start", format!("is inside obstacles[{i}]")));
+                }
+                if let Target::Point(t) = &self.target {
+                    if inside(t, ob) {
+                        return Err(Error::invalid("target.at", format!("is inside obstacles[{i}]")));
+                    }
+                }
+            }
+            if let Some((mn, mx)) = &self.bounds {
+                if (0..3).any(|k| self.start[k] < mn[k] || self.start[k] > mx[k]) {
+                    return Err(Error::invalid("start", "is outside the bounds"));
+                }
+            }
+            // Box overlaps: exact interval tests, O(N log N) through the index.
+            let boxes: Vec<(usize, [f64; 3], [f64; 3])> = self
+                .obstacles
+                .iter()
+                .enumerate()
+                .filter_map(|(i, o)| match &o.shape {
+                    Shape::Box { min, max } => Some((i, *min, *max)),
+                    _ => None,
+                })
+                .collect();
+            let mut order: Vec<usize> = (0..boxes.len()).collect();
+            order.sort_by(|&a, &b| boxes[a].1[0].partial_cmp(&boxes[b].1[0]).unwrap());
+            let mut active: Vec<usize> = vec![];
+            for &a in &order {
+                active.retain(|&b| boxes[b].2[0] > boxes[a].1[0]);
+                for &b in &active {
+                    let (i, amin, amax) = boxes[a];
+                    let (j, bmin, bmax) = boxes[b];
+                    if (0..3).all(|k| amin[k].max(bmin[k]) < amax[k].min(bmax[k])) {
+                        let (i, j) = (i.min(j), i.max(j));
+                        return Err(Error::Overlap { i, j, msg: "box interiors intersect".into() });
+                    }
+                }
+                active.push(a);
+            }
+        }
+        Ok(())
+    }
+}
+
+fn parse_obstacle(ob: &Value, i: usize, dim: usize) -> Result<Obstacle> {
+    let path = format!("obstacles[{i}]");
+    let o = ob
+        .as_object()
+        .ok_or_else(|| Error::invalid(&path, format!("expected an object, got {}", describe(ob))))?;
+    let kind = field(o, "kind", &path)?;
+    let ks = kind.as_str().unwrap_or("");
+    let need_dim = |d: usize| -> Result<()> {
+        if d != dim {
+            Err(Error::invalid(
+                loc(&path, "kind"),
+                format!("a {ks} is a {d}-D obstacle but the scene has dim {dim}"),
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    let shape = match ks {
+        "rect" => {
+            need_dim(2)?;
+            Shape::Rect {
+                min: point2(field(o, "min", &path)?, &loc(&path, "min"))?,
+                max: point2(field(o, "max", &path)?, &loc(&path, "max"))?,
+            }
+        }
+        "polygon" => {
+            need_dim(2)?;
+            let vs = field(o, "vertices", &path)?;
+            let at = loc(&path, "vertices");
+            let a = vs.as_array().ok_or_else(|| Error::invalid(&at, format!("expected an array, got {}", describe(vs))))?;
+            let mut v = Vec::with_capacity(a.len());
+            for (k, x) in a.iter().enumerate() {
+                v.push(point2(x, &format!("{at}[{k}]"))?);
+            }
+            Shape::Polygon { vertices: v, reversed: false }
+        }
+        "segment" => {
+            need_dim(2)?;
+            Shape::Segment {
+                from: point2(field(o, "from", &path)?, &loc(&path, "from"))?,
+                to: point2(field(o, "to", &path)?, &loc(&path, "to"))?,
+            }
+        }
+        "box" => {
+            need_dim(3)?;
+            let mn = point(field(o, "min", &path)?, &loc(&path, "min"), 3)?;
+            let mx = point(field(o, "max", &path)?, &loc(&path, "max"), 3)?;
+            Shape::Box { min: [mn[0], mn[1], mn[2]], max: [mx[0], mx[1], mx[2]] }
+        }
+        _ => {
+            return Err(Error::invalid(
+                loc(&path, "kind"),
+                format!("unknown obstacle kind {}; expected rect, polygon, segment or box", describe(kind)),
+            ))
+        }
+    };
+    let mut extra = Map::new();
+    for (k, v) in o {
+        if !["kind", "min", "max", "vertices", "from", "to"].contains(&k.as_str()) {
+            extra.insert(k.clone(), v.clone());
+        }
+    }
+    let mut ob = Obstacle { shape, extra };
+    // Normalise polygons to counter-clockwise.
+    if let Shape::Polygon { vertices, reversed } = &mut ob.shape {
+        if vertices.len() >= 3 && signed_area_2(vertices) < 0.0 {
+            vertices.reverse();
+            *reversed = true;
+        }
+    }
+    Ok(ob)
+}
+
+fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
+    let path = format!("obstacles[{i}]");
+    match &ob.shape {
+        Shape::Rect { min, max } => {
+            if min.x >= max.x || min.y >= max.y {
+                return Err(Error::invalid(
+                    path,
+                    format!("rect min ({}, {}) must be below and left of max ({}, {})", min.x, min.y, max.x, max.y),
+                ));
+            }
+        }
+        Shape::Box { min, max } => {
+            for k in 0..3 {
+                if min[k] >= max[k] {
+                    return Err(Error::invalid(path, format!("box min[{k}] = {} must be less than max[{k}] = {}", min[k], max[k])));
+                }
+            }
+        }
+        Shape::Segment { from, to } => {
+            if from == to {
+                return Err(Error::invalid(path, "segment has zero length (from == to)"));
+            }
+        }
+        Shape::Polygon { vertices: v, .. } => {
+            let at = format!("{path}.vertices");
+            let n = v.len();
+            if n < 3 {
+                return Err(Error::invalid(at, format!("a polygon needs at least 3 vertices, got {n}")));
+            }
+            for k in 0..n {
+                if v[k] == v[(k + 1) % n] {
+                    return Err(Error::invalid(at, format!("vertices {k} and {} are the same point", (k + 1) % n)));
+                }
+            }
+            if v.iter().all(|&c| orient(v[0], v[1], c) == Ordering::Equal) {
+                return Err(Error::invalid(at, "polygon has zero area (all vertices collinear)"));
+            }
+            // Simplicity: no two non-adjacent edges meet, adjacent edges meet only at their
+            // common vertex. O(n^2) for small polygons, sweep-free but exact.
+            for a in 0..n {
+                let (a0, a1) = (v[a], v[(a + 1) % n]);
+                for b in (a + 1)..n {
+                    let (b0, b1) = (v[b], v[(b + 1) % n]);
+                    let adjacent = b == a + 1 || (a == 0 && b == n - 1);
+                    if adjacent {
+                        // Adjacent edges may not fold back on each other.
+                        let (shared, other_a, other_b) = if b == a + 1 { (a1, a0, b1) } else { (a0, a1, b0) };
+                        if orient(other_a, shared, other_b) == Ordering::Equal {
+                            let d1 = other_a.sub(shared);
+                            let d2 = other_b.sub(shared);
+                            if d1.dot(d2) > 0.0 {
+                                return Err(Error::invalid(
+                                    at,
+                                    format!("polygon is self-intersecting: edges {a} and {b} fold back on each other"),
+                                ));
+                            }
+                        }
+                        continue;
+                    }
+                    if crate::geom::segments_intersect(a0, a1, b0, b1) {
+                        return Err(Error::invalid(
+                            at,
+                            format!("polygon is self-intersecting: edges {a} and {b} intersect"),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+struct Env {
+    idx: usize,
+    env: AABB<[f64; 2]>,
+}
+
+impl RTreeObject for Env {
+    type Envelope = AABB<[f64; 2]>;
+    fn envelope(&self) -> Self::Envelope {
+        self.env
+    }
+}
+
+fn check_overlaps(obs: &[Obstacle]) -> Result<()> {
+    let items: Vec<Env> = obs
+        .iter()
+        .enumerate()
+        .map(|(idx, o)| {
+            let b = o.aabb();
+            Env { idx, env: AABB::from_corners(b.min.to_array(), b.max.to_array()) }
+        })
+        .collect();
+    let tree = RTree::bulk_load(items);
+    for (i, o) in obs.iter().enumerate() {
+        let b = o.aabb();
+        for e in tree.locate_in_envelope_intersecting(&AABB::from_corners(b.min.to_array(), b.max.to_array())) {
+            let j = e.idx;
+            if j <= i {
+                continue;
+            }
+            if let Some(msg) = interiors_overlap(o, &obs[j]) {
+                return Err(Error::Overlap { i, j, msg });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Do the interiors of two 2-D obstacles overlap? (A segment's "interior" for this purpose is
+/// its relative interior: a segment may touch or run along other obstacles but not pass
+/// through a polygon's interior or cross another segment.) Returns a reason when they do.
+pub fn interiors_overlap(a: &Obstacle, b: &Obstacle) -> Option<String> {
+    if let (Shape::Rect { min: a0, max: a1 }, Shape::Rect { min: b0, max: b1 }) = (&a.shape, &b.shape) {
+        return (a0.x.max(b0.x) < a1.x.min(b1.x) && a0.y.max(b0.y) < a1.y.min(b1.y))
+            .then(|| "rect interiors intersect".to_string());
+    }
+    let pa = a.outline();
+    let pb = b.outline();
+    let ea = edges(&pa, a.is_segment());
+    let eb = edges(&pb, b.is_segment());
+    for &(a0, a1) in &ea {
+        for &(b0, b1) in &eb {
+            if segments_cross_properly(a0, a1, b0, b1) {
+                return Some("their boundaries cross".into());
+            }
+        }
+    }
+    // No proper crossing: test whether a piece of one boundary runs through the other's
+    // interior, by splitting each edge where the other boundary touches it.
+    if !b.is_segment() && boundary_enters(&ea, &pb, &eb) {
+        return Some(format!("an edge of the {} runs through the interior of the {}", a.kind(), b.kind()));
+    }
+    if !a.is_segment() && boundary_enters(&eb, &pa, &ea) {
+        return Some(format!("an edge of the {} runs through the interior of the {}", b.kind(), a.kind()));
+    }
+    if !a.is_segment() && !b.is_segment() {
+        // Same boundary (identical polygons, possibly with extra collinear vertices).
+        let mid = pa[0].lerp(pa[1], 0.5);
+        let inward = crate::geom::p2(-(pa[1].y - pa[0].y), pa[1].x - pa[0].x).unit().scale(1e-7 * mid.mag());
+        let probe = mid.add(inward);
+        if a.contains_strictly(probe) && b.contains_strictly(probe) {
+            return Some("they cover the same region".into());
+        }
+    }
+    None
+}
+
+fn edges(p: &[P2], segment: bool) -> Vec<(P2, P2)> {
+    if segment {
+        return vec![(p[0], p[1])];
+    }
+    (0..p.len()).map(|k| (p[k], p[(k + 1) % p.len()])).collect()
+}
+
+fn boundary_enters(edges_a: &[(P2, P2)], poly_b: &[P2], edges_b: &[(P2, P2)]) -> bool {
+    for &(a0, a1) in edges_a {
+        let mut ts = vec![0.0, 1.0];
+        for &(b0, _) in edges_b {
+            if crate::geom::on_segment(a0, a1, b0) {
+                ts.push(crate::geom::project_param(a0, a1, b0));
+            }
+        }
+        ts.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        for w in ts.windows(2) {
+            if w[1] - w[0] <= 0.0 {
+                continue;
+            }
+            let m = a0.lerp(a1, 0.5 * (w[0] + w[1]));
+            if point_in_polygon(poly_b, m) == Some(true) {
+                return true;
+            }
+        }
+    }
+    false
+}
