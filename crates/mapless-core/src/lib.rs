@@ -7,11 +7,19 @@
 
 pub mod error;
 pub mod geom;
+pub mod robot;
+pub mod run;
 pub mod scene;
+pub mod sensor;
+pub mod strategies;
+pub mod strategy;
+pub mod world;
 
 pub use error::{Error, Result};
 pub use geom::{p2, Aabb, P2};
+pub use run::{run, RunConfig, RunResult};
 pub use scene::{Obstacle, Scene, Shape, Target, Touching};
+pub use sensor::SensorKind;
 
 /// The library version, recorded in every run result.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

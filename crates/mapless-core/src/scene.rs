@@ -421,6 +421,14 @@ impl Scene {
                     return Err(Error::invalid("target.at", format!("({}, {}) is outside the bounds", t.x, t.y)));
                 }
             }
+            if let Some(b) = b {
+                for (i, ob) in self.obstacles.iter().enumerate() {
+                    let ob_box = ob.aabb();
+                    if !(b.contains(ob_box.min) && b.contains(ob_box.max)) {
+                        return Err(Error::invalid(format!("obstacles[{i}]"), "extends outside the bounds"));
+                    }
+                }
+            }
             for (i, ob) in self.obstacles.iter().enumerate() {
                 if ob.contains_strictly(s) {
                     return Err(Error::invalid("start", format!("({}, {}) is inside obstacles[{i}]", s.x, s.y)));

@@ -1,0 +1,99 @@
+//! The robot handle: the strategy's only door to the world.
+//!
+//! It exposes what the robot knows by the paper's model (§1.1): its own position, the target,
+//! the room's walls when the scene has them, what its sensor has revealed, and its odometer.
+//! It has no method that returns the hidden scene, and the world it wraps is private.
+
+use crate::geom::{Aabb, P2};
+use crate::scene::Target;
+use crate::sensor::{KnownObstacle, SensorKind, Touch};
+use crate::world::{Side, Stop, Until, World};
+
+pub struct Robot<'w> {
+    world: &'w mut World,
+}
+
+impl<'w> Robot<'w> {
+    pub fn new(world: &'w mut World) -> Robot<'w> {
+        Robot { world }
+    }
+
+    pub fn position(&self) -> P2 {
+        self.world.position()
+    }
+    pub fn target(&self) -> &Target {
+        self.world.target()
+    }
+    /// The point target, if the target is a point.
+    pub fn target_point(&self) -> Option<P2> {
+        match self.world.target() {
+            Target::Point(t) => Some(crate::geom::p2(t[0], t[1])),
+            _ => None,
+        }
+    }
+    /// The room's walls (the scene's `bounds`), which the robot knows.
+    pub fn bounds(&self) -> Option<Aabb> {
+        self.world.bounds()
+    }
+    pub fn sensor(&self) -> SensorKind {
+        self.world.sensor()
+    }
+    pub fn walked(&self) -> f64 {
+        self.world.walked()
+    }
+    pub fn contacts(&self) -> u64 {
+        self.world.contacts()
+    }
+    pub fn motions(&self) -> u64 {
+        self.world.motions()
+    }
+    pub fn reached(&self) -> bool {
+        self.world.reached()
+    }
+    pub fn budget_exhausted(&self) -> bool {
+        self.world.budget_hit()
+    }
+    /// Remaining distance budget.
+    pub fn distance_left(&self) -> f64 {
+        (self.world.budget().max_distance - self.world.walked()).max(0.0)
+    }
+    /// The robot's own path so far (it remembers where it walked).
+    pub fn trace(&self) -> &[P2] {
+        self.world.trace()
+    }
+
+    /// Move straight towards `q`. Stops at the first contact, at the target, or at `q`.
+    pub fn move_to(&mut self, q: P2) -> Stop {
+        self.world.move_to(q)
+    }
+    /// Follow the boundary being touched, keeping it on `side`, until a condition is met.
+    pub fn follow(&mut self, side: Side, until: &[Until]) -> Stop {
+        self.world.follow(side, until)
+    }
+    /// Can the robot start moving towards `q` from here (a local feel; no distance walked)?
+    pub fn free_toward(&mut self, q: P2) -> bool {
+        self.world.free_toward(q)
+    }
+    /// Is the robot touching a boundary?
+    pub fn in_contact(&self) -> bool {
+        self.world.in_contact()
+    }
+    /// What the robot feels where it stands (contact point, boundary direction, corner; the
+    /// obstacle too under vision).
+    pub fn touch(&self) -> Option<Touch> {
+        self.world.in_contact().then(|| self.world.touch())
+    }
+    /// Vision: what is visible from here (and now known). Tactile: nothing.
+    pub fn look(&mut self) -> Vec<KnownObstacle> {
+        self.world.look()
+    }
+    /// Every obstacle revealed so far (vision: seen; tactile: empty, the robot knows only its
+    /// touches).
+    pub fn known(&self) -> &[KnownObstacle] {
+        if self.world.sensor() == SensorKind::Vision {
+            self.world.known()
+        } else {
+            &[]
+        }
+    }
+}

@@ -1,0 +1,174 @@
+//! One run: a scene, a strategy, a sensor, a seed and a budget in; a `mapless/run@1` result out.
+
+use crate::error::{Error, Result};
+use crate::geom::P2;
+use crate::robot::Robot;
+use crate::scene::Scene;
+use crate::sensor::SensorKind;
+use crate::strategy::{find, Outcome};
+use crate::world::{Budget, Reveal, World};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
+
+pub const RUN_FORMAT: &str = "mapless/run@1";
+
+#[derive(Clone, Debug)]
+pub struct RunConfig {
+    pub strategy: String,
+    pub sensor: SensorKind,
+    pub params: BTreeMap<String, Value>,
+    pub seed: u64,
+    /// `None`: the default budget for the scene ([`default_budget`]).
+    pub budget: Option<Budget>,
+}
+
+impl RunConfig {
+    pub fn new(strategy: &str, sensor: SensorKind) -> RunConfig {
+        RunConfig { strategy: strategy.into(), sensor, params: BTreeMap::new(), seed: 0, budget: None }
+    }
+}
+
+/// Default budget: generous enough for Bug2's bound (d(S) plus the perimeters, several times
+/// over) on any valid scene, small enough that a lost strategy stops.
+pub fn default_budget(scene: &Scene) -> Budget {
+    let per: f64 = scene
+        .obstacles
+        .iter()
+        .map(|o| {
+            let v = o.outline();
+            if v.len() < 2 {
+                0.0
+            } else {
+                crate::geom::polyline_length(&v) + v[0].dist(*v.last().unwrap())
+            }
+        })
+        .sum();
+    let n = scene.n();
+    Budget { max_distance: 1000.0 + 100.0 * n + 20.0 * per, max_motions: 1_000_000 }
+}
+
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub scene: String,
+    pub strategy: String,
+    pub sensor: SensorKind,
+    pub seed: u64,
+    pub params: Value,
+    pub budget: Budget,
+    pub reached: bool,
+    pub reason: String,
+    pub walked: f64,
+    pub contacts: u64,
+    pub motions: u64,
+    pub trace: Vec<P2>,
+    pub reveals: Vec<Reveal>,
+    pub assumptions_met: bool,
+    /// d(S) and its kind, filled by [`RunResult::attach_optimum`].
+    pub optimum: Option<Value>,
+    /// The scene the run ended in, when an adversary built it.
+    pub final_scene: Option<Scene>,
+}
+
+impl RunResult {
+    /// Fill `optimum`, `optimum_kind`, bounds, `ratio` and `spl` from an optimum value
+    /// (`{"optimum": .., "optimum_kind": .., "optimum_lower": .., "optimum_upper": ..}`).
+    pub fn attach_optimum(&mut self, opt: Value) {
+        self.optimum = Some(opt);
+    }
+
+    pub fn to_value(&self) -> Value {
+        let mut v = json!({
+            "format": RUN_FORMAT,
+            "scene": self.scene,
+            "strategy": self.strategy,
+            "sensor": self.sensor.name(),
+            "seed": self.seed,
+            "params": self.params,
+            "version": crate::VERSION,
+            "budget": {"max_distance": self.budget.max_distance, "max_motions": self.budget.max_motions},
+            "reached": self.reached,
+            "reason": self.reason,
+            "walked": self.walked,
+            "contacts": self.contacts,
+            "motions": self.motions,
+            "assumptions_met": self.assumptions_met,
+            "trace": self.trace.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+            "reveals": self.reveals.iter().map(|r| json!({"trace_index": r.trace_index, "obstacle": r.obstacle})).collect::<Vec<_>>(),
+        });
+        let o = v.as_object_mut().unwrap();
+        if let Some(opt) = &self.optimum {
+            let d = opt.get("optimum").and_then(|x| x.as_f64());
+            for k in ["optimum", "optimum_kind", "optimum_lower", "optimum_upper"] {
+                if let Some(x) = opt.get(k) {
+                    o.insert(k.into(), x.clone());
+                }
+            }
+            if let Some(d) = d {
+                if d > 0.0 && self.reached {
+                    o.insert("ratio".into(), json!(self.walked / d));
+                }
+                let spl = if self.reached { d / d.max(self.walked) } else { 0.0 };
+                o.insert("spl".into(), json!(if d > 0.0 || self.reached { spl } else { 0.0 }));
+            }
+        }
+        if let Some(s) = &self.final_scene {
+            o.insert("final_scene".into(), s.to_value());
+        }
+        v
+    }
+}
+
+/// Run a strategy on a scene.
+pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
+    let info = find(&cfg.strategy)?;
+    if !info.sensors.contains(&cfg.sensor) {
+        return Err(Error::Config(format!(
+            "strategy {} does not support the {} sensor",
+            info.name,
+            cfg.sensor.name()
+        )));
+    }
+    let params = info.resolve(&cfg.params)?;
+    let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
+    let mut world = World::new(scene, cfg.sensor, budget)?;
+    let mut strategy = (info.build)(&params);
+    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let outcome = {
+        let mut robot = Robot::new(&mut world);
+        if robot.reached() {
+            Outcome::Reached
+        } else {
+            strategy.navigate(&mut robot, &mut rng)
+        }
+    };
+    // The world is the judge of arrival: a strategy cannot claim it.
+    let reached = world.reached();
+    let reason = match (&outcome, reached) {
+        (_, true) => "reached".to_string(),
+        (Outcome::Reached, false) => "failed: strategy stopped before the target".to_string(),
+        (o, false) if world.budget_hit() && !matches!(o, Outcome::Budget(_)) => {
+            format!("budget: exhausted ({})", o.reason())
+        }
+        (o, false) => o.reason(),
+    };
+    Ok(RunResult {
+        scene: scene.name.clone(),
+        strategy: info.name.to_string(),
+        sensor: cfg.sensor,
+        seed: cfg.seed,
+        params: params.to_value(),
+        budget,
+        reached,
+        reason,
+        walked: world.walked(),
+        contacts: world.contacts(),
+        motions: world.motions(),
+        trace: world.trace().to_vec(),
+        reveals: world.reveals().to_vec(),
+        assumptions_met: scene.assumptions_met(),
+        optimum: None,
+        final_scene: None,
+    })
+}

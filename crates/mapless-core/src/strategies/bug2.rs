@@ -1,0 +1,76 @@
+//! `bug2`: Lumelsky and Stepanov's Bug2 ([21] in the paper; §1.3 cites its bound
+//! R(S) ≤ d(S) + Σ perimeters·(crossings)/2). The robot walks the m-line from the start to the
+//! target; on a hit at H it follows the boundary (obstacle on its left) until it meets the m-line
+//! at a point strictly closer to the target than H from which it can move towards the target,
+//! and leaves there. Coming back to H proves the target unreachable.
+//!
+//! It needs only touch, so vision and tactile runs walk the same path. For a wall target the
+//! m-line is the perpendicular from the start to the wall.
+//! Choice: the robot always turns left (the original's "local direction" fixed once).
+
+use super::blocks::goal_point;
+use crate::robot::Robot;
+use crate::sensor::SensorKind;
+use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::world::{Side, Stop, Until};
+use rand_chacha::ChaCha8Rng;
+
+pub struct Bug2 {
+    side: Side,
+}
+
+pub fn info() -> StrategyInfo {
+    StrategyInfo {
+        name: "bug2",
+        summary: "Lumelsky-Stepanov Bug2: follow the m-line, go round obstacles, leave closer to the target",
+        citation: "Lumelsky & Stepanov 1987 ([21] in the paper, §1.3)",
+        sensors: &[SensorKind::Vision, SensorKind::Tactile],
+        params: vec![ParamSpec::choice("turn", &["left", "right"], "left", "which hand keeps the obstacle")],
+        build: |p: &Params| {
+            Box::new(Bug2 { side: if p.str("turn") == "left" { Side::Left } else { Side::Right } })
+        },
+    }
+}
+
+impl Strategy for Bug2 {
+    fn navigate(&mut self, robot: &mut Robot, _rng: &mut ChaCha8Rng) -> Outcome {
+        let s = robot.position();
+        let t = goal_point(robot, s);
+        loop {
+            if robot.reached() {
+                return Outcome::Reached;
+            }
+            let h = match robot.move_to(t) {
+                Stop::Target => return Outcome::Reached,
+                Stop::Budget => return Outcome::Budget("distance or motion budget exhausted".into()),
+                Stop::Contact(touch) => touch.point,
+                Stop::Arrived => {
+                    if robot.reached() {
+                        return Outcome::Reached;
+                    }
+                    // A wall target lies beyond t only if t was computed off the wall; retry.
+                    return Outcome::Failed("arrived at the m-line's end without reaching the target".into());
+                }
+                other => return Outcome::Failed(format!("unexpected stop: {other:?}")),
+            };
+            let dh = h.dist(t);
+            loop {
+                match robot.follow(self.side, &[Until::Line(s, t), Until::Point(h)]) {
+                    Stop::Target => return Outcome::Reached,
+                    Stop::Budget => return Outcome::Budget("distance or motion budget exhausted".into()),
+                    Stop::Met(_, Until::Point(_)) => {
+                        return Outcome::Unreachable("went round an obstacle back to the hit point".into())
+                    }
+                    Stop::Met(_, Until::Line(..)) => {
+                        let x = robot.position();
+                        let closer = x.dist(t) < dh - 1e-12 * dh.max(1.0);
+                        if closer && robot.free_toward(t) {
+                            break;
+                        }
+                    }
+                    other => return Outcome::Failed(format!("unexpected stop while following: {other:?}")),
+                }
+            }
+        }
+    }
+}

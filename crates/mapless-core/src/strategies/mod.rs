@@ -1,0 +1,17 @@
+//! The strategies, one file each, named for the paper's (or the baseline's) name.
+//!
+//! To add one: write `strategies/NAME.rs` with a type implementing
+//! [`crate::strategy::Strategy`] and a `pub fn info() -> StrategyInfo`, then list it in
+//! [`all`]. Shared building blocks (greedy paths, going round an obstacle, doubling walks) live
+//! in [`blocks`] and are written once.
+
+pub mod blocks;
+pub mod bug2;
+pub mod greedy;
+
+use crate::strategy::StrategyInfo;
+
+/// Every registered strategy, in a stable order.
+pub fn all() -> Vec<StrategyInfo> {
+    vec![greedy::info(), bug2::info()]
+}
