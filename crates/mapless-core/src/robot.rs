@@ -74,6 +74,10 @@ impl<'w> Robot<'w> {
     pub fn free_toward(&mut self, q: P2) -> bool {
         self.world.free_toward(q)
     }
+    /// Does moving towards `q` run into the surface the robot touches (a local feel)?
+    pub fn into_touched(&self, q: P2) -> bool {
+        self.world.into_touched(q)
+    }
     /// Is the robot touching a boundary?
     pub fn in_contact(&self) -> bool {
         self.world.in_contact()

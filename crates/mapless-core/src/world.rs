@@ -25,7 +25,7 @@
 //! at each touching point on the motion.
 
 use crate::geom::{between, cmp_angle, on_segment, orient, orient_i, p2, Aabb, P2};
-use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
+use crate::scene::{Obstacle, Scene, Target, Touching};
 use crate::sensor::{KnownObstacle, SensorKind, Touch};
 use rstar::{RTree, RTreeObject, AABB};
 use std::cmp::Ordering;
@@ -927,6 +927,30 @@ impl World {
 
     pub fn in_contact(&self) -> bool {
         self.contact.is_some()
+    }
+
+    /// Does the direction towards q run into the boundary the robot is touching, locally (what
+    /// a tactile robot feels of the surface under it)? Other obstacles are not considered.
+    pub fn into_touched(&self, q: P2) -> bool {
+        let (ci, cf) = match self.contact {
+            Some(c) => c,
+            None => return false,
+        };
+        let x = self.pos;
+        if q == x {
+            return false;
+        }
+        let (mut rays, mut wedges) = (vec![], vec![]);
+        rays_at(self.set.get(ci), x, Some(cf), &mut rays, &mut wedges);
+        let s = self.set.get(ci);
+        if s.kind == SolidKind::Segment {
+            // Into a zero-width wall: crossing its line from the robot's side.
+            let (a, b) = (s.verts[0], s.verts[1]);
+            let sx = orient_i(a, b, x);
+            let sq = orient_i(a, b, q);
+            return sx != 0 && sq != sx && !(x == a || x == b);
+        }
+        wedges.iter().any(|w| in_open_arc(x, w.r1, w.r2, q))
     }
 
     /// Can the robot start moving towards q from where it stands? A local test (what a

@@ -55,7 +55,7 @@ impl Strategy for Bug2 {
             };
             let dh = h.dist(t);
             loop {
-                match robot.follow(self.side, &[Until::Line(s, t), Until::Point(h)]) {
+                match robot.follow(self.side, &[Until::Point(h), Until::Line(s, t)]) {
                     Stop::Target => return Outcome::Reached,
                     Stop::Budget => return Outcome::Budget("distance or motion budget exhausted".into()),
                     Stop::Met(_, Until::Point(_)) => {
@@ -63,8 +63,15 @@ impl Strategy for Bug2 {
                     }
                     Stop::Met(_, Until::Line(..)) => {
                         let x = robot.position();
+                        if x.dist(h) <= 1e-9 * h.mag() {
+                            return Outcome::Unreachable("went round an obstacle back to the hit point".into());
+                        }
                         let closer = x.dist(t) < dh - 1e-12 * dh.max(1.0);
-                        if closer && robot.free_toward(t) {
+                        // Leave when the way to the target does not run into the boundary being
+                        // followed. If another obstacle touches here and blocks the way, the
+                        // move below hits it at once: that is the next hit point, strictly
+                        // closer to the target than this one (Bug2's progress measure).
+                        if closer && !robot.into_touched(t) {
                             break;
                         }
                     }

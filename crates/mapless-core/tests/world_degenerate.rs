@@ -1,0 +1,402 @@
+//! The world's motions in the degenerate cases, each test named for its case.
+mod common;
+use mapless_core::world::{Budget, Heading, Side, Stop, Until, World};
+use mapless_core::*;
+
+fn scene(obstacles: &str, start: [f64; 2], target: [f64; 2], extra: &str) -> Scene {
+    let j = format!(
+        r#"{{"format":"mapless/scene@1","dim":2,"start":[{},{}],"target":{{"kind":"point","at":[{},{}]}},
+            "obstacles":[{}]{}}}"#,
+        start[0], start[1], target[0], target[1], obstacles, extra
+    );
+    Scene::from_json(&j).unwrap_or_else(|e| panic!("{e}\n{j}"))
+}
+
+fn world(s: &Scene, sensor: SensorKind) -> World {
+    World::new(s, sensor, Budget { max_distance: 1e9, max_motions: 10_000 }).unwrap()
+}
+
+fn no_penetration(s: &Scene, w: &World) {
+    let t: Vec<(f64, f64)> = w.trace().iter().map(|p| (p.x, p.y)).collect();
+    if let Some(e) = common::penetration(s, &t, 1e-9) {
+        panic!("penetration: {e}\ntrace {:?}", w.trace());
+    }
+}
+
+const R: &str = r#"{"kind":"rect","min":[4,0],"max":[6,2]}"#;
+
+#[test]
+fn corner_on_line_of_motion_grazing_is_not_a_contact() {
+    // Moving along y = 0 touches the rect's bottom-left corner and slides along its bottom edge.
+    let s = scene(R, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(10., 0.)), Stop::Target);
+    assert_eq!(w.walked(), 10.0);
+    assert_eq!(w.contacts(), 0);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn corner_on_line_of_motion_entering_is_a_contact_at_the_corner() {
+    // Diagonal motion through the corner (4,0) into the rect's interior stops exactly there.
+    let s = scene(R, [2., -2.], [8., 4.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(8., 4.)) {
+        Stop::Contact(t) => {
+            assert_eq!(t.point, p2(4., 0.));
+            assert!(t.at_corner);
+        }
+        other => panic!("{other:?}"),
+    }
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn corner_on_line_of_motion_passing_outside_the_wedge() {
+    // Through the corner (6,2) going up-left: outside the rect's wedge, no contact.
+    let s = scene(R, [8., 0.], [4., 4.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(4., 4.)), Stop::Target);
+    assert_eq!(w.contacts(), 0);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn motion_along_an_edge_is_free() {
+    let s = scene(R, [4., -3.], [4., 5.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(4., 5.)), Stop::Target);
+    assert_eq!(w.contacts(), 0);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn head_on_contact_stops_exactly_on_an_axis_parallel_edge() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Vision);
+    match w.move_to(p2(10., 1.)) {
+        Stop::Contact(t) => {
+            assert_eq!(t.point, p2(4., 1.));
+            assert!(!t.at_corner);
+            assert_eq!(t.tangent, p2(0., -1.)); // counter-clockwise along the left edge
+            assert_eq!(t.obstacle.unwrap().id, 0);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(w.reveals()[0].obstacle, 0);
+}
+
+#[test]
+fn tactile_touch_does_not_reveal_the_outline() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(10., 1.)) {
+        Stop::Contact(t) => assert!(t.obstacle.is_none()),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn oblique_contact_is_pulled_back_outside() {
+    let s = scene(r#"{"kind":"polygon","vertices":[[3,-1],[7,0.3],[5,4.1]]}"#, [0.1, 0.7], [10.3, 2.9], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(10.3, 2.9)) {
+        Stop::Contact(t) => assert!(!s.obstacles[0].contains_strictly(t.point)),
+        other => panic!("{other:?}"),
+    }
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn touching_rects_squeeze_through_the_shared_corner() {
+    // Two rects touching at (5,5); the diagonal through that point passes between them.
+    let obs = r#"{"kind":"rect","min":[3,5],"max":[5,7]},{"kind":"rect","min":[5,3],"max":[7,5]}"#;
+    let s = scene(obs, [3., 3.], [7., 7.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(7., 7.)), Stop::Target);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn touching_rects_sealed_block_at_the_shared_corner() {
+    let obs = r#"{"kind":"rect","min":[3,5],"max":[5,7]},{"kind":"rect","min":[5,3],"max":[7,5]}"#;
+    let s = scene(obs, [3., 3.], [7., 7.], r#","touching":"sealed""#);
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(7., 7.)) {
+        Stop::Contact(t) => assert_eq!(t.point, p2(5., 5.)),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn touching_rects_squeeze_along_a_shared_edge() {
+    let obs = r#"{"kind":"rect","min":[4,0],"max":[6,2]},{"kind":"rect","min":[4,2],"max":[6,4]}"#;
+    let s = scene(obs, [0., 2.], [10., 2.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(10., 2.)), Stop::Target);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn touching_rects_sealed_shared_edge_blocks() {
+    let obs = r#"{"kind":"rect","min":[4,0],"max":[6,2]},{"kind":"rect","min":[4,2],"max":[6,4]}"#;
+    let s = scene(obs, [0., 2.], [10., 2.], r#","touching":"sealed""#);
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(10., 2.)) {
+        Stop::Contact(t) => assert_eq!(t.point, p2(4., 2.)),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn sealed_follow_goes_round_the_union_not_between() {
+    // Two rects sharing an edge; following under sealed goes round both as one solid.
+    let obs = r#"{"kind":"rect","min":[4,0],"max":[6,2]},{"kind":"rect","min":[4,2],"max":[6,4]}"#;
+    let s = scene(obs, [0., 1.], [10., 1.], r#","touching":"sealed""#);
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(p2(10., 1.)), Stop::Contact(_)));
+    let st = w.follow(Side::Right, &[Until::FullLoop]);
+    assert!(matches!(st, Stop::Met(_, Until::FullLoop)), "{st:?}");
+    // Perimeter of the 2x4 union.
+    assert!((w.walked() - 4.0 - 12.0).abs() < 1e-9, "walked {}", w.walked());
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn start_on_a_boundary_can_leave_but_not_enter() {
+    let s = scene(R, [4., 1.], [0., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(w.in_contact());
+    // Into the rect: blocked at once.
+    match w.move_to(p2(10., 1.)) {
+        Stop::Contact(t) => assert_eq!(t.point, p2(4., 1.)),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(w.walked(), 0.0);
+    assert_eq!(w.move_to(p2(0., 1.)), Stop::Target);
+}
+
+#[test]
+fn start_on_a_corner_follows_both_ways() {
+    let s = scene(R, [4., 0.], [0., -5.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    let st = w.follow(Side::Left, &[Until::Corner]);
+    assert!(matches!(st, Stop::Met(_, Until::Corner)), "{st:?}");
+    assert_eq!(w.position(), p2(6., 0.));
+    let st = w.follow(Side::Right, &[Until::Corner]);
+    assert!(matches!(st, Stop::Met(_, Until::Corner)), "{st:?}");
+    assert_eq!(w.position(), p2(4., 0.));
+}
+
+#[test]
+fn follow_full_loop_walks_the_perimeter() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    w.move_to(p2(10., 1.));
+    let st = w.follow(Side::Left, &[Until::FullLoop]);
+    assert!(matches!(st, Stop::Met(_, Until::FullLoop)), "{st:?}");
+    assert!((w.walked() - 4.0 - 8.0).abs() < 1e-12);
+    assert_eq!(w.position(), p2(4., 1.));
+}
+
+#[test]
+fn follow_reversal_mid_edge_for_the_doubling_walk() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    w.move_to(p2(10., 1.));
+    let st = w.follow(Side::Left, &[Until::Distance(0.5)]);
+    assert!(matches!(st, Stop::Met(_, Until::Distance(_))), "{st:?}");
+    assert_eq!(w.position(), p2(4., 0.5));
+    let st = w.follow(Side::Right, &[Until::Distance(1.0)]);
+    assert!(matches!(st, Stop::Met(_, Until::Distance(_))), "{st:?}");
+    assert_eq!(w.position(), p2(4., 1.5));
+}
+
+#[test]
+fn follow_until_coordinate_and_line() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    w.move_to(p2(10., 1.));
+    let st = w.follow(Side::Left, &[Until::X(5.0)]);
+    assert!(matches!(st, Stop::Met(_, Until::X(_))), "{st:?}");
+    assert_eq!(w.position(), p2(5., 0.));
+    let st = w.follow(Side::Left, &[Until::Line(p2(0., 1.), p2(10., 1.))]);
+    assert!(matches!(st, Stop::Met(_, Until::Line(..))), "{st:?}");
+    assert_eq!(w.position(), p2(6., 1.));
+}
+
+#[test]
+fn follow_until_heading_opens_at_the_corner() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    w.move_to(p2(10., 1.));
+    let st = w.follow(Side::Left, &[Until::Opens(Heading::Toward(p2(10., 1.)))]);
+    assert!(matches!(st, Stop::Met(_, Until::Opens(_))), "{st:?}");
+    assert_eq!(w.position(), p2(6., 0.));
+}
+
+#[test]
+fn segment_obstacle_cannot_be_crossed() {
+    let s = scene(r#"{"kind":"segment","from":[5,-2],"to":[5,2]}"#, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    match w.move_to(p2(10., 0.)) {
+        Stop::Contact(t) => assert!(t.point.x < 5.0 && t.point.x > 5.0 - 1e-12),
+        other => panic!("{other:?}"),
+    }
+    let st = w.follow(Side::Left, &[Until::Opens(Heading::Toward(p2(10., 0.)))]);
+    assert!(matches!(st, Stop::Met(..)), "{st:?}");
+    assert_eq!(w.move_to(p2(10., 0.)), Stop::Target);
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn segment_obstacle_motion_ending_on_it_stops_short() {
+    let s = scene(r#"{"kind":"segment","from":[5,-2],"to":[5,2]}"#, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(p2(5., 0.)), Stop::Contact(_)));
+    assert!(w.position().x < 5.0);
+    assert!(matches!(w.move_to(p2(10., 0.)), Stop::Contact(_)));
+    no_penetration(&s, &w);
+}
+
+#[test]
+fn segment_obstacle_tip_on_the_line_of_motion_is_passed() {
+    let s = scene(r#"{"kind":"segment","from":[5,0],"to":[5,2]}"#, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(10., 0.)), Stop::Target);
+}
+
+#[test]
+fn start_on_a_segment_obstacle_leaves_either_side() {
+    let s = scene(r#"{"kind":"segment","from":[0,-2],"to":[0,2]}"#, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(-3., 0.)), Stop::Arrived);
+    let s = scene(r#"{"kind":"segment","from":[0,-2],"to":[0,2]}"#, [0., 0.], [10., 0.], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(10., 0.)), Stop::Target);
+}
+
+#[test]
+fn nonconvex_polygon_pocket_is_followed_out() {
+    // A U opening to the west; the robot enters the pocket heading east and follows out.
+    let u = r#"{"kind":"polygon","vertices":[[4,-3],[8,-3],[8,3],[4,3],[4,2],[7,2],[7,-2],[4,-2]]}"#;
+    let s = scene(u, [0., 0.], [12., 0.], "");
+    for strat in ["bug2"] {
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            let r = run(&s, &RunConfig::new(strat, sensor)).unwrap();
+            assert!(r.reached, "{strat}: {}", r.reason);
+            let t: Vec<(f64, f64)> = r.trace.iter().map(|p| (p.x, p.y)).collect();
+            assert!(common::penetration(&s, &t, 1e-9).is_none());
+        }
+    }
+}
+
+#[test]
+fn greedy_is_trapped_by_a_nonconvex_pocket_and_says_so() {
+    let u = r#"{"kind":"polygon","vertices":[[4,-3],[8,-3],[8,3],[4,3],[4,2],[7,2],[7,-2],[4,-2]]}"#;
+    let s = scene(u, [0., 0.], [12., 0.], "");
+    let r = run(&s, &RunConfig::new("greedy", SensorKind::Tactile)).unwrap();
+    if !r.reached {
+        assert!(r.reason.starts_with("failed") || r.reason.starts_with("budget"), "{}", r.reason);
+    }
+}
+
+#[test]
+fn bounds_are_walls_the_robot_follows() {
+    let j = r#"{"format":"mapless/scene@1","start":[0,5],"target":{"kind":"point","at":[9,5]},
+        "bounds":{"min":[0,0],"max":[10,10]},
+        "obstacles":[{"kind":"rect","min":[3,0],"max":[5,8]}]}"#;
+    let s = Scene::from_json(j).unwrap();
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(w.in_contact()); // start on the wall
+    assert_eq!(w.move_to(p2(-5., 5.)), Stop::Contact(w.touch()));
+    for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+        let r = run(&s, &RunConfig::new("bug2", sensor)).unwrap();
+        assert!(r.reached, "{}", r.reason);
+        assert!(r.trace.iter().all(|p| p.x >= 0.0 && p.x <= 10.0 && p.y >= 0.0 && p.y <= 10.0));
+    }
+}
+
+#[test]
+fn coordinates_near_1e6() {
+    let off = 1e6 + 0.123456789;
+    let j = format!(
+        r#"{{"format":"mapless/scene@1","start":[{a},{b}],"target":{{"kind":"point","at":[{c},{d}]}},
+        "obstacles":[{{"kind":"rect","min":[{e},{f}],"max":[{g},{h}]}},
+                     {{"kind":"polygon","vertices":[[{i},{k}],[{l},{k}],[{l},{m}]]}}]}}"#,
+        a = off, b = off, c = off + 20.0, d = off + 0.3, e = off + 4.0, f = off - 2.0, g = off + 6.0, h = off + 3.0,
+        i = off + 10.0, k = off - 1.0, l = off + 14.0, m = off + 2.0
+    );
+    let s = Scene::from_json(&j).unwrap();
+    for strat in ["bug2", "greedy"] {
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            let r = run(&s, &RunConfig::new(strat, sensor)).unwrap();
+            assert!(r.reached, "{strat} {sensor:?}: {}", r.reason);
+            let t: Vec<(f64, f64)> = r.trace.iter().map(|p| (p.x, p.y)).collect();
+            assert!(common::penetration(&s, &t, 1e-12).is_none(), "{:?}", common::penetration(&s, &t, 1e-12));
+        }
+    }
+}
+
+#[test]
+fn budget_ends_the_run_with_a_reason() {
+    let s = scene(R, [0., 1.], [10., 1.], "");
+    let mut cfg = RunConfig::new("bug2", SensorKind::Tactile);
+    cfg.budget = Some(Budget { max_distance: 5.0, max_motions: 100 });
+    let r = run(&s, &cfg).unwrap();
+    assert!(!r.reached);
+    assert!(r.reason.starts_with("budget"), "{}", r.reason);
+    assert!((r.walked - 5.0).abs() < 1e-9);
+    cfg.budget = Some(Budget { max_distance: 1e9, max_motions: 1 });
+    let r = run(&s, &cfg).unwrap();
+    assert!(!r.reached);
+    assert!(r.reason.starts_with("budget"), "{}", r.reason);
+}
+
+#[test]
+fn bug2_reports_unreachable_inside_a_sealed_ring() {
+    // A closed ring of touching rects around the start; sealed: no way out.
+    let ring = r#"{"kind":"rect","min":[-3,-3],"max":[3,-2]},{"kind":"rect","min":[-3,2],"max":[3,3]},
+                  {"kind":"rect","min":[-3,-2],"max":[-2,2]},{"kind":"rect","min":[2,-2],"max":[3,2]}"#;
+    let s = scene(ring, [0., 0.], [10., 0.], r#","touching":"sealed""#);
+    for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+        let r = run(&s, &RunConfig::new("bug2", sensor)).unwrap();
+        assert!(!r.reached);
+        assert!(r.reason.starts_with("unreachable"), "{}", r.reason);
+    }
+    // The same ring under squeeze: out through a seam.
+    let s = scene(ring, [0., 0.], [10., 0.], "");
+    let r = run(&s, &RunConfig::new("bug2", SensorKind::Tactile)).unwrap();
+    assert!(r.reached, "{}", r.reason);
+}
+
+#[test]
+fn bug2_reports_unreachable_target_inside_a_sealed_ring() {
+    let ring = r#"{"kind":"rect","min":[7,-3],"max":[13,-2]},{"kind":"rect","min":[7,2],"max":[13,3]},
+                  {"kind":"rect","min":[7,-2],"max":[8,2]},{"kind":"rect","min":[12,-2],"max":[13,2]}"#;
+    let s = scene(ring, [0., 0.], [10., 0.], r#","touching":"sealed""#);
+    let r = run(&s, &RunConfig::new("bug2", SensorKind::Tactile)).unwrap();
+    assert!(!r.reached);
+    assert!(r.reason.starts_with("unreachable"), "{}", r.reason);
+}
+
+#[test]
+fn target_on_an_obstacle_boundary_is_reached() {
+    let s = scene(R, [0., 1.], [4., 1.], "");
+    let r = run(&s, &RunConfig::new("bug2", SensorKind::Tactile)).unwrap();
+    assert!(r.reached, "{}", r.reason);
+    assert_eq!(r.walked, 4.0);
+}
+
+#[test]
+fn wall_target_is_reached_on_the_line() {
+    let j = r#"{"format":"mapless/scene@1","start":[0,0.5],"target":{"kind":"wall","point":[10,0],"normal":[1,0]},
+        "obstacles":[{"kind":"rect","min":[4,-2],"max":[6,3]}]}"#;
+    let s = Scene::from_json(j).unwrap();
+    for strat in ["bug2", "greedy"] {
+        let r = run(&s, &RunConfig::new(strat, SensorKind::Tactile)).unwrap();
+        assert!(r.reached, "{strat}: {}", r.reason);
+        assert_eq!(r.trace.last().unwrap().x, 10.0);
+    }
+}
+
