@@ -7,6 +7,8 @@
 
 pub mod error;
 pub mod geom;
+pub mod movingai;
+pub mod optimum;
 pub mod robot;
 pub mod run;
 pub mod scene;

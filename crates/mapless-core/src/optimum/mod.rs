@@ -1,0 +1,212 @@
+//! The offline optimum d(S): the length of the shortest obstacle-free path from the start to
+//! the target (§1.1 of the paper), exact in 2-D.
+//!
+//! # Method: lazy A* over the tangent visibility graph
+//!
+//! A shortest path among polygonal obstacles is a polyline that bends only at obstacle
+//! vertices, and only *tautly*: at every bend the obstacle lies inside the turn. So the
+//! search vertices are the convex vertices only (for sealed scenes: the points where the
+//! union of everything touching them fits in an arc below 180°), and an edge u→w is useful
+//! only when it is *tangent* at w (both boundary directions of w's blocked sector lie on one
+//! closed side of the line uw) and continues taut at u (the direction leaves u inside the cone
+//! between u's sector and the straight continuation). A* runs from the start with the
+//! Euclidean (or distance-to-wall) heuristic, which is consistent, so every vertex is closed
+//! once with its exact distance.
+//!
+//! Edges are never built in advance. When a vertex v is expanded, the candidate vertices
+//! are read from an R-tree in order of distance from v; each one is filtered by the taut
+//! cone at v and the tangency at w (two exact orientation tests) before any visibility
+//! test, and the visibility of a surviving leg is decided by an R-tree query of the edges
+//! meeting the leg's bounding box followed by exact predicates. The scan around v stops as
+//! soon as the obstacles already met (convex ones, as angular intervals that they hide
+//! beyond their farthest point) together with the bounding box of all vertices hide the
+//! whole cone: every vertex farther away is then invisible from v. The hiding test uses
+//! floating-point angles shrunk by a margin, so it can only stop late, never early: it is a
+//! pruning rule, not a decision.
+//!
+//! Why this rather than the peers' full visibility graph (O(N²) edges, O(N² log N) or more
+//! to build): the work is proportional to the vertices A* actually expands (those with
+//! g + h below d(S)) times the vertices visible from each of them inside its taut cone, which
+//! in cluttered scenes is a small constant. Cost per expansion: O(k log N) for the R-tree
+//! scans, k the number of vertices met before the cone is hidden, plus O(m log N) per leg
+//! test, m the edges in the leg's box. Worst case (an empty plane with obstacles far apart)
+//! is O(N) candidates per expansion, i.e. O(N² log N) overall, like the peers; on random
+//! scenes it is close to O(E·k·log N) with E ≪ N expansions. A triangulation with a funnel
+//! (Polyanya) would be faster still on huge maps but needs a constrained triangulation of
+//! the free space with exact predicates, which this crate does not have; the R-tree and
+//! the predicates are already here.
+//!
+//! # Rules (the world must agree)
+//! - A leg may touch obstacles and run along their edges, never enter an interior, and never
+//!   cross a segment obstacle through its relative interior (its endpoints may be passed).
+//! - `sealed`: in addition, at every point of a leg that touches obstacles, one whole open
+//!   side of the leg must be free of all of them (so no passage through a point where two
+//!   obstacles touch, and no run along an edge two obstacles share, the outside of `bounds`
+//!   counting as an obstacle); at the leg's ends the direction must border free directions.
+//! - Wall targets: the search ends at the perpendicular foot of the last leg when that leg
+//!   is valid, or at a point where the wall meets an obstacle edge or the bounds.
+//! - Every turn, crossing and incidence decision is [`crate::geom::orient`] or an exact
+//!   coordinate comparison.
+
+mod bounds;
+mod search;
+mod visibility;
+
+use crate::error::{Error, Result};
+use crate::geom::{p2, polyline_length, P2};
+use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
+use search::{Goal, Mode, Search};
+use serde_json::{json, Map, Value};
+use visibility::Domain;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OptimumKind {
+    Exact,
+    Bounds,
+    Unreachable,
+}
+
+impl OptimumKind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            OptimumKind::Exact => "exact",
+            OptimumKind::Bounds => "bounds",
+            OptimumKind::Unreachable => "unreachable",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Optimum {
+    pub kind: OptimumKind,
+    /// The exact length (kind Exact), the upper bound (kind Bounds), NaN if unreachable.
+    pub length: f64,
+    pub lower: f64,
+    pub upper: f64,
+    /// The path's vertices from the start to the target (Exact), or the path certifying the
+    /// upper bound (Bounds); empty if unreachable or no upper path was found.
+    pub path: Vec<P2>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct OptimumOptions {
+    /// Scenes with more obstacles than this get `Bounds` instead of `Exact`.
+    pub exact_limit: usize,
+    /// Number of angular cones for the upper-bound search of bounds mode (Clarkson's cone
+    /// graph: from each vertex, the nearest visible vertex in each cone).
+    pub cones: usize,
+}
+
+impl Default for OptimumOptions {
+    fn default() -> Self {
+        OptimumOptions { exact_limit: 2_000_000, cones: 16 }
+    }
+}
+
+fn num(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
+impl Optimum {
+    /// `{"optimum", "optimum_kind", "optimum_lower", "optimum_upper", "path"}`; non-finite
+    /// numbers (unreachable, or no upper bound) are written as null.
+    pub fn to_value(&self) -> Value {
+        let mut m = Map::new();
+        m.insert("optimum".into(), num(self.length));
+        m.insert("optimum_kind".into(), json!(self.kind.as_str()));
+        m.insert("optimum_lower".into(), num(self.lower));
+        m.insert("optimum_upper".into(), num(self.upper));
+        m.insert("path".into(), Value::Array(self.path.iter().map(|p| json!([p.x, p.y])).collect()));
+        Value::Object(m)
+    }
+}
+
+/// d(S) with the default options.
+pub fn optimum(scene: &Scene) -> Result<Optimum> {
+    optimum_with(scene, &OptimumOptions::default())
+}
+
+fn goal_of(scene: &Scene) -> Goal {
+    match &scene.target {
+        Target::Point(t) => Goal::Point(p2(t[0], t[1])),
+        Target::Wall { point, normal } => Goal::Wall { p: p2(point[0], point[1]), n: p2(normal[0], normal[1]) },
+    }
+}
+
+pub fn optimum_with(scene: &Scene, opts: &OptimumOptions) -> Result<Optimum> {
+    if scene.dim != 2 {
+        return Err(Error::Unsupported(
+            "the optimum is implemented for 2-D scenes only; 3-D scenes have no exact or bracketed d(S) yet".into(),
+        ));
+    }
+    let dom = Domain::build(scene);
+    let start = scene.start2();
+    let search = Search::new(&dom, start, goal_of(scene));
+    if scene.obstacles.len() > opts.exact_limit {
+        return Ok(bounds::bracket(&search, scene, opts));
+    }
+    let r = search.run(Mode::Exact, usize::MAX);
+    Ok(match r.path {
+        Some(path) => {
+            let len = polyline_length(&path);
+            Optimum { kind: OptimumKind::Exact, length: len, lower: len, upper: len, path }
+        }
+        None => unreachable(),
+    })
+}
+
+pub(crate) fn unreachable() -> Optimum {
+    Optimum { kind: OptimumKind::Unreachable, length: f64::NAN, lower: f64::NAN, upper: f64::NAN, path: vec![] }
+}
+
+/// A seeded scene of `n` random axis-parallel rectangles covering about `coverage` of a
+/// square (one rectangle per cell of a jittered √n×√n grid, sides uniform in
+/// [0.2, 0.8]·√(coverage/0.25)·cell/2·2, so their mean area is `coverage`·cell²), start and
+/// target just outside opposite corners. No bounds, touching squeeze. For benchmarks and
+/// peer comparisons.
+#[doc(hidden)]
+pub fn random_rects(n: usize, coverage: f64, seed: u64) -> Scene {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let m = (n as f64).sqrt().ceil() as usize;
+    let cell = 10.0;
+    // Sides w, h independent uniform on [a, b] with mean s: E[w]E[h] = s² = coverage·cell².
+    let s = (coverage.clamp(0.01, 0.6)).sqrt() * cell;
+    let spread = 0.6 * s;
+    let mut obstacles = Vec::with_capacity(n);
+    let mut k = 0;
+    'outer: for i in 0..m {
+        for j in 0..m {
+            if k == n {
+                break 'outer;
+            }
+            let w = (s + rng.gen_range(-spread..spread)).min(cell * 0.98);
+            let h = (s + rng.gen_range(-spread..spread)).min(cell * 0.98);
+            let x0 = i as f64 * cell + rng.gen_range(0.0..(cell - w));
+            let y0 = j as f64 * cell + rng.gen_range(0.0..(cell - h));
+            // Round to 1/64 so that scenes survive a JSON round trip exactly.
+            let r = |v: f64| (v * 64.0).round() / 64.0;
+            let (x0, y0, x1, y1) = (r(x0), r(y0), r(x0 + w), r(y0 + h));
+            if x1 <= x0 || y1 <= y0 {
+                continue;
+            }
+            obstacles.push(Obstacle::new(Shape::Rect { min: p2(x0, y0), max: p2(x1, y1) }));
+            k += 1;
+        }
+    }
+    let side = m as f64 * cell;
+    Scene {
+        name: format!("random-rects-{n}-{coverage}-{seed}"),
+        dim: 2,
+        start: vec![-1.0, -1.0],
+        target: Target::Point(vec![side + 1.0, side + 1.0]),
+        bounds: None,
+        obstacles,
+        touching: Touching::Squeeze,
+        extra: Map::new(),
+    }
+}

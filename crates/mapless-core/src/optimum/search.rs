@@ -1,0 +1,447 @@
+//! Lazy A* over the tangent visibility graph (see the module docs of `optimum`).
+
+use super::visibility::{Domain, LegScratch, Node, NodeItem};
+use crate::geom::{orient, p2, P2};
+use rstar::primitives::GeomWithData;
+use rstar::RTree;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::f64::consts::PI;
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Goal {
+    Point(P2),
+    /// Line through `p` with normal `n`.
+    Wall { p: P2, n: P2 },
+}
+
+impl Goal {
+    #[inline]
+    pub fn h(&self, x: P2) -> f64 {
+        match *self {
+            Goal::Point(t) => x.dist(t),
+            Goal::Wall { p, n } => (x.sub(p).dot(n)).abs() / n.norm(),
+        }
+    }
+}
+
+/// How neighbours are chosen: all tangent-visible ones (exact), or, for the upper bound of
+/// bounds mode, the nearest visible one in each of `cones` equal angular cones.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Mode {
+    Exact,
+    Cones(usize),
+}
+
+pub(crate) struct SearchResult {
+    /// None: the open list ran empty (no path), or the budget ran out (see `exhausted`).
+    pub path: Option<Vec<P2>>,
+    /// Smallest f on the open list when stopped by the budget (a lower bound on d(S)).
+    pub min_open_f: f64,
+    pub exhausted: bool,
+    pub expanded: usize,
+}
+
+#[derive(PartialEq)]
+struct HeapItem {
+    f: f64,
+    g: f64,
+    idx: u32,
+}
+impl Eq for HeapItem {}
+impl PartialOrd for HeapItem {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for HeapItem {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on f, ties: larger g first.
+        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
+    }
+}
+
+#[inline]
+fn oi(a: P2, b: P2, c: P2) -> i32 {
+    match orient(a, b, c) {
+        Ordering::Greater => 1,
+        Ordering::Less => -1,
+        Ordering::Equal => 0,
+    }
+}
+
+/// Tangency at a bend vertex w for an edge arriving from u: returns Some(true) for a
+/// counter-clockwise wrap, Some(false) clockwise, None when no taut continuation exists.
+#[inline]
+pub(crate) fn wrap_side(w: &Node, u: P2) -> Option<bool> {
+    let o1 = oi(w.p, u, w.b1);
+    let o2 = oi(w.p, u, w.b2);
+    if o1 >= 0 && o2 > 0 {
+        Some(true)
+    } else if o1 < 0 && o2 <= 0 {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The directions allowed after bending at v (arrived from u): a closed cone.
+#[derive(Clone, Copy)]
+enum Cone {
+    All,
+    /// Counter-clockwise wrap: directions from v→b2 counter-clockwise to the continuation of u→v.
+    Ccw { v: P2, u: P2, b: P2 },
+    Cw { v: P2, u: P2, b: P2 },
+}
+
+impl Cone {
+    #[inline]
+    fn allows(&self, w: P2) -> bool {
+        match *self {
+            Cone::All => true,
+            Cone::Ccw { v, u, b } => oi(v, b, w) >= 0 && oi(v, u, w) >= 0,
+            Cone::Cw { v, u, b } => oi(v, b, w) <= 0 && oi(v, u, w) <= 0,
+        }
+    }
+    /// (start angle, width) in radians, counter-clockwise, for the occlusion bookkeeping.
+    fn angles(&self) -> (f64, f64) {
+        let ang = |a: P2, b: P2| (b.y - a.y).atan2(b.x - a.x);
+        match *self {
+            Cone::All => (0.0, 2.0 * PI),
+            Cone::Ccw { v, u, b } => {
+                let s = ang(v, b);
+                let e = ang(u, v);
+                (s, wrap2pi(e - s))
+            }
+            Cone::Cw { v, u, b } => {
+                let s = ang(u, v);
+                let e = ang(v, b);
+                (s, wrap2pi(e - s))
+            }
+        }
+    }
+}
+
+#[inline]
+fn wrap2pi(a: f64) -> f64 {
+    let mut a = a % (2.0 * PI);
+    if a < 0.0 {
+        a += 2.0 * PI;
+    }
+    a
+}
+
+pub(crate) struct Search<'a> {
+    pub dom: &'a Domain,
+    pub nodes: Vec<Node>,
+    /// 0 = start; then goal nodes (point target or wall crossings), then bends.
+    pub n_goal_nodes: usize,
+    pub goal: Goal,
+    tree: RTree<NodeItem>,
+    bbox: crate::geom::Aabb,
+}
+
+const MARGIN: f64 = 1e-9;
+
+impl<'a> Search<'a> {
+    pub fn new(dom: &'a Domain, start: P2, goal: Goal) -> Search<'a> {
+        let mut nodes = vec![Node { p: start, b1: start, b2: start, bend: false, cross: vec![] }];
+        match goal {
+            Goal::Point(t) => nodes.push(Node { p: t, b1: t, b2: t, bend: false, cross: vec![] }),
+            Goal::Wall { p, n } => {
+                // Ends of the wall's free intervals: where the wall line meets any edge.
+                let mut pts = vec![];
+                let side = |x: P2| x.sub(p).dot(n);
+                let add_edge = |c: P2, d: P2, pts: &mut Vec<P2>| {
+                    let (sc, sd) = (side(c), side(d));
+                    if sc == 0.0 {
+                        pts.push(c);
+                    }
+                    if sd == 0.0 {
+                        pts.push(d);
+                    }
+                    if (sc < 0.0 && sd > 0.0) || (sc > 0.0 && sd < 0.0) {
+                        pts.push(c.lerp(d, sc / (sc - sd)));
+                    }
+                };
+                for ob in &dom.obs {
+                    let m = ob.pts.len();
+                    let ne = if ob.kind == super::visibility::ObKind::Seg { 1 } else { m };
+                    for k in 0..ne {
+                        add_edge(ob.pts[k], ob.pts[(k + 1) % m], &mut pts);
+                    }
+                }
+                if let Some(b) = dom.bounds {
+                    let c = b.corners();
+                    for k in 0..4 {
+                        add_edge(c[k], c[(k + 1) % 4], &mut pts);
+                    }
+                }
+                pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+                pts.dedup();
+                for q in pts {
+                    if dom.in_bounds(q) {
+                        nodes.push(Node { p: q, b1: q, b2: q, bend: false, cross: vec![] });
+                    }
+                }
+            }
+        }
+        let n_goal_nodes = nodes.len() - 1;
+        nodes.extend(dom.bends.iter().cloned());
+        let items: Vec<NodeItem> = nodes.iter().enumerate().map(|(i, n)| GeomWithData::new([n.p.x, n.p.y], i as u32)).collect();
+        let tree = RTree::bulk_load(items);
+        let pts: Vec<P2> = nodes.iter().map(|n| n.p).collect();
+        let bbox = crate::geom::Aabb::of_points(&pts);
+        Search { dom, nodes, n_goal_nodes, goal, tree, bbox }
+    }
+
+    #[inline]
+    fn is_goal(&self, i: usize) -> bool {
+        i >= 1 && i <= self.n_goal_nodes
+    }
+
+    pub fn run(&self, mode: Mode, budget: usize) -> SearchResult {
+        let n = self.nodes.len();
+        let goal_idx = n; // virtual: a perpendicular foot on a wall
+        let mut g = vec![f64::INFINITY; n + 1];
+        let mut parent = vec![u32::MAX; n + 1];
+        let mut closed = vec![false; n + 1];
+        let mut foot = p2(f64::NAN, f64::NAN);
+        let mut heap = BinaryHeap::new();
+        let start = self.nodes[0].p;
+        g[0] = 0.0;
+        heap.push(HeapItem { f: self.goal.h(start), g: 0.0, idx: 0 });
+        let mut scratch = LegScratch::default();
+        let mut occ: Vec<(f64, f64, f64)> = Vec::new();
+        let mut expanded = 0usize;
+        let mut best_cone: Vec<(f64, u32)> = Vec::new();
+        while let Some(HeapItem { f, idx, .. }) = heap.pop() {
+            let v = idx as usize;
+            if closed[v] {
+                continue;
+            }
+            if expanded >= budget {
+                return SearchResult { path: None, min_open_f: f, exhausted: true, expanded };
+            }
+            closed[v] = true;
+            if v == goal_idx || self.is_goal(v) || (v == 0 && self.goal.h(start) == 0.0) {
+                let mut path = vec![];
+                if v == goal_idx {
+                    path.push(foot);
+                    let mut c = parent[v];
+                    while c != u32::MAX {
+                        path.push(self.nodes[c as usize].p);
+                        c = parent[c as usize];
+                    }
+                } else {
+                    let mut c = v as u32;
+                    while c != u32::MAX {
+                        path.push(self.nodes[c as usize].p);
+                        c = parent[c as usize];
+                    }
+                }
+                path.reverse();
+                return SearchResult { path: Some(path), min_open_f: f, exhausted: false, expanded };
+            }
+            expanded += 1;
+            let vn = &self.nodes[v];
+            let vp = vn.p;
+            let gv = g[v];
+            let cone = if vn.bend {
+                let u = self.nodes[parent[v] as usize].p;
+                match wrap_side(vn, u) {
+                    Some(true) => Cone::Ccw { v: vp, u, b: vn.b2 },
+                    Some(false) => Cone::Cw { v: vp, u, b: vn.b1 },
+                    None => continue,
+                }
+            } else {
+                Cone::All
+            };
+            let up = if vn.bend { Some(self.nodes[parent[v] as usize].p) } else { None };
+            let turn_ok = |w: P2| -> bool {
+                match up {
+                    Some(u) => vn.cross.iter().all(|&(c, d)| oi(c, d, u) * oi(c, d, w) >= 0),
+                    None => true,
+                }
+            };
+            // A wall: the perpendicular foot.
+            if let Goal::Wall { p, n: nn } = self.goal {
+                let t = vp.sub(p).dot(nn) / nn.norm_2();
+                let fpt = vp.sub(nn.scale(t));
+                let gf = gv + vp.dist(fpt);
+                if gf < g[goal_idx] && self.dom.in_bounds(fpt) && cone.allows(fpt) && turn_ok(fpt) && self.dom.leg_ok(vp, fpt, &mut scratch) {
+                    g[goal_idx] = gf;
+                    parent[goal_idx] = v as u32;
+                    foot = fpt;
+                    heap.push(HeapItem { f: gf, g: gf, idx: goal_idx as u32 });
+                }
+            }
+            let (a0, width) = cone.angles();
+            occ.clear();
+            let mut obit = self.dom.ob_tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]).peekable();
+            let mut scanned = 0usize;
+            let mut next_check = 16usize;
+            let ncones = match mode {
+                Mode::Cones(k) => k.max(1),
+                Mode::Exact => 0,
+            };
+            best_cone.clear();
+            best_cone.resize(ncones, (f64::INFINITY, u32::MAX));
+            for (item, d2) in self.tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]) {
+                let w = item.data as usize;
+                scanned += 1;
+                if scanned >= next_check {
+                    next_check *= 2;
+                    let r = d2.sqrt();
+                    while let Some((ob, od2)) = obit.peek() {
+                        if *od2 > d2 {
+                            break;
+                        }
+                        let oi_ = ob.data as usize;
+                        obit.next();
+                        if let Some(iv) = self.occluder(vp, oi_) {
+                            occ.push(iv);
+                        }
+                    }
+                    if self.covered(vp, r, a0, width, &occ) {
+                        break;
+                    }
+                }
+                if closed[w] || w == v {
+                    continue;
+                }
+                let wn = &self.nodes[w];
+                let wp = wn.p;
+                if wp == vp {
+                    continue;
+                }
+                if !cone.allows(wp) {
+                    continue;
+                }
+                if wn.bend && wrap_side(wn, vp).is_none() {
+                    continue;
+                }
+                let dw = d2.sqrt();
+                let gw = gv + dw;
+                if gw >= g[w] {
+                    continue;
+                }
+                if ncones > 0 {
+                    let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
+                    let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
+                    if best_cone[c].0 <= dw {
+                        continue;
+                    }
+                    if !turn_ok(wp) || !self.dom.leg_ok(vp, wp, &mut scratch) {
+                        continue;
+                    }
+                    best_cone[c] = (dw, w as u32);
+                    if best_cone.iter().all(|b| b.0 < dw) {
+                        break;
+                    }
+                    continue;
+                }
+                if !turn_ok(wp) || !self.dom.leg_ok(vp, wp, &mut scratch) {
+                    continue;
+                }
+                g[w] = gw;
+                parent[w] = v as u32;
+                heap.push(HeapItem { f: gw + self.goal.h(wp), g: gw, idx: w as u32 });
+            }
+            if ncones > 0 {
+                for &(dw, w) in best_cone.iter() {
+                    if w == u32::MAX {
+                        continue;
+                    }
+                    let w = w as usize;
+                    let gw = gv + dw;
+                    if gw < g[w] {
+                        g[w] = gw;
+                        parent[w] = v as u32;
+                        heap.push(HeapItem { f: gw + self.goal.h(self.nodes[w].p), g: gw, idx: w as u32 });
+                    }
+                }
+            }
+        }
+        SearchResult { path: None, min_open_f: f64::INFINITY, exhausted: false, expanded }
+    }
+
+    /// The open angular interval that obstacle i hides from x beyond its farthest vertex:
+    /// (farthest distance, start angle, end angle). None when x is on or in its bounding box.
+    fn occluder(&self, x: P2, i: usize) -> Option<(f64, f64, f64)> {
+        let ob = &self.dom.obs[i];
+        let bb = crate::geom::Aabb::of_points(&ob.pts);
+        if bb.contains(x) {
+            return None;
+        }
+        let t0 = (ob.pts[0].y - x.y).atan2(ob.pts[0].x - x.x);
+        let (mut lo, mut hi, mut far) = (0.0f64, 0.0f64, 0.0f64);
+        for q in &ob.pts {
+            let t = (q.y - x.y).atan2(q.x - x.x);
+            let mut d = t - t0;
+            if d > PI {
+                d -= 2.0 * PI;
+            } else if d < -PI {
+                d += 2.0 * PI;
+            }
+            lo = lo.min(d);
+            hi = hi.max(d);
+            far = far.max(q.dist(x));
+        }
+        if hi - lo <= 4.0 * MARGIN || hi - lo >= PI - 4.0 * MARGIN {
+            return None;
+        }
+        Some((far, t0 + lo + MARGIN, t0 + hi - MARGIN))
+    }
+
+    /// Are all directions of the cone [a0, a0+width] hidden beyond radius r (by occluders
+    /// lying within r, or by the bounding box of all vertices)?
+    fn covered(&self, x: P2, r: f64, a0: f64, width: f64, occ: &[(f64, f64, f64)]) -> bool {
+        // Pieces (start, end, start closed, end closed) of open intervals, in cone coordinates;
+        // a piece cut at the cone's start direction is closed there.
+        let mut iv: Vec<(f64, f64, bool, bool)> = Vec::with_capacity(occ.len() + 8);
+        let push = |lo: f64, hi: f64, iv: &mut Vec<(f64, f64, bool, bool)>| {
+            let len = hi - lo;
+            if len <= 0.0 {
+                return;
+            }
+            let s = wrap2pi(lo - a0);
+            if s + len > 2.0 * PI {
+                iv.push((s, 2.0 * PI, false, true));
+                iv.push((0.0, s + len - 2.0 * PI, true, false));
+            } else {
+                iv.push((s, s + len, false, false));
+            }
+        };
+        let rr = r * (1.0 - 1e-12);
+        for &(far, lo, hi) in occ {
+            if far < rr {
+                push(lo, hi, &mut iv);
+            }
+        }
+        let b = self.bbox;
+        for (dist, centre) in [(b.max.x - x.x, 0.0), (x.x - b.min.x, PI), (b.max.y - x.y, PI / 2.0), (x.y - b.min.y, -PI / 2.0)] {
+            if dist < rr {
+                let half = (dist / rr).clamp(-1.0, 1.0).acos() - MARGIN;
+                if half > 0.0 {
+                    push(centre - half, centre + half, &mut iv);
+                }
+            }
+        }
+        iv.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.2.cmp(&a.2)));
+        let (mut cur, mut cur_closed) = (0.0f64, false);
+        for (s, e, sc, ec) in iv {
+            if !(s < cur || (s == cur && (sc || cur_closed))) {
+                return false;
+            }
+            if e > cur || (e == cur && ec) {
+                cur = e;
+                cur_closed = ec;
+            }
+            if cur > width || (cur == width && cur_closed) {
+                return true;
+            }
+        }
+        false
+    }
+}

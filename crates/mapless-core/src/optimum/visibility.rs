@@ -1,0 +1,459 @@
+//! The free-space model of the optimum: obstacles as edge lists in an R-tree, the local
+//! "sector" structure at a boundary point, exact leg (segment) validity, and the candidate
+//! bend vertices. Every combinatorial decision is an [`orient`] sign or an exact coordinate
+//! comparison; floating point only measures lengths.
+
+use crate::geom::{on_segment, orient, P2};
+use crate::scene::{Scene, Shape, Touching};
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{RTree, RTreeObject, AABB};
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ObKind {
+    /// A closed polygon (rect or polygon), counter-clockwise: the interior is on the left.
+    Poly,
+    /// A zero-width wall.
+    Seg,
+    /// The outside of `bounds`, as a clockwise box (its "interior", on the left, is the
+    /// outside). Present only for sealed scenes: there an edge on the bounds is "shared".
+    Frame,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct Ob {
+    pub kind: ObKind,
+    pub pts: Vec<P2>,
+    pub convex: bool,
+}
+
+impl Ob {
+    #[inline]
+    fn n_edges(&self) -> usize {
+        if self.kind == ObKind::Seg {
+            1
+        } else {
+            self.pts.len()
+        }
+    }
+    #[inline]
+    fn edge(&self, k: usize) -> (P2, P2) {
+        let n = self.pts.len();
+        (self.pts[k], self.pts[(k + 1) % n])
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct EdgeItem {
+    pub ob: u32,
+    pub k: u32,
+    env: AABB<[f64; 2]>,
+}
+
+impl RTreeObject for EdgeItem {
+    type Envelope = AABB<[f64; 2]>;
+    fn envelope(&self) -> Self::Envelope {
+        self.env
+    }
+}
+
+/// What one obstacle occupies around a point x of its boundary, as directions from x.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Sector {
+    /// The closed counter-clockwise arc of directions from x→b1 to x→b2 (may exceed 180°).
+    Arc(P2, P2),
+    /// Segment directions only (a zero-width wall): one ray (endpoint) or two (interior).
+    Rays(P2, Option<P2>),
+}
+
+/// A search vertex. For a bend vertex, `b1`/`b2` bound the blocked sector S (the closed
+/// counter-clockwise arc from x→b1 to x→b2, less than 180°) that a taut path wraps.
+#[derive(Clone, Debug)]
+pub(crate) struct Node {
+    pub p: P2,
+    pub b1: P2,
+    pub b2: P2,
+    pub bend: bool,
+    /// Squeeze scenes: segments whose relative interior holds `p` (a path may not turn
+    /// through p from one side of such a segment to the other).
+    pub cross: Vec<(P2, P2)>,
+}
+
+pub(crate) type NodeItem = GeomWithData<[f64; 2], u32>;
+pub(crate) type ObItem = GeomWithData<Rectangle<[f64; 2]>, u32>;
+
+pub(crate) struct Domain {
+    pub obs: Vec<Ob>,
+    pub edges: RTree<EdgeItem>,
+    pub sealed: bool,
+    pub bounds: Option<crate::geom::Aabb>,
+    /// Bend vertices only (start and targets are added by the search).
+    pub bends: Vec<Node>,
+    /// Obstacles usable as occluders (convex polygons and segments), by bounding box.
+    pub ob_tree: RTree<ObItem>,
+}
+
+#[inline]
+fn sgn(a: f64, b: f64) -> i8 {
+    if a > b {
+        1
+    } else if a < b {
+        -1
+    } else {
+        0
+    }
+}
+
+/// Do x→a and x→b point the same way (exact)?
+#[inline]
+pub(crate) fn same_dir(x: P2, a: P2, b: P2) -> bool {
+    orient(x, a, b) == Ordering::Equal && sgn(a.x, x.x) == sgn(b.x, x.x) && sgn(a.y, x.y) == sgn(b.y, x.y)
+}
+
+#[inline]
+fn o(a: P2, b: P2, c: P2) -> i32 {
+    match orient(a, b, c) {
+        Ordering::Greater => 1,
+        Ordering::Less => -1,
+        Ordering::Equal => 0,
+    }
+}
+
+/// Is direction x→r in the counter-clockwise arc from x→b1 to x→b2 (closed, or open when
+/// `strict`)? The arc is never of zero size here (b1, b2 not in the same direction).
+pub(crate) fn arc_contains(x: P2, b1: P2, b2: P2, r: P2, strict: bool) -> bool {
+    let o1 = o(x, b1, r);
+    let o2 = o(x, b2, r);
+    match o(x, b1, b2) {
+        1 => {
+            if strict {
+                o1 > 0 && o2 < 0
+            } else {
+                o1 >= 0 && o2 <= 0
+            }
+        }
+        -1 => {
+            if strict {
+                o1 > 0 || o2 < 0
+            } else {
+                o1 >= 0 || o2 <= 0
+            }
+        }
+        _ => {
+            // A half-plane: b2 opposite b1.
+            if strict {
+                o1 > 0
+            } else {
+                o1 >= 0
+            }
+        }
+    }
+}
+
+/// Does the sector meet the open half-plane of directions strictly left of x→f?
+fn sector_meets_left(x: P2, s: &Sector, f: P2) -> bool {
+    match *s {
+        Sector::Arc(b1, b2) => o(x, f, b1) > 0 || (arc_contains(x, b1, b2, f, false) && !same_dir(x, b2, f)),
+        Sector::Rays(a, b) => o(x, f, a) > 0 || b.map_or(false, |b| o(x, f, b) > 0),
+    }
+}
+
+impl Domain {
+    pub fn build(scene: &Scene) -> Domain {
+        let sealed = scene.touching == Touching::Sealed;
+        let bounds = scene.bounds2();
+        let mut obs = Vec::with_capacity(scene.obstacles.len() + 1);
+        for ob in &scene.obstacles {
+            match &ob.shape {
+                Shape::Rect { .. } | Shape::Polygon { .. } => {
+                    let pts = ob.outline();
+                    let n = pts.len();
+                    let convex = (0..n).all(|k| o(pts[(k + n - 1) % n], pts[k], pts[(k + 1) % n]) >= 0);
+                    obs.push(Ob { kind: ObKind::Poly, pts, convex });
+                }
+                Shape::Segment { from, to } => obs.push(Ob { kind: ObKind::Seg, pts: vec![*from, *to], convex: true }),
+                Shape::Box { .. } => {}
+            }
+        }
+        let n_real = obs.len();
+        if sealed {
+            if let Some(b) = bounds {
+                let c = b.corners(); // counter-clockwise from min
+                obs.push(Ob { kind: ObKind::Frame, pts: vec![c[0], c[3], c[2], c[1]], convex: false });
+            }
+        }
+        let mut items = Vec::new();
+        for (i, ob) in obs.iter().enumerate() {
+            for k in 0..ob.n_edges() {
+                let (a, b) = ob.edge(k);
+                items.push(EdgeItem {
+                    ob: i as u32,
+                    k: k as u32,
+                    env: AABB::from_corners([a.x.min(b.x), a.y.min(b.y)], [a.x.max(b.x), a.y.max(b.y)]),
+                });
+            }
+        }
+        let edges = RTree::bulk_load(items);
+        let ob_items: Vec<ObItem> = obs[..n_real]
+            .iter()
+            .enumerate()
+            .filter(|(_, ob)| ob.convex)
+            .map(|(i, ob)| {
+                let bb = crate::geom::Aabb::of_points(&ob.pts);
+                GeomWithData::new(Rectangle::from_corners(bb.min.to_array(), bb.max.to_array()), i as u32)
+            })
+            .collect();
+        let ob_tree = RTree::bulk_load(ob_items);
+        let mut d = Domain { obs, edges, sealed, bounds, bends: vec![], ob_tree };
+        d.bends = d.make_bends(n_real);
+        d
+    }
+
+    fn edges_at(&self, x: P2) -> impl Iterator<Item = &EdgeItem> {
+        self.edges.locate_in_envelope_intersecting(&AABB::from_point([x.x, x.y]))
+    }
+
+    /// The sectors of all obstacles whose boundary holds x, from candidate edges.
+    fn sectors_at<'a>(&self, x: P2, cand: impl Iterator<Item = &'a EdgeItem>, out: &mut Vec<Sector>) {
+        out.clear();
+        for e in cand {
+            let ob = &self.obs[e.ob as usize];
+            let k = e.k as usize;
+            let (c, d) = ob.edge(k);
+            match ob.kind {
+                ObKind::Seg => {
+                    if c == x {
+                        out.push(Sector::Rays(d, None));
+                    } else if d == x {
+                        out.push(Sector::Rays(c, None));
+                    } else if on_segment(c, d, x) {
+                        out.push(Sector::Rays(c, Some(d)));
+                    }
+                }
+                _ => {
+                    let n = ob.pts.len();
+                    if c == x {
+                        out.push(Sector::Arc(d, ob.pts[(k + n - 1) % n]));
+                    } else if d != x && on_segment(c, d, x) {
+                        out.push(Sector::Arc(d, c));
+                    }
+                }
+            }
+        }
+    }
+
+    fn make_bends(&self, n_real: usize) -> Vec<Node> {
+        let mut out = Vec::new();
+        let mut sec = Vec::new();
+        if !self.sealed {
+            for ob in &self.obs[..n_real] {
+                let n = ob.pts.len();
+                match ob.kind {
+                    ObKind::Seg => {
+                        for (p, q) in [(ob.pts[0], ob.pts[1]), (ob.pts[1], ob.pts[0])] {
+                            out.push(Node { p, b1: q, b2: q, bend: true, cross: self.cross_at(p) });
+                        }
+                    }
+                    _ => {
+                        for k in 0..n {
+                            let (prev, v, next) = (ob.pts[(k + n - 1) % n], ob.pts[k], ob.pts[(k + 1) % n]);
+                            if o(prev, v, next) > 0 {
+                                out.push(Node { p: v, b1: next, b2: prev, bend: true, cross: self.cross_at(v) });
+                            }
+                        }
+                    }
+                }
+            }
+            return out;
+        }
+        // Sealed: one vertex per point, where the union of all sectors fits in an arc < 180°.
+        let mut seen: HashMap<(u64, u64), ()> = HashMap::new();
+        for ob in &self.obs[..n_real] {
+            for &v in &ob.pts {
+                if seen.insert((v.x.to_bits(), v.y.to_bits()), ()).is_some() {
+                    continue;
+                }
+                self.sectors_at(v, self.edges_at(v), &mut sec);
+                if let Some((b1, b2)) = fit_arc(v, &sec) {
+                    out.push(Node { p: v, b1, b2, bend: true, cross: vec![] });
+                }
+            }
+        }
+        out
+    }
+
+    fn cross_at(&self, x: P2) -> Vec<(P2, P2)> {
+        let mut v = vec![];
+        for e in self.edges_at(x) {
+            let ob = &self.obs[e.ob as usize];
+            if ob.kind == ObKind::Seg {
+                let (c, d) = ob.edge(0);
+                if c != x && d != x && on_segment(c, d, x) {
+                    v.push((c, d));
+                }
+            }
+        }
+        v
+    }
+
+    /// Is the straight leg p→q a valid piece of path (exact)? See the module docs of
+    /// `optimum` for the rules.
+    pub fn leg_ok(&self, p: P2, q: P2, scratch: &mut LegScratch) -> bool {
+        if p == q {
+            return true;
+        }
+        let env = AABB::from_corners([p.x.min(q.x), p.y.min(q.y)], [p.x.max(q.x), p.y.max(q.y)]);
+        scratch.cand.clear();
+        scratch.touch.clear();
+        for e in self.edges.locate_in_envelope_intersecting(&env) {
+            let ob = &self.obs[e.ob as usize];
+            let (c, d) = ob.edge(e.k as usize);
+            let o1 = o(p, q, c);
+            let o2 = o(p, q, d);
+            if o1 * o2 < 0 {
+                let o3 = o(c, d, p);
+                let o4 = o(c, d, q);
+                if o3 * o4 < 0 {
+                    return false; // proper crossing of an edge or a segment
+                }
+            }
+            scratch.cand.push(*e);
+            if o1 == 0 && crate::geom::between(p, q, c) && c != p && c != q {
+                scratch.touch.push(c);
+            }
+            if ob.kind == ObKind::Seg && o2 == 0 && crate::geom::between(p, q, d) && d != p && d != q {
+                scratch.touch.push(d);
+            }
+        }
+        if scratch.cand.is_empty() {
+            return true;
+        }
+        let mut sec = std::mem::take(&mut scratch.sec);
+        let mut ok = self.point_ok(p, None, Some(q), &scratch.cand, &mut sec)
+            && self.point_ok(q, Some(p), None, &scratch.cand, &mut sec);
+        if ok {
+            scratch.touch.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+            scratch.touch.dedup();
+            for i in 0..scratch.touch.len() {
+                let x = scratch.touch[i];
+                if !self.point_ok(x, Some(p), Some(q), &scratch.cand, &mut sec) {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        scratch.sec = sec;
+        ok
+    }
+
+    /// The local rule at a point x of a leg: `back` is a point in the direction the path
+    /// comes from, `fwd` one in the direction it goes on (None at the leg's ends).
+    fn point_ok(&self, x: P2, back: Option<P2>, fwd: Option<P2>, cand: &[EdgeItem], sec: &mut Vec<Sector>) -> bool {
+        self.sectors_at(x, cand.iter(), sec);
+        if sec.is_empty() {
+            return true;
+        }
+        // No ray may point strictly into an obstacle.
+        for r in [back, fwd].into_iter().flatten() {
+            for s in sec.iter() {
+                if let Sector::Arc(b1, b2) = *s {
+                    if arc_contains(x, b1, b2, r, true) {
+                        return false;
+                    }
+                }
+            }
+        }
+        if !self.sealed {
+            return true;
+        }
+        match (back, fwd) {
+            (Some(b), Some(f)) => {
+                // Passing through x: one whole open side must be free of every obstacle.
+                let left_free = !sec.iter().any(|s| sector_meets_left(x, s, f));
+                let right_free = !sec.iter().any(|s| sector_meets_left(x, s, b));
+                left_free || right_free
+            }
+            (Some(r), None) | (None, Some(r)) => {
+                // Ending or starting at x: the ray must border free directions on some side.
+                let mut ccw_free = true;
+                let mut cw_free = true;
+                for s in sec.iter() {
+                    if let Sector::Arc(b1, b2) = *s {
+                        if arc_contains(x, b1, b2, r, false) {
+                            if !same_dir(x, b2, r) {
+                                ccw_free = false;
+                            }
+                            if !same_dir(x, b1, r) {
+                                cw_free = false;
+                            }
+                        }
+                    }
+                }
+                ccw_free || cw_free
+            }
+            (None, None) => true,
+        }
+    }
+
+    /// Is x inside the closed bounds (when the scene has them)?
+    pub fn in_bounds(&self, x: P2) -> bool {
+        self.bounds.map_or(true, |b| b.contains(x))
+    }
+}
+
+/// Sealed scenes: the smallest arc [s, e] (< 180°) holding every sector at x, if any.
+fn fit_arc(x: P2, sec: &[Sector]) -> Option<(P2, P2)> {
+    if sec.is_empty() {
+        return None;
+    }
+    let mut starts = vec![];
+    let mut ends = vec![];
+    for s in sec {
+        match *s {
+            Sector::Arc(b1, b2) => {
+                if o(x, b1, b2) <= 0 {
+                    return None; // a sector of 180° or more
+                }
+                starts.push(b1);
+                ends.push(b2);
+            }
+            Sector::Rays(a, b) => {
+                if b.is_some() {
+                    return None; // inside a segment: 180°
+                }
+                starts.push(a);
+                ends.push(a);
+            }
+        }
+    }
+    let inside = |s: P2, e: P2, r: P2| -> bool {
+        if same_dir(x, s, e) {
+            same_dir(x, s, r)
+        } else {
+            o(x, s, r) >= 0 && o(x, e, r) <= 0
+        }
+    };
+    for &s in &starts {
+        for &e in &ends {
+            if !(same_dir(x, s, e) || o(x, s, e) > 0) {
+                continue;
+            }
+            let all = sec.iter().all(|sc| match *sc {
+                Sector::Arc(b1, b2) => inside(s, e, b1) && inside(s, e, b2),
+                Sector::Rays(a, _) => inside(s, e, a),
+            });
+            if all {
+                return Some((s, e));
+            }
+        }
+    }
+    None
+}
+
+#[derive(Default)]
+pub(crate) struct LegScratch {
+    cand: Vec<EdgeItem>,
+    touch: Vec<P2>,
+    sec: Vec<Sector>,
+}
