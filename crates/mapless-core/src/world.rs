@@ -189,7 +189,9 @@ struct Block {
 }
 
 /// First point where motion p→q enters solid s (squeeze rule). Exact decisions.
-fn first_entry(s: &Solid, p: P2, q: P2, si: usize) -> Option<Block> {
+/// `seg_side`: for a segment the robot stands exactly on (on its line, touching it), the side
+/// it is logically on (-1 right of a→b, +1 left), known from how it got there.
+fn first_entry(s: &Solid, p: P2, q: P2, si: usize, seg_side: Option<i32>) -> Option<Block> {
     let mut best: Option<Block> = None;
     let mut consider = |b: Block| {
         if best.map_or(true, |c| b.t < c.t) {
@@ -199,9 +201,23 @@ fn first_entry(s: &Solid, p: P2, q: P2, si: usize) -> Option<Block> {
     match s.kind {
         SolidKind::Segment => {
             let (a, b) = (s.verts[0], s.verts[1]);
-            let sp = orient_i(a, b, p);
+            let mut sp = orient_i(a, b, p);
             if sp == 0 {
-                return None;
+                match seg_side {
+                    Some(side) if on_segment(a, b, p) && p != a && p != b => {
+                        // On the wall itself: moving to the other side (or along into its
+                        // line from the robot's side) is a crossing at once.
+                        let sq = orient_i(a, b, q);
+                        if sq == -side {
+                            return Some(Block { t: 0.0, solid: si, feature: Feature::Edge(if side < 0 { 0 } else { 1 }), exact: Some(p) });
+                        }
+                        return None;
+                    }
+                    _ => return None,
+                }
+            }
+            if sp == 0 {
+                sp = 0;
             }
             let oa = orient_i(p, q, a);
             let ob = orient_i(p, q, b);
@@ -696,7 +712,13 @@ impl World {
             bb.max = bb.max.add(p2(pad, pad));
             self.set.near(&bb, &mut near);
             for &i in &near {
-                if let Some(bl) = first_entry(self.set.get(i), p, q, i) {
+                let seg_side = match self.contact {
+                    Some((ci, Feature::Edge(e))) if ci == i && e < 2 && self.set.get(i).kind == SolidKind::Segment => {
+                        Some(if e == 0 { -1 } else { 1 })
+                    }
+                    _ => None,
+                };
+                if let Some(bl) = first_entry(self.set.get(i), p, q, i, seg_side) {
                     if best.map_or(true, |c| bl.t < c.t) {
                         best = Some(bl);
                     }
@@ -907,7 +929,7 @@ impl World {
         let s = self.set.get(si);
         let (tangent, at_corner) = match (s.kind, f) {
             (SolidKind::Segment, Feature::Edge(e)) => {
-                let (a, b) = if e == 0 { (s.verts[0], s.verts[1]) } else { (s.verts[1], s.verts[0]) };
+                let (a, b) = if e != 1 { (s.verts[0], s.verts[1]) } else { (s.verts[1], s.verts[0]) };
                 (b.sub(a).unit(), false)
             }
             (SolidKind::Segment, Feature::Vertex(k)) => (s.verts[1 - k.min(1)].sub(s.verts[k.min(1)]).unit(), true),
@@ -946,7 +968,14 @@ impl World {
         if s.kind == SolidKind::Segment {
             // Into a zero-width wall: crossing its line from the robot's side.
             let (a, b) = (s.verts[0], s.verts[1]);
-            let sx = orient_i(a, b, x);
+            let mut sx = orient_i(a, b, x);
+            if sx == 0 {
+                if let Feature::Edge(e) = cf {
+                    if e < 2 {
+                        sx = if e == 0 { -1 } else { 1 };
+                    }
+                }
+            }
             let sq = orient_i(a, b, q);
             return sx != 0 && sq != sx && !(x == a || x == b);
         }
@@ -1151,10 +1180,10 @@ impl World {
                             None
                         }
                     }
-                    Until::Point(pt) => point_param(x, z, pt, tol(pt)),
+                    Until::Point(pt) => point_param(x, z, pt, tol(pt)).filter(|_| self.same_side_of_wall(x, z, pt, side)),
                     Until::FullLoop => {
                         if dist > 0.0 || pieces > 1 {
-                            point_param(x, z, start, tol(start))
+                            point_param(x, z, start, tol(start)).filter(|_| self.same_side_of_wall(x, z, start, side))
                         } else {
                             None
                         }
@@ -1184,7 +1213,7 @@ impl World {
             if let Some((tt, tx)) = tgt_hit {
                 if tt <= stop_t {
                     let tx = if tt >= 1.0 { z } else { tx };
-                    if self.budget_cut(x, tx, &mut dist) {
+                    if self.budget_cut(x, tx, &mut dist, side) {
                         return Stop::Budget;
                     }
                     self.walk_to(tx);
@@ -1201,26 +1230,51 @@ impl World {
                 } else if let Until::FullLoop = u {
                     start
                 } else {
-                    self.nudge_on_piece(x, z, stop_t)
+                    self.nudge_on_piece(x, z, stop_t, side)
                 };
-                if self.budget_cut(x, y, &mut dist) {
+                if self.budget_cut(x, y, &mut dist, side) {
                     return Stop::Budget;
                 }
                 self.walk_to(y);
                 dist += x.dist(y);
-                self.update_follow_contact(y, z, z_feature);
+                self.update_follow_contact(x, y, z, z_feature, side);
                 self.after_motion();
                 return Stop::Met(i, u);
             }
-            if self.budget_cut(x, z, &mut dist) {
+            if self.budget_cut(x, z, &mut dist, side) {
                 return Stop::Budget;
             }
             self.walk_to(z);
             dist += plen;
-            self.update_follow_contact(z, z, z_feature);
+            self.update_follow_contact(x, z, z, z_feature, side);
             heading_dir = Some(z.sub(x));
             back = x;
         }
+    }
+
+    /// Following a zero-width wall, the robot walks exactly on its line on both of its sides;
+    /// a point a hair to one side matches only while the robot is on that side.
+    fn same_side_of_wall(&self, x: P2, z: P2, pt: P2, side: Side) -> bool {
+        let (ci, _) = match self.contact {
+            Some(c) => c,
+            None => return true,
+        };
+        let s = self.set.get(ci);
+        if s.kind != SolidKind::Segment {
+            return true;
+        }
+        let (a, b) = (s.verts[0], s.verts[1]);
+        let ps = orient_i(a, b, pt);
+        if ps == 0 || orient_i(a, b, x) != 0 || orient_i(a, b, z) != 0 {
+            return true;
+        }
+        let along = z.sub(x).dot(b.sub(a)) > 0.0;
+        // Obstacle on the left while walking a→b: the robot is on the right of a→b (-1).
+        let robot_side = match (side, along) {
+            (Side::Left, true) | (Side::Right, false) => -1,
+            _ => 1,
+        };
+        ps == robot_side
     }
 
     fn point_on_boundary_ok(&self, pt: P2) -> bool {
@@ -1231,11 +1285,11 @@ impl World {
     }
 
     /// Stop partway when the distance budget runs out on this piece.
-    fn budget_cut(&mut self, x: P2, y: P2, dist: &mut f64) -> bool {
+    fn budget_cut(&mut self, x: P2, y: P2, dist: &mut f64, side: Side) -> bool {
         let rem = self.remaining();
         let l = x.dist(y);
         if l > rem {
-            let yb = if l > 0.0 { self.nudge_on_piece(x, y, rem / l) } else { x };
+            let yb = if l > 0.0 { self.nudge_on_piece(x, y, rem / l, side) } else { x };
             *dist += x.dist(yb);
             self.walk_to(yb);
             self.budget_hit = true;
@@ -1244,35 +1298,80 @@ impl World {
         false
     }
 
-    /// A rounded point on the boundary piece x→z, pulled back until no followed solid contains it.
-    fn nudge_on_piece(&self, x: P2, z: P2, t: f64) -> P2 {
-        let bad = |y: P2| -> bool {
-            match self.contact {
-                Some((i, _)) => self.set.get(i).contains_strictly(y),
-                None => false,
+    /// A rounded point on the boundary piece x→z (which runs along the followed boundary). If
+    /// rounding put it strictly inside the followed solid, move it by a few units in the last
+    /// place to the nearest float point that is not inside (exact test): along the piece would
+    /// not help, every point of it is as close to the boundary.
+    fn nudge_on_piece(&self, x: P2, z: P2, t: f64, side: Side) -> P2 {
+        let y = x.lerp(z, t);
+        let solid = match self.contact {
+            Some((i, _)) => self.set.get(i),
+            None => return y,
+        };
+        // For a zero-width wall: the robot must stay on the side it walks on.
+        let wall_side = if solid.kind == SolidKind::Segment {
+            let (a, b) = (solid.verts[0], solid.verts[1]);
+            if orient_i(a, b, x) == 0 && orient_i(a, b, z) == 0 {
+                let along = z.sub(x).dot(b.sub(a)) > 0.0;
+                Some(match (side, along) {
+                    (Side::Left, true) | (Side::Right, false) => -1,
+                    _ => 1,
+                })
+            } else {
+                None
+            }
+        } else {
+            None
+        };
+        let bad = |c: P2| -> bool {
+            match wall_side {
+                Some(ws) => {
+                    let o = orient_i(solid.verts[0], solid.verts[1], c);
+                    o != 0 && o != ws
+                }
+                None => solid.contains_strictly(c),
             }
         };
-        let y = x.lerp(z, t);
         if !bad(y) {
             return y;
         }
-        let (mut lo, mut hi) = (0.0, t);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid == lo || mid == hi {
-                break;
+        for k in [1i64, 2, 4, 8, 16, 64, 256, 1024] {
+            let mut best: Option<(f64, P2)> = None;
+            for dx in [-k, 0, k] {
+                for dy in [-k, 0, k] {
+                    let c = p2(ulp_step(y.x, dx), ulp_step(y.y, dy));
+                    if !bad(c) {
+                        let d = c.dist_2(y);
+                        if best.map_or(true, |b| d < b.0) {
+                            best = Some((d, c));
+                        }
+                    }
+                }
             }
-            if bad(x.lerp(z, mid)) {
-                hi = mid;
-            } else {
-                lo = mid;
+            if let Some((_, c)) = best {
+                return c;
             }
         }
-        x.lerp(z, lo)
+        x
     }
 
     /// After a follow piece: which solid and feature the robot is on now.
-    fn update_follow_contact(&mut self, y: P2, z: P2, z_feature: Option<(usize, Feature)>) {
+    fn update_follow_contact(&mut self, x: P2, y: P2, z: P2, z_feature: Option<(usize, Feature)>, side: Side) {
+        let (ci0, _) = self.contact.unwrap();
+        let s0 = self.set.get(ci0);
+        if s0.kind == SolidKind::Segment && z_feature.is_none() {
+            let (a, b) = (s0.verts[0], s0.verts[1]);
+            if y != a && y != b {
+                // Which side of the wall the robot walks on, from its direction of travel.
+                let along = z.sub(x).dot(b.sub(a)) > 0.0;
+                let e = match (side, along) {
+                    (Side::Left, true) | (Side::Right, false) => 0,
+                    _ => 1,
+                };
+                self.contact = Some((ci0, Feature::Edge(e)));
+                return;
+            }
+        }
         if y == z {
             if let Some(f) = z_feature {
                 self.contact = Some(f);
@@ -1366,7 +1465,8 @@ fn feature_at(s: &Solid, x: P2) -> Feature {
         }
     }
     match s.kind {
-        SolidKind::Segment => Feature::Edge(0),
+        // On the wall with no history: either side (edge 2 means "not known").
+        SolidKind::Segment => Feature::Edge(2),
         _ => {
             for k in 0..s.n() {
                 if on_segment(s.v(k), s.v(k + 1), x) {
@@ -1384,6 +1484,15 @@ fn feature_at(s: &Solid, x: P2) -> Feature {
             Feature::Edge(best.1)
         }
     }
+}
+
+/// `v` moved by `k` units in the last place (towards +inf for k > 0).
+fn ulp_step(v: f64, k: i64) -> f64 {
+    let mut r = v;
+    for _ in 0..k.unsigned_abs() {
+        r = if k > 0 { r.next_up() } else { r.next_down() };
+    }
+    r
 }
 
 /// Parameter in [0, 1] where a quantity going from a to b reaches zero (not counting a == 0).

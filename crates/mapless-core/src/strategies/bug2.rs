@@ -63,10 +63,10 @@ impl Strategy for Bug2 {
                     }
                     Stop::Met(_, Until::Line(..)) => {
                         let x = robot.position();
-                        if x.dist(h) <= 1e-9 * h.mag() {
-                            return Outcome::Unreachable("went round an obstacle back to the hit point".into());
-                        }
-                        let closer = x.dist(t) < dh - 1e-12 * dh.max(1.0);
+                        // Strictly closer, or the hit point's twin on the far side of a
+                        // zero-width wall (the same point: the robot went round the wall's end).
+                        let twin = x.dist(h) <= 1e-9 * h.mag();
+                        let closer = x.dist(t) < dh - 1e-12 * dh.max(1.0) || twin;
                         // Leave when the way to the target does not run into the boundary being
                         // followed. If another obstacle touches here and blocks the way, the
                         // move below hits it at once: that is the next hit point, strictly

@@ -1,0 +1,161 @@
+//! Property test over 600 seeded random scenes (rects, convex and non-convex polygons,
+//! segments, touching pairs, some with bounds): for greedy and bug2 under both sensors,
+//! - no trace segment enters an obstacle's interior (independent validator in common/),
+//! - `walked` equals the trace's length and the trace starts at the start,
+//! - bug2 reaches every target (under `squeeze` every free point is reachable in a valid scene:
+//!   the robot can pass wherever obstacles touch, so the free space is connected).
+mod common;
+use common::Rng;
+use mapless_core::scene::interiors_overlap;
+use mapless_core::*;
+use serde_json::Map;
+
+fn random_obstacle(rng: &mut Rng, grid: bool) -> Obstacle {
+    let cx = rng.range(-20.0, 20.0);
+    let cy = rng.range(-20.0, 20.0);
+    let kind = rng.int(0, 9);
+    let shape = match kind {
+        0..=4 => {
+            let (w, h) = (rng.range(0.5, 8.0), rng.range(0.5, 8.0));
+            if grid {
+                let (x, y) = (cx.round(), cy.round());
+                let (w, h) = (w.round().max(1.0), h.round().max(1.0));
+                Shape::Rect { min: p2(x, y), max: p2(x + w, y + h) }
+            } else {
+                Shape::Rect { min: p2(cx, cy), max: p2(cx + w, cy + h) }
+            }
+        }
+        5 | 6 => {
+            // Convex: points on an ellipse at sorted random angles.
+            let k = rng.int(3, 8) as usize;
+            let (rx, ry) = (rng.range(1.0, 5.0), rng.range(1.0, 5.0));
+            let mut ang: Vec<f64> = (0..k).map(|_| rng.range(0.0, std::f64::consts::TAU)).collect();
+            ang.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            ang.dedup_by(|a, b| (*a - *b).abs() < 0.2);
+            if ang.len() < 3 {
+                ang = vec![0.0, 2.1, 4.2];
+            }
+            Shape::Polygon { vertices: ang.iter().map(|a| p2(cx + rx * a.cos(), cy + ry * a.sin())).collect(), reversed: false }
+        }
+        7 => {
+            // Non-convex: an L or a U, in one of four orientations.
+            let s = rng.range(1.0, 3.0);
+            let u = rng.int(0, 1) == 1;
+            let base: Vec<(f64, f64)> = if u {
+                vec![(0., 0.), (3., 0.), (3., 3.), (0., 3.), (0., 2.), (2., 2.), (2., 1.), (0., 1.)]
+            } else {
+                vec![(0., 0.), (3., 0.), (3., 1.), (1., 1.), (1., 3.), (0., 3.)]
+            };
+            let r = rng.int(0, 3);
+            let vs = base
+                .iter()
+                .map(|&(x, y)| {
+                    let (x, y) = match r {
+                        0 => (x, y),
+                        1 => (-y, x),
+                        2 => (-x, -y),
+                        _ => (y, -x),
+                    };
+                    p2(cx + s * x, cy + s * y)
+                })
+                .collect();
+            Shape::Polygon { vertices: vs, reversed: false }
+        }
+        _ => {
+            let a = rng.range(0.0, std::f64::consts::TAU);
+            let l = rng.range(1.0, 10.0);
+            Shape::Segment { from: p2(cx, cy), to: p2(cx + l * a.cos(), cy + l * a.sin()) }
+        }
+    };
+    Obstacle::new(shape)
+}
+
+fn free_point(rng: &mut Rng, obs: &[Obstacle], lo: f64, hi: f64) -> P2 {
+    loop {
+        let p = p2(rng.range(lo, hi), rng.range(lo, hi));
+        if !obs.iter().any(|o| o.contains_strictly(p)) {
+            return p;
+        }
+    }
+}
+
+pub fn random_scene(seed: u64) -> Scene {
+    let mut rng = Rng(seed.wrapping_mul(7919) + 17);
+    let grid = seed % 3 == 0; // integer-grid rects: many touching pairs
+    let n = rng.int(1, 25);
+    let mut obs: Vec<Obstacle> = vec![];
+    let mut tries = 0;
+    while (obs.len() as i64) < n && tries < 400 {
+        tries += 1;
+        let o = random_obstacle(&mut rng, grid);
+        if obs.iter().all(|p| interiors_overlap(p, &o).is_none()) {
+            obs.push(o);
+        }
+    }
+    let bounded = seed % 4 == 1;
+    if bounded {
+        obs.retain(|o| {
+            let b = o.aabb();
+            b.min.x >= -30.0 && b.min.y >= -30.0 && b.max.x <= 30.0 && b.max.y <= 30.0
+        });
+    }
+    let s = free_point(&mut rng, &obs, -28.0, 28.0);
+    let mut t = free_point(&mut rng, &obs, -28.0, 28.0);
+    if t == s {
+        t = p2(s.x + 1.0, s.y);
+    }
+    let scene = Scene {
+        name: format!("random-{seed}"),
+        dim: 2,
+        start: vec![s.x, s.y],
+        target: Target::Point(vec![t.x, t.y]),
+        bounds: if bounded { Some((vec![-30.0, -30.0], vec![30.0, 30.0])) } else { None },
+        obstacles: obs,
+        touching: Touching::Squeeze,
+        extra: Map::new(),
+    };
+    scene.validate().unwrap_or_else(|e| panic!("seed {seed}: generator made an invalid scene: {e}"));
+    scene
+}
+
+#[test]
+fn random_scenes_no_penetration_exact_odometer_and_bug2_reaches() {
+    let mut runs = 0;
+    let mut greedy_failures = 0;
+    for seed in 0..600u64 {
+        let scene = random_scene(seed);
+        for strat in ["bug2", "greedy"] {
+            for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                let mut cfg = RunConfig::new(strat, sensor);
+                cfg.seed = seed;
+                let r = run(&scene, &cfg).unwrap();
+                runs += 1;
+                let tr = common::tuples(&r);
+                if let Some(e) = common::penetration(&scene, &tr, 1e-9) {
+                    panic!("seed {seed} {strat} {sensor:?}: {e}\n{}", scene.to_json());
+                }
+                assert_eq!(r.trace[0], scene.start2(), "seed {seed}: trace must start at the start");
+                let len: f64 = tr.windows(2).map(|w| ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt()).sum();
+                assert!((r.walked - len).abs() <= 1e-9 * len.max(1.0), "seed {seed}: walked {} vs trace {len}", r.walked);
+                if strat == "bug2" && !r.reached {
+                    let _ = std::fs::write(std::env::temp_dir().join(format!("mapless-fail-{seed}.json")), scene.to_json());
+                }
+                if strat == "bug2" {
+                    assert!(r.reached, "seed {seed} bug2 {sensor:?}: {}\n{}", r.reason, scene.to_json());
+                } else if !r.reached {
+                    greedy_failures += 1;
+                    assert!(r.reason.starts_with("failed") || r.reason.starts_with("budget"), "{}", r.reason);
+                }
+                if r.reached {
+                    let t = match &scene.target {
+                        Target::Point(t) => p2(t[0], t[1]),
+                        _ => unreachable!(),
+                    };
+                    assert_eq!(*r.trace.last().unwrap(), t, "seed {seed}: a reached run ends at the target");
+                }
+            }
+        }
+    }
+    eprintln!("{runs} runs, greedy failed {greedy_failures} times");
+    assert_eq!(runs, 2400);
+}
