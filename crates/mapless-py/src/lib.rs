@@ -1,7 +1,138 @@
+//! `mapless._core`: the thin PyO3 binding over `mapless-core`.
+//!
+//! Everything crosses as JSON text in and Python dicts out (the core's own `to_value`), so the
+//! binding holds no logic of its own: it parses arguments, releases the GIL while the core
+//! works, maps errors once ([`errors`]) and converts values ([`convert`]). The friendly API is
+//! the Python package `mapless` (`python/mapless/`).
+
+mod convert;
+mod errors;
+
+use mapless_core::run::{default_budget, RunConfig};
+use mapless_core::{Error, Scene, SensorKind};
+use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
+    py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
+}
+
+fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
+    if text.trim().is_empty() {
+        return Ok(BTreeMap::new());
+    }
+    let v: Value =
+        serde_json::from_str(text).map_err(|e| Error::Config(format!("parameters are not valid JSON ({e})")))?;
+    match v {
+        Value::Object(o) => Ok(o.into_iter().collect()),
+        other => Err(Error::Config(format!("parameters must be a JSON object, got {other}"))),
+    }
+}
+
+/// Parse and validate a `mapless/scene@1` text; return the normalised scene as a dict.
+#[pyfunction]
+fn load_scene(py: Python<'_>, text: &str) -> PyResult<PyObject> {
+    let scene = parse_scene(py, text)?;
+    convert::to_py(py, &scene.to_value())
+}
+
+/// Parse and validate a `mapless/scene@1` text; raise `SceneError` naming the place if it is bad.
+#[pyfunction]
+fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
+    parse_scene(py, text).map(|_| ())
+}
+
+/// d(S): the length of a shortest obstacle-free path from the start to the target, with its
+/// kind (`exact`, `bounds` with a certified bracket, or `unreachable`) and the path itself.
+#[pyfunction]
+fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
+    let scene = parse_scene(py, scene_json)?;
+    let opt = py.allow_threads(|| mapless_core::optimum::optimum(&scene)).map_err(errors::err(py))?;
+    convert::to_py(py, &opt.to_value())
+}
+
+/// Run one strategy on one scene; return the `mapless/run@1` result as a dict whose `trace`
+/// is an (N, 2) float64 numpy array. With `optimum` (the default), d(S) is computed and
+/// attached (`optimum`, `optimum_kind`, bounds, `ratio`, `spl`); on a scene whose optimum the
+/// core does not support (3-D), those fields are left out rather than failing the run.
+#[pyfunction]
+#[pyo3(signature = (scene_json, strategy, sensor="tactile", params_json="{}", seed=0, max_distance=None, max_motions=None, optimum=true))]
+#[allow(clippy::too_many_arguments)]
+fn run(
+    py: Python<'_>,
+    scene_json: &str,
+    strategy: &str,
+    sensor: &str,
+    params_json: &str,
+    seed: u64,
+    max_distance: Option<f64>,
+    max_motions: Option<u64>,
+    optimum: bool,
+) -> PyResult<PyObject> {
+    let scene = parse_scene(py, scene_json)?;
+    let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
+    let params = parse_params(params_json).map_err(errors::err(py))?;
+    if let Some(d) = max_distance {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(errors::to_py(py, Error::Config(format!("max_distance must be a positive number, got {d}"))));
+        }
+    }
+    let budget = match (max_distance, max_motions) {
+        (None, None) => None,
+        (d, m) => {
+            let mut b = default_budget(&scene);
+            if let Some(d) = d {
+                b.max_distance = d;
+            }
+            if let Some(m) = m {
+                b.max_motions = m;
+            }
+            Some(b)
+        }
+    };
+    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget };
+    let mut result = py.allow_threads(|| mapless_core::run(&scene, &cfg)).map_err(errors::err(py))?;
+    if optimum {
+        match py.allow_threads(|| mapless_core::optimum::optimum(&scene)) {
+            Ok(opt) => result.attach_optimum(opt.to_value()),
+            Err(Error::Unsupported(_)) => {}
+            Err(e) => return Err(errors::to_py(py, e)),
+        }
+    }
+    let mut value = result.to_value();
+    if let Some(o) = value.as_object_mut() {
+        o.remove("trace");
+    }
+    let dict = convert::to_py(py, &value)?;
+    let flat: Vec<f64> = result.trace.iter().flat_map(|p| [p.x, p.y]).collect();
+    let trace = PyArray1::from_vec_bound(py, flat).reshape([result.trace.len(), 2])?;
+    dict.downcast_bound::<PyDict>(py)?.set_item("trace", trace)?;
+    Ok(dict)
+}
+
+/// Every registered strategy: name, summary, citation, sensors and declared parameters.
+#[pyfunction]
+fn strategies(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    mapless_core::strategy::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+}
+
+/// The core library's version.
+#[pyfunction]
+fn version() -> &'static str {
+    mapless_core::VERSION
+}
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", mapless_core::VERSION)?;
+    m.add_function(wrap_pyfunction!(load_scene, m)?)?;
+    m.add_function(wrap_pyfunction!(validate, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(optimum, m)?)?;
+    m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    m.add_function(wrap_pyfunction!(version, m)?)?;
     Ok(())
 }

@@ -1,0 +1,28 @@
+"""mapless: navigating in unfamiliar geometric terrain (Blum, Raghavan & Schieber, 1997).
+
+>>> import mapless
+>>> scene = mapless.Scene.load("examples/scenes/wall.json")   # doctest: +SKIP
+>>> result = mapless.run(scene, "bug2", sensor="tactile")       # doctest: +SKIP
+>>> result.reached, result.walked, result.trace.shape           # doctest: +SKIP
+"""
+
+from . import errors
+from ._core import __version__
+from .api import optimum, run, strategies
+from .errors import ConfigError, MaplessError, SceneError, UnsupportedError
+from .result import RunResult
+from .scene import Scene
+
+__all__ = [
+    "Scene",
+    "RunResult",
+    "run",
+    "optimum",
+    "strategies",
+    "errors",
+    "MaplessError",
+    "SceneError",
+    "ConfigError",
+    "UnsupportedError",
+    "__version__",
+]

@@ -1,0 +1,34 @@
+"""Type stubs for the native module ``mapless._core`` (crates/mapless-py)."""
+
+from typing import Any, Dict, List, Optional
+
+__version__: str
+
+def load_scene(text: str) -> Dict[str, Any]:
+    """Parse and validate mapless/scene@1 text; return the normalised scene. Raises SceneError."""
+
+def validate(text: str) -> None:
+    """Parse and validate mapless/scene@1 text. Raises SceneError naming the place."""
+
+def run(
+    scene_json: str,
+    strategy: str,
+    sensor: str = "tactile",
+    params_json: str = "{}",
+    seed: int = 0,
+    max_distance: Optional[float] = None,
+    max_motions: Optional[int] = None,
+    optimum: bool = True,
+) -> Dict[str, Any]:
+    """Run a strategy; return the mapless/run@1 result, ``trace`` as an (N, 2) float64 array.
+    With ``optimum``, d(S) is attached (``optimum``, ``optimum_kind``, ``ratio``, ...)."""
+
+def optimum(scene_json: str) -> Dict[str, Any]:
+    """d(S): ``optimum``, ``optimum_kind`` (exact/bounds/unreachable), ``optimum_lower``,
+    ``optimum_upper`` and ``path`` (list of [x, y]). Raises UnsupportedError for 3-D scenes."""
+
+def strategies() -> List[Dict[str, Any]]:
+    """Every registered strategy with its citation, sensors and declared parameters."""
+
+def version() -> str:
+    """The core library's version."""

@@ -1,0 +1,84 @@
+"""``mapless.run``: one strategy on one scene."""
+
+from __future__ import annotations
+
+import json
+import os
+from typing import Any, Dict, List, Optional, Union
+
+from . import _core
+from .errors import ConfigError, SceneError
+from .result import RunResult
+from .scene import PathLike, Scene
+
+__all__ = ["run", "optimum", "strategies", "as_scene"]
+
+SceneLike = Union[Scene, Dict[str, Any], PathLike]
+
+
+def as_scene(scene: SceneLike) -> Scene:
+    """A Scene from a Scene, a mapless/scene@1 dict, or the path of a scene file."""
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, dict):
+        return Scene.from_dict(scene)
+    if isinstance(scene, (str, os.PathLike)):
+        return Scene.load(scene)
+    raise SceneError(f"expected a Scene, a dict or a path, got {type(scene).__name__}", kind="parse")
+
+
+def run(
+    scene: SceneLike,
+    strategy: str = "bug2",
+    sensor: str = "tactile",
+    seed: int = 0,
+    max_distance: Optional[float] = None,
+    max_motions: Optional[int] = None,
+    optimum: bool = True,
+    **params: Any,
+) -> RunResult:
+    """Run ``strategy`` on ``scene`` with the given sensor (``"vision"`` or ``"tactile"``).
+
+    Strategy parameters go as keyword arguments; they are checked against the strategy's
+    declarations (``mapless.strategies()``), so an unknown name or a value out of range raises
+    :class:`mapless.ConfigError`. ``max_distance`` and ``max_motions`` override the default
+    budget; a run that exhausts it ends with ``reached=False`` and the reason.
+
+    >>> import mapless
+    >>> r = mapless.run({"format": "mapless/scene@1", "start": [0, 0],
+    ...                  "target": {"kind": "point", "at": [10, 0]},
+    ...                  "obstacles": [{"kind": "rect", "min": [4, -1], "max": [6, 2]}]}, "bug2")
+    >>> r.reached, r.trace.shape[1], r.trace[0].tolist()
+    (True, 2, [0.0, 0.0])
+    """
+    sc = as_scene(scene)
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+        raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    if max_motions is not None and (isinstance(max_motions, bool) or not isinstance(max_motions, int) or max_motions < 0):
+        raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+    if max_distance is not None:
+        try:
+            max_distance = float(max_distance)
+        except (TypeError, ValueError):
+            raise ConfigError(f"max_distance must be a number, got {max_distance!r}") from None
+    try:
+        params_json = json.dumps(params, allow_nan=False)
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+    d = _core.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
+    return RunResult(d, scene=sc)
+
+
+def optimum(scene: SceneLike) -> Dict[str, Any]:
+    """d(S), the length of a shortest obstacle-free path from the start to the target.
+
+    Returns ``{"optimum", "optimum_kind", "optimum_lower", "optimum_upper", "path"}``:
+    ``optimum_kind`` is ``"exact"``, ``"bounds"`` (a certified bracket) or ``"unreachable"``
+    (then the lengths are ``None``); ``path`` is the list of [x, y] vertices of the path.
+    """
+    return _core.optimum(as_scene(scene).to_json(indent=None))
+
+
+def strategies() -> List[Dict[str, Any]]:
+    """Every registered strategy: name, summary, citation, sensors, params (type/default/range)."""
+    return _core.strategies()
