@@ -561,6 +561,28 @@ impl World {
         Ok(w)
     }
 
+    /// The first contact on the segment p→q (point, scene obstacle index; `None` for the
+    /// bounds), without moving the robot. For benchmarks and tests: strategies never hold a
+    /// `World`.
+    pub fn first_contact(&mut self, p: P2, q: P2) -> Option<(P2, Option<usize>)> {
+        let b = self.first_block(p, q, None)?;
+        let x = match b.exact {
+            Some(x) => x,
+            None => self.pull_back(p, q, b),
+        };
+        Some((x, self.set.get(b.solid).obstacle))
+    }
+
+    /// Put the robot at a free point, clearing its contact (benchmarks only; the trace and
+    /// odometer record a jump, so never use it in a run).
+    #[doc(hidden)]
+    pub fn bench_teleport(&mut self, p: P2) {
+        self.pos = p;
+        self.trace.push(p);
+        self.contact = self.find_contact_at(p);
+        self.reached = false;
+    }
+
     pub fn with_adversary(mut self, a: Box<dyn Adversary>) -> World {
         self.adversary = Some(a);
         self
