@@ -1,0 +1,76 @@
+"""One exception hierarchy under mapless.MaplessError."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+import mapless
+from mapless import ConfigError, MaplessError, SceneError, UnsupportedError, errors
+
+from conftest import BAD
+
+
+def test_hierarchy():
+    assert mapless.errors is errors
+    for cls in (SceneError, ConfigError, UnsupportedError):
+        assert issubclass(cls, MaplessError)
+    assert issubclass(SceneError, ValueError)
+    assert issubclass(ConfigError, ValueError)
+    assert issubclass(MaplessError, Exception)
+    assert errors.SceneError is SceneError
+
+
+@pytest.mark.parametrize(
+    "text, kind",
+    [("{", "parse"), ("nope", "parse"), (json.dumps({"format": "x"}), "invalid")],
+)
+def test_scene_errors_from_the_core(text, kind):
+    with pytest.raises(SceneError) as ei:
+        mapless.Scene.from_json(text)
+    assert type(ei.value) is SceneError
+    assert ei.value.kind == kind
+
+
+def test_invalid_error_names_the_place():
+    with pytest.raises(SceneError) as ei:
+        mapless.Scene.load(BAD / "wrong_coords.json")
+    assert ei.value.at == "obstacles[0].vertices[1]"
+    assert str(ei.value).startswith("obstacles[0].vertices[1]: ")
+
+
+def test_overlap_error_names_both_obstacles():
+    with pytest.raises(SceneError) as ei:
+        mapless.Scene.load(BAD / "overlap.json")
+    e = ei.value
+    assert e.kind == "invalid" and e.obstacles == (2, 3)
+    assert "obstacles[2]" in str(e) and "obstacles[3]" in str(e)
+
+
+def test_config_error_from_the_core(scene_dict):
+    with pytest.raises(ConfigError) as ei:
+        mapless.run(scene_dict, "no-such-strategy")
+    assert type(ei.value) is ConfigError and ei.value.kind == "config" and ei.value.at is None
+
+
+def test_unsupported_error_from_the_core():
+    d = {
+        "format": "mapless/scene@1", "dim": 3, "start": [0, 0, 0],
+        "target": {"kind": "point", "at": [10, 0, 0]}, "obstacles": [],
+    }
+    with pytest.raises(UnsupportedError) as ei:
+        mapless.optimum(d)
+    assert ei.value.kind == "unsupported"
+
+
+def test_catch_all_with_base_class(scene_dict):
+    with pytest.raises(MaplessError):
+        mapless.Scene.from_json("[]")
+    with pytest.raises(MaplessError):
+        mapless.run(scene_dict, "bug2", sensor="sonar")
+
+
+def test_python_side_errors_can_be_raised_by_users():
+    e = SceneError("x: bad", kind="invalid", at="x")
+    assert (str(e), e.kind, e.at) == ("x: bad", "invalid", "x")
