@@ -93,6 +93,11 @@ struct Ray {
     to: P2,
     solid_left: bool,
     solid_right: bool,
+    /// The solid whose boundary this ray runs along.
+    solid: usize,
+    /// The other end of the edge the ray runs along (the ray goes from x towards `to` on the
+    /// line `from`→`to`; x may be a rounded point a hair off that line).
+    from: P2,
 }
 
 /// The interior of a solid near x: the open angular range from ray `r1` counter-clockwise to
@@ -332,17 +337,17 @@ fn in_open_arc(x: P2, a: P2, b: P2, u: P2) -> bool {
 
 /// Boundary rays and wedges of solid s at point x. `hint` says where the robot is when x is a
 /// rounded point next to an edge.
-fn rays_at(s: &Solid, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
+fn rays_at(s: &Solid, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
     match s.kind {
         SolidKind::Segment => {
             let (a, b) = (s.verts[0], s.verts[1]);
             if x == a {
-                rays.push(Ray { to: b, solid_left: true, solid_right: true });
+                rays.push(Ray { to: b, solid_left: true, solid_right: true, solid: si, from: a });
             } else if x == b {
-                rays.push(Ray { to: a, solid_left: true, solid_right: true });
+                rays.push(Ray { to: a, solid_left: true, solid_right: true, solid: si, from: b });
             } else if on_segment(a, b, x) || matches!(hint, Some(Feature::Edge(_))) {
-                rays.push(Ray { to: a, solid_left: true, solid_right: true });
-                rays.push(Ray { to: b, solid_left: true, solid_right: true });
+                rays.push(Ray { to: a, solid_left: true, solid_right: true, solid: si, from: b });
+                rays.push(Ray { to: b, solid_left: true, solid_right: true, solid: si, from: a });
             }
         }
         SolidKind::Polygon | SolidKind::Outside => {
@@ -351,28 +356,37 @@ fn rays_at(s: &Solid, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges:
             for k in 0..n {
                 let (a, b) = (s.v(k), s.v(k + 1));
                 if a == x {
-                    rays.push(Ray { to: b, solid_left: true, solid_right: false });
-                    rays.push(Ray { to: s.prev(k), solid_left: false, solid_right: true });
+                    rays.push(Ray { to: b, solid_left: true, solid_right: false, solid: si, from: a });
+                    rays.push(Ray { to: s.prev(k), solid_left: false, solid_right: true, solid: si, from: a });
                     wedges.push(Wedge { r1: b, r2: s.prev(k) });
                     found = true;
                 } else if b != x && on_segment(a, b, x) {
-                    rays.push(Ray { to: b, solid_left: true, solid_right: false });
-                    rays.push(Ray { to: a, solid_left: false, solid_right: true });
+                    rays.push(Ray { to: b, solid_left: true, solid_right: false, solid: si, from: a });
+                    rays.push(Ray { to: a, solid_left: false, solid_right: true, solid: si, from: b });
                     wedges.push(Wedge { r1: b, r2: a });
                     found = true;
                 }
             }
+            // The hint serves a rounded point a hair off its edge, nothing farther.
+            let near_hint = |k: usize, b: usize| {
+                crate::geom::dist_point_segment(s.v(k), s.v(b), x) <= 1e-9 * x.mag()
+            };
+            let hint = match hint {
+                Some(Feature::Edge(k)) if near_hint(k, k + 1) => hint,
+                Some(Feature::Vertex(k)) if s.v(k).dist(x) <= 1e-9 * x.mag() => hint,
+                _ => None,
+            };
             if !found {
                 match hint {
                     Some(Feature::Edge(k)) => {
                         let (a, b) = (s.v(k), s.v(k + 1));
-                        rays.push(Ray { to: b, solid_left: true, solid_right: false });
-                        rays.push(Ray { to: a, solid_left: false, solid_right: true });
+                        rays.push(Ray { to: b, solid_left: true, solid_right: false, solid: si, from: a });
+                        rays.push(Ray { to: a, solid_left: false, solid_right: true, solid: si, from: b });
                         wedges.push(Wedge { r1: b, r2: a });
                     }
                     Some(Feature::Vertex(k)) => {
-                        rays.push(Ray { to: s.v(k + 1), solid_left: true, solid_right: false });
-                        rays.push(Ray { to: s.prev(k), solid_left: false, solid_right: true });
+                        rays.push(Ray { to: s.v(k + 1), solid_left: true, solid_right: false, solid: si, from: s.v(k) });
+                        rays.push(Ray { to: s.prev(k), solid_left: false, solid_right: true, solid: si, from: s.v(k) });
                         wedges.push(Wedge { r1: s.v(k + 1), r2: s.prev(k) });
                     }
                     None => {}
@@ -655,7 +669,7 @@ impl World {
         for &i in &near {
             let s = self.set.get(i);
             let (mut r, mut w) = (vec![], vec![]);
-            rays_at(s, x, None, &mut r, &mut w);
+            rays_at(s, i, x, None, &mut r, &mut w);
             if !r.is_empty() {
                 let f = feature_at(s, x);
                 res = Some((i, f));
@@ -781,7 +795,7 @@ impl World {
             let (mut rays, mut wedges) = (vec![], vec![]);
             for &i in near {
                 let hint = if x == p { self.contact.filter(|c| c.0 == i).map(|c| c.1) } else { None };
-                rays_at(self.set.get(i), x, hint, &mut rays, &mut wedges);
+                rays_at(self.set.get(i), i, x, hint, &mut rays, &mut wedges);
             }
             if rays.is_empty() {
                 continue;
@@ -985,7 +999,7 @@ impl World {
             return false;
         }
         let (mut rays, mut wedges) = (vec![], vec![]);
-        rays_at(self.set.get(ci), x, Some(cf), &mut rays, &mut wedges);
+        rays_at(self.set.get(ci), ci, x, Some(cf), &mut rays, &mut wedges);
         let s = self.set.get(ci);
         if s.kind == SolidKind::Segment {
             // Into a zero-width wall: crossing its line from the robot's side.
@@ -1029,13 +1043,17 @@ impl World {
         match self.touching {
             Touching::Squeeze => {
                 let hint = if x == self.pos { Some(cf) } else { None };
-                rays_at(self.set.get(ci), x, hint, rays, wedges);
+                rays_at(self.set.get(ci), ci, x, hint, rays, wedges);
             }
             Touching::Sealed => {
                 self.set.near(&Aabb::new(x, x), near);
+                // A rounded contact point may lie a hair outside its solid's box.
+                if !near.contains(&ci) {
+                    near.push(ci);
+                }
                 for &i in near.iter() {
                     let hint = if x == self.pos && i == ci { Some(cf) } else { None };
-                    rays_at(self.set.get(i), x, hint, rays, wedges);
+                    rays_at(self.set.get(i), i, x, hint, rays, wedges);
                 }
             }
         }
@@ -1166,7 +1184,13 @@ impl World {
                 for &i in near.iter() {
                     let s = self.set.get(i);
                     for (k, &v) in s.verts.iter().enumerate() {
-                        if v != x && on_segment(x, ray.to, v) {
+                        // On the edge (exactly, on the edge's own line: x may be rounded),
+                        // strictly ahead of x.
+                        let ahead = || {
+                            crate::geom::project_param(ray.from, ray.to, v)
+                                > crate::geom::project_param(ray.from, ray.to, x)
+                        };
+                        if v != x && on_segment(ray.from, ray.to, v) && ahead() {
                             let t = crate::geom::project_param(x, ray.to, v);
                             if t < best_t {
                                 best_t = t;
@@ -1225,7 +1249,13 @@ impl World {
                     // The first piece's conditions must be met away from the start point (the
                     // start may be a rounded point a hair off a line or a coordinate).
                     let away = pieces > 1 || t * plen > 1e-9 * x.mag();
-                    if away && (t > 0.0 || (pieces > 1 && !matches!(u, Until::Point(_) | Until::FullLoop))) && t < stop_t {
+                    // A return to a point wins over any other condition met within the
+                    // tolerance of it (a hit point is also on the line it was hit from).
+                    let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
+                    let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= 1e-9 * x.mag().max(z.mag());
+                    let cur_return = stop_what.map_or(false, |(_, w)| matches!(w, Until::Point(_) | Until::FullLoop));
+                    let better = if close && is_return != cur_return { is_return } else { t < stop_t };
+                    if away && (t > 0.0 || (pieces > 1 && !is_return)) && better {
                         stop_t = t;
                         stop_what = Some((i, *u));
                         tgt_hit = tgt_hit.filter(|h| h.0 <= t);
@@ -1259,7 +1289,7 @@ impl World {
                 }
                 self.walk_to(y);
                 dist += x.dist(y);
-                self.update_follow_contact(x, y, z, z_feature, side);
+                self.update_follow_contact(x, y, z, z_feature, side, ray.solid);
                 self.after_motion();
                 return Stop::Met(i, u);
             }
@@ -1268,7 +1298,7 @@ impl World {
             }
             self.walk_to(z);
             dist += plen;
-            self.update_follow_contact(x, z, z, z_feature, side);
+            self.update_follow_contact(x, z, z, z_feature, side, ray.solid);
             heading_dir = Some(z.sub(x));
             back = x;
         }
@@ -1378,7 +1408,22 @@ impl World {
     }
 
     /// After a follow piece: which solid and feature the robot is on now.
-    fn update_follow_contact(&mut self, x: P2, y: P2, z: P2, z_feature: Option<(usize, Feature)>, side: Side) {
+    fn update_follow_contact(
+        &mut self,
+        x: P2,
+        y: P2,
+        z: P2,
+        z_feature: Option<(usize, Feature)>,
+        side: Side,
+        walked_on: usize,
+    ) {
+        // The piece ran along `walked_on`'s boundary: that is the solid in contact now.
+        if let Some((ci, f)) = self.contact {
+            if ci != walked_on {
+                self.contact = Some((walked_on, f));
+                self.reveal_solid(walked_on);
+            }
+        }
         let (ci0, _) = self.contact.unwrap();
         let s0 = self.set.get(ci0);
         if s0.kind == SolidKind::Segment && z_feature.is_none() {

@@ -3,7 +3,10 @@
 //! - no trace segment enters an obstacle's interior (independent validator in common/),
 //! - `walked` equals the trace's length and the trace starts at the start,
 //! - bug2 reaches every target (under `squeeze` every free point is reachable in a valid scene:
-//!   the robot can pass wherever obstacles touch, so the free space is connected).
+//!   the robot can pass wherever obstacles touch, so the free space is connected), and
+//! - no run walks less than the offline optimum d(S) (an oracle computed independently of the world).
+//! A second test runs sealed grid scenes, where targets can be unreachable: bug2 reaches the target
+//! exactly when the optimum says it is reachable, and says "unreachable" otherwise.
 mod common;
 use common::Rng;
 use mapless_core::scene::interiors_overlap;
@@ -80,8 +83,12 @@ fn free_point(rng: &mut Rng, obs: &[Obstacle], lo: f64, hi: f64) -> P2 {
 }
 
 pub fn random_scene(seed: u64) -> Scene {
+    random_scene_with(seed, seed % 3 == 0)
+}
+
+pub fn random_scene_with(seed: u64, grid: bool) -> Scene {
     let mut rng = Rng(seed.wrapping_mul(7919) + 17);
-    let grid = seed % 3 == 0; // integer-grid rects: many touching pairs
+    // grid: integer-grid rects, many touching pairs
     let n = rng.int(1, 25);
     let mut obs: Vec<Obstacle> = vec![];
     let mut tries = 0;
@@ -124,6 +131,8 @@ fn random_scenes_no_penetration_exact_odometer_and_bug2_reaches() {
     let mut greedy_failures = 0;
     for seed in 0..600u64 {
         let scene = random_scene(seed);
+        let opt = mapless_core::optimum::optimum(&scene).unwrap();
+        assert_eq!(opt.kind, mapless_core::optimum::OptimumKind::Exact, "seed {seed}: squeeze scenes are connected");
         for strat in ["bug2", "greedy"] {
             for sensor in [SensorKind::Vision, SensorKind::Tactile] {
                 let mut cfg = RunConfig::new(strat, sensor);
@@ -147,6 +156,8 @@ fn random_scenes_no_penetration_exact_odometer_and_bug2_reaches() {
                     assert!(r.reason.starts_with("failed") || r.reason.starts_with("budget"), "{}", r.reason);
                 }
                 if r.reached {
+                    let d = opt.length;
+                    assert!(r.walked >= d - 1e-9 * d.max(1.0), "seed {seed} {strat}: walked {} < d(S) {d}", r.walked);
                     let t = match &scene.target {
                         Target::Point(t) => p2(t[0], t[1]),
                         _ => unreachable!(),
@@ -158,4 +169,61 @@ fn random_scenes_no_penetration_exact_odometer_and_bug2_reaches() {
     }
     eprintln!("{runs} runs, greedy failed {greedy_failures} times");
     assert_eq!(runs, 2400);
+}
+
+#[test]
+fn sealed_grid_scenes_bug2_reaches_exactly_the_reachable_targets() {
+    use mapless_core::optimum::{optimum, OptimumKind};
+    let (mut reachable, mut unreachable) = (0, 0);
+    for seed in 0..300u64 {
+        let mut scene = random_scene_with(10_000 + seed, true);
+        // Grid rects only, dense, so that touching pairs wall off pockets.
+        scene.obstacles.retain(|o| matches!(o.shape, Shape::Rect { .. }));
+        if seed % 2 == 0 {
+            // A ring of four rects touching along edges around the start (seed % 4 == 0) or the
+            // target; every third ring has a one-cell gap, and then the optimum decides.
+            let c = if seed % 4 == 0 { scene.start2() } else { match &scene.target { Target::Point(t) => p2(t[0], t[1]), _ => unreachable!() } };
+            let (cx, cy, r) = (c.x.round(), c.y.round(), 2.0 + (seed % 3) as f64);
+            let gap = if seed % 3 == 0 { 1.0 } else { 0.0 };
+            let ring = [
+                (p2(cx - r, cy - r), p2(cx + r, cy - r + 1.0)),
+                (p2(cx - r, cy + r - 1.0), p2(cx + r - gap, cy + r)),
+                (p2(cx - r, cy - r + 1.0), p2(cx - r + 1.0, cy + r - 1.0)),
+                (p2(cx + r - 1.0, cy - r + 1.0), p2(cx + r, cy + r - 1.0)),
+            ];
+            let ring: Vec<Obstacle> = ring.iter().map(|&(a, b)| Obstacle::new(Shape::Rect { min: a, max: b })).collect();
+            scene.obstacles.retain(|o| ring.iter().all(|q| interiors_overlap(o, q).is_none()));
+            scene.obstacles.extend(ring);
+        }
+        scene.touching = Touching::Sealed;
+        if scene.validate().is_err() {
+            continue;
+        }
+        let opt = optimum(&scene).unwrap();
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            let r = run(&scene, &RunConfig::new("bug2", sensor)).unwrap();
+            let tr = common::tuples(&r);
+            if let Some(e) = common::penetration(&scene, &tr, 1e-9) {
+                let _ = std::fs::write(std::env::temp_dir().join("mapless-fail.json"), scene.to_json());
+                panic!("seed {seed}: {e}");
+            }
+            if r.reached != (opt.kind == OptimumKind::Exact) || (!r.reached && !r.reason.starts_with("unreachable")) {
+                let _ = std::fs::write(std::env::temp_dir().join("mapless-fail.json"), scene.to_json());
+            }
+            match opt.kind {
+                OptimumKind::Exact => {
+                    assert!(r.reached, "seed {seed} {sensor:?}: optimum {} but bug2 {}\n{}", opt.length, r.reason, scene.to_json());
+                    assert!(r.walked >= opt.length - 1e-9 * opt.length.max(1.0));
+                    reachable += 1;
+                }
+                OptimumKind::Unreachable => {
+                    assert!(!r.reached && r.reason.starts_with("unreachable"), "seed {seed}: {}\n{}", r.reason, scene.to_json());
+                    unreachable += 1;
+                }
+                OptimumKind::Bounds => unreachable!(),
+            }
+        }
+    }
+    eprintln!("sealed: {reachable} reachable runs, {unreachable} unreachable runs");
+    assert!(reachable >= 200 && unreachable >= 100, "{reachable} / {unreachable}");
 }
