@@ -120,6 +120,12 @@ impl RTreeObject for Env {
     }
 }
 
+impl rstar::PointDistance for Env {
+    fn distance_2(&self, point: &[f64; 2]) -> f64 {
+        self.env.distance_2(point)
+    }
+}
+
 fn env_of(b: &Aabb) -> AABB<[f64; 2]> {
     AABB::from_corners(b.min.to_array(), b.max.to_array())
 }
@@ -948,12 +954,6 @@ impl World {
         p.lerp(q, lo)
     }
 
-    fn after_motion(&mut self) {
-        if self.sensor == SensorKind::Vision {
-            self.look();
-        }
-    }
-
     /// What the robot feels where it stands (if touching).
     pub fn touch(&self) -> Touch {
         let (si, f) = match self.contact {
@@ -1462,54 +1462,66 @@ impl World {
     /// Vision: reveal every obstacle of which some probe point (a vertex or an edge midpoint)
     /// is in the robot's line of sight from where it stands. Returns the obstacles visible now.
     pub fn look(&mut self) -> Vec<KnownObstacle> {
+        self.look_impl(true)
+    }
+
+    /// Candidates are visited nearest first; the search stops at the *horizon*: once convex
+    /// obstacles nearer than the next candidate cover every direction (open angular intervals,
+    /// so a seam where two obstacles touch never counts as covered), nothing farther can be
+    /// seen. `all`: test known obstacles too (for the returned list); otherwise only unknown
+    /// ones are tested (the automatic look after each motion only reveals).
+    fn look_impl(&mut self, all: bool) -> Vec<KnownObstacle> {
         if self.sensor != SensorKind::Vision {
             return vec![];
         }
         let x = self.pos;
         let r = self.vision_range;
-        let cand: Vec<usize> = if r.is_finite() {
-            let mut v = vec![];
-            self.set.near(&Aabb::new(x.sub(p2(r, r)), x.add(p2(r, r))), &mut v);
-            v
-        } else {
-            (0..self.set.len()).collect()
-        };
+        // Nearest first (the outside of the bounds is never a candidate).
+        let order: Vec<(usize, f64)> = self
+            .set
+            .tree
+            .nearest_neighbor_iter_with_distance_2(&x.to_array())
+            .map(|(e, d2)| (e.idx, d2.sqrt()))
+            .take_while(|&(_, d)| d <= r)
+            .collect();
+        let mut covering: Vec<(f64, f64, f64)> = vec![]; // (max distance, lo, hi) pending
+        let mut cover: Vec<(f64, f64)> = vec![];
+        let mut next_check = 8usize;
         let mut visible = vec![];
-        for i in cand {
+        for (i, dmin) in order {
+            // Move covering obstacles whose far side is nearer than this candidate.
+            if covering.len() + cover.len() >= next_check {
+                covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
+                while let Some(&(dmax, lo, hi)) = covering.last() {
+                    if dmax < dmin {
+                        cover.push((lo, hi));
+                        covering.pop();
+                    } else {
+                        break;
+                    }
+                }
+                if covers_circle(&mut cover) {
+                    break;
+                }
+                next_check = (covering.len() + cover.len()) * 2;
+            }
             let s = self.set.get(i);
-            if s.kind == SolidKind::Outside {
+            let convex = match s.kind {
+                SolidKind::Segment => true,
+                SolidKind::Polygon => is_convex(&s.verts),
+                SolidKind::Outside => false,
+            };
+            if convex {
+                if let Some((lo, hi)) = angular_extent(x, &s.verts) {
+                    let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
+                    covering.push((dmax, lo, hi));
+                }
+            }
+            let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
+            if known && !all {
                 continue;
             }
-            let mut probes: Vec<P2> = s.verts.clone();
-            let n = s.verts.len();
-            for k in 0..n {
-                probes.push(s.v(k).lerp(s.v(k + 1), 0.5));
-            }
-            let mut seen = false;
-            for y in probes {
-                if y.dist(x) > r {
-                    continue;
-                }
-                if y == x {
-                    seen = true;
-                    break;
-                }
-                // Line of sight: nothing blocks x→y before y (a block by s itself at y is fine).
-                let prev = None;
-                let hold = self.touching;
-                self.touching = Touching::Squeeze;
-                let b = self.first_block(x, y, prev);
-                self.touching = hold;
-                let ok = match b {
-                    None => true,
-                    Some(b) => b.solid == i || b.t >= 1.0,
-                };
-                if ok {
-                    seen = true;
-                    break;
-                }
-            }
-            if seen {
+            if self.sees(x, i, r) {
                 visible.push(i);
             }
         }
@@ -1523,6 +1535,110 @@ impl World {
         }
         out
     }
+
+    /// Is some probe point of solid i in the line of sight from x (within range r)?
+    fn sees(&mut self, x: P2, i: usize, r: f64) -> bool {
+        let s = self.set.get(i);
+        let mut probes: Vec<P2> = s.verts.clone();
+        let n = s.verts.len();
+        for k in 0..n {
+            probes.push(s.v(k).lerp(s.v(k + 1), 0.5));
+        }
+        for y in probes {
+            if y.dist(x) > r {
+                continue;
+            }
+            if y == x {
+                return true;
+            }
+            // Line of sight: nothing blocks x→y before i does (if i itself blocks first, the
+            // blocking point of i is visible).
+            let hold = self.touching;
+            self.touching = Touching::Squeeze;
+            let b = self.first_block(x, y, None);
+            self.touching = hold;
+            match b {
+                None => return true,
+                Some(b) if b.solid == i || b.t >= 1.0 => return true,
+                _ => {}
+            }
+        }
+        false
+    }
+
+    fn after_motion(&mut self) {
+        if self.sensor == SensorKind::Vision {
+            self.look_impl(false);
+        }
+    }
+}
+
+fn is_convex(v: &[P2]) -> bool {
+    let n = v.len();
+    (0..n).all(|k| orient_i(v[k], v[(k + 1) % n], v[(k + 2) % n]) >= 0)
+}
+
+/// Open angular interval (radians, lo < hi, possibly beyond ±π) of a convex outline seen from
+/// x, shrunk by a margin so that it is conservative. `None` if x is inside or too close.
+fn angular_extent(x: P2, verts: &[P2]) -> Option<(f64, f64)> {
+    let c = verts.iter().fold(p2(0.0, 0.0), |a, v| a.add(*v)).scale(1.0 / verts.len() as f64);
+    let d = c.sub(x);
+    if d.norm() == 0.0 {
+        return None;
+    }
+    let base = d.y.atan2(d.x);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in verts {
+        let w = v.sub(x);
+        if w.norm() == 0.0 {
+            continue;
+        }
+        let a = d.cross(w).atan2(d.dot(w));
+        lo = lo.min(a);
+        hi = hi.max(a);
+    }
+    let margin = 1e-9;
+    if !(hi - lo > 2.0 * margin) || hi - lo >= std::f64::consts::PI - margin {
+        // Degenerate, or x on the outline (a half-plane or more): do not use it for coverage.
+        if !(hi - lo > 2.0 * margin) {
+            return None;
+        }
+    }
+    Some((base + lo + margin, base + hi - margin))
+}
+
+/// Do the open intervals cover the whole circle? Sorts and merges `cover` in place.
+fn covers_circle(cover: &mut Vec<(f64, f64)>) -> bool {
+    use std::f64::consts::TAU;
+    if cover.is_empty() {
+        return false;
+    }
+    let mut iv: Vec<(f64, f64)> = vec![];
+    for &(lo, hi) in cover.iter() {
+        let l = lo.rem_euclid(TAU);
+        let h = l + (hi - lo);
+        iv.push((l, h));
+        iv.push((l - TAU, h - TAU));
+    }
+    iv.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+    // Need coverage of [0, TAU] by open intervals: each point strictly inside some interval.
+    let mut reach = f64::NEG_INFINITY;
+    let mut covered_from: Option<f64> = None;
+    for &(l, h) in &iv {
+        if l < reach {
+            reach = reach.max(h);
+        } else {
+            if reach > TAU && covered_from.map_or(false, |c| c < 0.0) {
+                return true;
+            }
+            covered_from = Some(l);
+            reach = h;
+        }
+        if covered_from.map_or(false, |c| c < 0.0) && reach > TAU {
+            return true;
+        }
+    }
+    false
 }
 
 fn feature_at(s: &Solid, x: P2) -> Feature {

@@ -227,3 +227,61 @@ fn sealed_grid_scenes_bug2_reaches_exactly_the_reachable_targets() {
     eprintln!("sealed: {reachable} reachable runs, {unreachable} unreachable runs");
     assert!(reachable >= 200 && unreachable >= 100, "{reachable} / {unreachable}");
 }
+
+/// Independent line of sight (own f64 geometry): the open segment x→y passes through no
+/// obstacle interior and crosses no segment obstacle, except the obstacle `skip` that y is on.
+fn clear_sight(scene: &Scene, x: P2, y: P2, skip: usize) -> bool {
+    let t = vec![(x.x, x.y), (y.x, y.y)];
+    for (k, o) in scene.obstacles.iter().enumerate() {
+        if k == skip {
+            continue;
+        }
+        let one = Scene { obstacles: vec![o.clone()], ..scene.clone() };
+        if common::penetration(&one, &t, 1e-9).is_some() {
+            return false;
+        }
+    }
+    true
+}
+
+#[test]
+fn vision_reveals_what_a_brute_force_sight_test_sees() {
+    // From random free points, `look` must reveal exactly the obstacles that have a vertex or
+    // an edge midpoint in clear sight (the world's probe points), tested here independently of
+    // the world's index and horizon cut-off. Obstacles seen only by being in the way of their
+    // own probe points are counted as seen by both.
+    use mapless_core::world::{Budget, World};
+    let mut checked = 0;
+    for seed in 0..150u64 {
+        let scene = random_scene(seed);
+        let mut w = World::new(&scene, SensorKind::Vision, Budget { max_distance: 1e9, max_motions: 10 }).unwrap();
+        let seen: std::collections::BTreeSet<usize> = w.look().iter().map(|k| k.id).collect();
+        let x = scene.start2();
+        for (i, o) in scene.obstacles.iter().enumerate() {
+            let v = o.outline();
+            let n = v.len();
+            let mut probes = v.clone();
+            for k in 0..n {
+                probes.push(v[k].lerp(v[(k + 1) % n], 0.5));
+            }
+            let brute = probes.iter().any(|&y| clear_sight(&scene, x, y, i));
+            if brute {
+                assert!(seen.contains(&i), "seed {seed}: obstacle {i} is in sight but was not revealed");
+            }
+            checked += 1;
+        }
+        // Everything revealed must be in sight of at least one point of its outline.
+        for &i in &seen {
+            let v = scene.obstacles[i].outline();
+            let n = v.len();
+            let mut pts = v.clone();
+            for k in 0..n {
+                for j in 1..20 {
+                    pts.push(v[k].lerp(v[(k + 1) % n], j as f64 / 20.0));
+                }
+            }
+            assert!(pts.iter().any(|&y| clear_sight(&scene, x, y, i)), "seed {seed}: obstacle {i} revealed but hidden");
+        }
+    }
+    assert!(checked > 1000);
+}
