@@ -16,10 +16,17 @@ echo "test: MAPLESS_MAPS=${MAPLESS_MAPS:-<unset>}"
 
 bash "$REPO/scripts/setup.sh"
 
+# Run both suites even if the first fails, so one run shows every failure; fail at the end.
+status=0
 echo "test: cargo test (Rust)"
 # The binding crate is a cdylib that links against the interpreter only when Python loads it,
 # so it has no Rust test binary; the Python tests below exercise it.
-cargo test --workspace --release --exclude mapless-py
+cargo test --workspace --release --exclude mapless-py --no-fail-fast || status=1
 
 echo "test: pytest (Python)"
-"$REPO/.venv/bin/python" -m pytest tests/python -q
+"$REPO/.venv/bin/python" -m pytest tests/python -q || status=1
+
+if [ "$status" -ne 0 ]; then
+    echo "test: FAILED (see above)" >&2
+fi
+exit "$status"
