@@ -75,6 +75,9 @@ def plot_scene(
     if run is not None and len(run.trace):
         label = f"{run.strategy}/{run.sensor}: walked {run.walked:.4g}"
         ax.plot(run.trace[:, 0], run.trace[:, 1], color="#1f77b4", lw=1.6, label=label, zorder=4)
+        if not run.reached:
+            ax.plot(*run.trace[-1], marker="X", ms=9, color="#1f77b4", mec="white", ls="none",
+                    label="stopped here", zorder=6)
     ax.plot(*d["start"][:2], marker="o", ms=8, color="#2ca02c", ls="none", label="start", zorder=5)
     ax.set_xlim(box[0], box[2])
     ax.set_ylim(box[1], box[3])
@@ -87,6 +90,19 @@ def plot_scene(
     ax.set_title(title, fontsize=10)
     ax.legend(loc="best", fontsize=8, framealpha=0.8)
     return ax
+
+
+def _figsize(scene: Scene, run: Optional[RunResult], width: float = 8.0) -> "tuple[float, float]":
+    """A figure as wide as ``width`` inches, as tall as the drawing needs (plus the title)."""
+    try:
+        x0, y0, x1, y1 = scene.extent()
+        if run is not None and len(run.trace):
+            x0, y0 = min(x0, float(run.trace[:, 0].min())), min(y0, float(run.trace[:, 1].min()))
+            x1, y1 = max(x1, float(run.trace[:, 0].max())), max(y1, float(run.trace[:, 1].max()))
+        aspect = (y1 - y0) / max(x1 - x0, 1e-12)
+    except Exception:
+        aspect = 0.8
+    return width, min(max(width * aspect, 3.0), 11.0) + 0.7
 
 
 def save_plot(
@@ -107,7 +123,7 @@ def save_plot(
         raise ConfigError(f"cannot write {ext or 'a file without a suffix'}: expected {' or '.join(FORMATS)}")
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=fig_kw.pop("figsize", (7, 6)), **fig_kw)
+    fig = Figure(figsize=fig_kw.pop("figsize", None) or _figsize(scene, run), **fig_kw)
     ax = fig.add_subplot()
     plot_scene(scene, run=run, ax=ax, optimum_path=optimum_path, title=title)
     fig.tight_layout()

@@ -166,6 +166,8 @@ class RunResult:
         s = f"{out}, walked {self.walked:.4g} in {m} motion{'s' if m != 1 else ''}, {c} contact{'s' if c != 1 else ''}"
         if self.optimum is not None:
             s += f", optimum {self.optimum:.4g}"
+        elif self.optimum_kind == "unreachable":
+            s += ", optimum: unreachable"
         if self.ratio is not None:
             s += f", ratio {self.ratio:.4g}"
         return s
