@@ -6,6 +6,7 @@
 //! strategy gets) → [`strategy::Strategy`] → [`run::RunResult`].
 
 pub mod error;
+pub mod gen;
 pub mod geom;
 pub mod movingai;
 pub mod optimum;

@@ -8,10 +8,13 @@
 pub mod blocks;
 pub mod bug2;
 pub mod greedy;
+pub mod point_to_point;
+pub mod room_find;
+pub mod wall_sweep;
 
 use crate::strategy::StrategyInfo;
 
 /// Every registered strategy, in a stable order.
 pub fn all() -> Vec<StrategyInfo> {
-    vec![greedy::info(), bug2::info()]
+    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
 }
