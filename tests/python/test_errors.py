@@ -74,3 +74,18 @@ def test_catch_all_with_base_class(scene_dict):
 def test_python_side_errors_can_be_raised_by_users():
     e = SceneError("x: bad", kind="invalid", at="x")
     assert (str(e), e.kind, e.at) == ("x: bad", "invalid", "x")
+
+
+def test_three_d_scene_cannot_run_in_the_2d_world(cli, tmp_path):
+    d = {
+        "format": "mapless/scene@1", "dim": 3, "start": [0, 0, 0],
+        "target": {"kind": "point", "at": [10, 0, 0]},
+        "obstacles": [{"kind": "box", "min": [4, -1, -1], "max": [6, 1, 1]}],
+    }
+    with pytest.raises(UnsupportedError):
+        mapless.run(d, "bug2")
+    p = tmp_path / "box.json"
+    p.write_text(json.dumps(d))
+    r = cli("run", p, "--strategy", "bug2")
+    assert r.code == 2 and "Traceback" not in r.err
+    assert r.err_lines == [f"mapless: error: {p}: the 2-D world cannot run a 3-D scene"]
