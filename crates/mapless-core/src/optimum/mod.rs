@@ -164,46 +164,68 @@ pub(crate) fn unreachable() -> Optimum {
 }
 
 /// A seeded scene of `n` random axis-parallel rectangles covering about `coverage` of a
-/// square (one rectangle per cell of a jittered √n×√n grid, sides uniform in
-/// [0.2, 0.8]·√(coverage/0.25)·cell/2·2, so their mean area is `coverage`·cell²), start and
-/// target just outside opposite corners. No bounds, touching squeeze. For benchmarks and
-/// peer comparisons.
+/// square: random sequential placement (uniform positions, sides uniform in [0.4, 1.6]·5,
+/// a candidate overlapping an earlier rectangle's interior is redrawn), coordinates on a
+/// 1/64 grid so that scenes survive a JSON round trip exactly. Start and target on the
+/// diagonal near opposite corners (2% in), at free points; no bounds; touching squeeze. For benchmarks and peer
+/// comparisons (`examples/dump_scenes.rs` writes them as scene files).
 #[doc(hidden)]
 pub fn random_rects(n: usize, coverage: f64, seed: u64) -> Scene {
     use rand::{Rng, SeedableRng};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let m = (n as f64).sqrt().ceil() as usize;
-    let cell = 10.0;
-    // Sides w, h independent uniform on [a, b] with mean s: E[w]E[h] = s² = coverage·cell².
-    let s = (coverage.clamp(0.01, 0.6)).sqrt() * cell;
-    let spread = 0.6 * s;
-    let mut obstacles = Vec::with_capacity(n);
-    let mut k = 0;
-    'outer: for i in 0..m {
-        for j in 0..m {
-            if k == n {
-                break 'outer;
+    let s = 5.0f64;
+    // E[w h] = s² for independent sides with mean s.
+    let side = ((n as f64) * s * s / coverage.clamp(0.01, 0.5)).sqrt();
+    let r = |v: f64| (v * 64.0).round() / 64.0;
+    let cell = 1.6 * s;
+    let gm = (side / cell).ceil() as usize + 1;
+    let mut grid: Vec<Vec<u32>> = vec![vec![]; gm * gm];
+    let mut rects: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(n);
+    let mut attempts = 0usize;
+    while rects.len() < n && attempts < 200 * n.max(1) {
+        attempts += 1;
+        let w = r(s * rng.gen_range(0.4..1.6));
+        let h = r(s * rng.gen_range(0.4..1.6));
+        let x0 = r(rng.gen_range(0.0..(side - w)));
+        let y0 = r(rng.gen_range(0.0..(side - h)));
+        let (x1, y1) = (x0 + w, y0 + h);
+        let (ci, cj) = ((x0 / cell) as usize, (y0 / cell) as usize);
+        let mut ok = true;
+        'chk: for gi in ci.saturating_sub(1)..=(ci + 1).min(gm - 1) {
+            for gj in cj.saturating_sub(1)..=(cj + 1).min(gm - 1) {
+                for &k in &grid[gi * gm + gj] {
+                    let (a0, b0, a1, b1) = rects[k as usize];
+                    if a0.max(x0) < a1.min(x1) && b0.max(y0) < b1.min(y1) {
+                        ok = false;
+                        break 'chk;
+                    }
+                }
             }
-            let w = (s + rng.gen_range(-spread..spread)).min(cell * 0.98);
-            let h = (s + rng.gen_range(-spread..spread)).min(cell * 0.98);
-            let x0 = i as f64 * cell + rng.gen_range(0.0..(cell - w));
-            let y0 = j as f64 * cell + rng.gen_range(0.0..(cell - h));
-            // Round to 1/64 so that scenes survive a JSON round trip exactly.
-            let r = |v: f64| (v * 64.0).round() / 64.0;
-            let (x0, y0, x1, y1) = (r(x0), r(y0), r(x0 + w), r(y0 + h));
-            if x1 <= x0 || y1 <= y0 {
-                continue;
-            }
-            obstacles.push(Obstacle::new(Shape::Rect { min: p2(x0, y0), max: p2(x1, y1) }));
-            k += 1;
+        }
+        if ok {
+            grid[ci * gm + cj].push(rects.len() as u32);
+            rects.push((x0, y0, x1, y1));
         }
     }
-    let side = m as f64 * cell;
+    // Start and target: free lattice points near opposite corners, inside the field.
+    let free = |x: f64, y: f64| !rects.iter().any(|&(a0, b0, a1, b1)| x > a0 && x < a1 && y > b0 && y < b1);
+    let mut st = r(0.02 * side);
+    while !free(st, st) {
+        st += 0.25;
+    }
+    let mut tg = r(0.98 * side);
+    while !free(tg, tg) {
+        tg -= 0.25;
+    }
+    let obstacles = rects
+        .into_iter()
+        .map(|(x0, y0, x1, y1)| Obstacle::new(Shape::Rect { min: p2(x0, y0), max: p2(x1, y1) }))
+        .collect();
     Scene {
         name: format!("random-rects-{n}-{coverage}-{seed}"),
         dim: 2,
-        start: vec![-1.0, -1.0],
-        target: Target::Point(vec![side + 1.0, side + 1.0]),
+        start: vec![st, st],
+        target: Target::Point(vec![tg, tg]),
         bounds: None,
         obstacles,
         touching: Touching::Squeeze,

@@ -139,6 +139,7 @@ pub(crate) struct Search<'a> {
     pub goal: Goal,
     tree: RTree<NodeItem>,
     bbox: crate::geom::Aabb,
+    stats: (std::cell::Cell<usize>, std::cell::Cell<usize>),
 }
 
 const MARGIN: f64 = 1e-9;
@@ -192,7 +193,7 @@ impl<'a> Search<'a> {
         let tree = RTree::bulk_load(items);
         let pts: Vec<P2> = nodes.iter().map(|n| n.p).collect();
         let bbox = crate::geom::Aabb::of_points(&pts);
-        Search { dom, nodes, n_goal_nodes, goal, tree, bbox }
+        Search { dom, nodes, n_goal_nodes, goal, tree, bbox, stats: Default::default() }
     }
 
     #[inline]
@@ -241,6 +242,9 @@ impl<'a> Search<'a> {
                     }
                 }
                 path.reverse();
+                if std::env::var("MAPLESS_OPT_STATS").is_ok() {
+                    eprintln!("expanded {expanded} scanned {} legs {} nodes {}", self.stats.0.get(), self.stats.1.get(), n);
+                }
                 return SearchResult { path: Some(path), min_open_f: f, exhausted: false, expanded };
             }
             expanded += 1;
@@ -280,7 +284,7 @@ impl<'a> Search<'a> {
             occ.clear();
             let mut obit = self.dom.ob_tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]).peekable();
             let mut scanned = 0usize;
-            let mut next_check = 16usize;
+            let mut next_check = 8usize;
             let ncones = match mode {
                 Mode::Cones(k) => k.max(1),
                 Mode::Exact => 0,
@@ -290,8 +294,9 @@ impl<'a> Search<'a> {
             for (item, d2) in self.tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]) {
                 let w = item.data as usize;
                 scanned += 1;
+                self.stats.0.set(self.stats.0.get() + 1);
                 if scanned >= next_check {
-                    next_check *= 2;
+                    next_check = next_check * 3 / 2;
                     let r = d2.sqrt();
                     while let Some((ob, od2)) = obit.peek() {
                         if *od2 > d2 {
@@ -306,6 +311,7 @@ impl<'a> Search<'a> {
                     if self.covered(vp, r, a0, width, &occ) {
                         break;
                     }
+
                 }
                 if closed[w] || w == v {
                     continue;
@@ -341,6 +347,7 @@ impl<'a> Search<'a> {
                     }
                     continue;
                 }
+                self.stats.1.set(self.stats.1.get() + 1);
                 if !turn_ok(wp) || !self.dom.leg_ok(vp, wp, &mut scratch) {
                     continue;
                 }
@@ -430,7 +437,7 @@ impl<'a> Search<'a> {
         }
         iv.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.2.cmp(&a.2)));
         let (mut cur, mut cur_closed) = (0.0f64, false);
-        for (s, e, sc, ec) in iv {
+        for (s, e, sc, ec) in iv.iter().copied() {
             if !(s < cur || (s == cur && (sc || cur_closed))) {
                 return false;
             }

@@ -303,10 +303,9 @@ impl Domain {
         if p == q {
             return true;
         }
-        let env = AABB::from_corners([p.x.min(q.x), p.y.min(q.y)], [p.x.max(q.x), p.y.max(q.y)]);
         scratch.cand.clear();
         scratch.touch.clear();
-        for e in self.edges.locate_in_envelope_intersecting(&env) {
+        for e in self.edges.locate_with_selection_function(SegSelect::new(p, q)) {
             let ob = &self.obs[e.ob as usize];
             let (c, d) = ob.edge(e.k as usize);
             let o1 = o(p, q, c);
@@ -456,4 +455,58 @@ pub(crate) struct LegScratch {
     cand: Vec<EdgeItem>,
     touch: Vec<P2>,
     sec: Vec<Sector>,
+}
+
+/// R-tree selection of the boxes that a segment meets (a conservative slab test: boxes are
+/// inflated by a relative 1e-9, so nothing the segment touches is missed; the exact tests
+/// come after).
+struct SegSelect {
+    p: P2,
+    d: P2,
+    lo: [f64; 2],
+    hi: [f64; 2],
+    eps: f64,
+}
+
+impl SegSelect {
+    fn new(p: P2, q: P2) -> SegSelect {
+        let eps = 1e-9 * p.mag().max(q.mag());
+        SegSelect { p, d: q.sub(p), lo: [p.x.min(q.x) - eps, p.y.min(q.y) - eps], hi: [p.x.max(q.x) + eps, p.y.max(q.y) + eps], eps }
+    }
+    #[inline]
+    fn hits(&self, e: &AABB<[f64; 2]>) -> bool {
+        let (mn, mx) = (e.lower(), e.upper());
+        if mn[0] > self.hi[0] || mx[0] < self.lo[0] || mn[1] > self.hi[1] || mx[1] < self.lo[1] {
+            return false;
+        }
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for (pp, dd, a, b) in [(self.p.x, self.d.x, mn[0], mx[0]), (self.p.y, self.d.y, mn[1], mx[1])] {
+            let (a, b) = (a - self.eps, b + self.eps);
+            if dd == 0.0 {
+                if pp < a || pp > b {
+                    return false;
+                }
+            } else {
+                let (mut u, mut v) = ((a - pp) / dd, (b - pp) / dd);
+                if u > v {
+                    std::mem::swap(&mut u, &mut v);
+                }
+                t0 = t0.max(u - 1e-12);
+                t1 = t1.min(v + 1e-12);
+                if t0 > t1 {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+impl rstar::SelectionFunction<EdgeItem> for SegSelect {
+    fn should_unpack_parent(&self, envelope: &AABB<[f64; 2]>) -> bool {
+        self.hits(envelope)
+    }
+    fn should_unpack_leaf(&self, leaf: &EdgeItem) -> bool {
+        self.hits(&leaf.env)
+    }
 }

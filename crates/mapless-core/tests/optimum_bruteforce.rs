@@ -1,0 +1,270 @@
+//! d(S) against an independent brute force: every pair of vertices (all of them, convex or
+//! not) plus start and target, a visibility test written here with exact i128 integer
+//! arithmetic on integer-grid scenes (no code shared with mapless's geometry), then
+//! Dijkstra. 320 seeded random scenes mixing rects, convex and non-convex polygons and
+//! segments, with and without bounds, with touching obstacles (squeeze).
+
+use mapless_core::optimum::{optimum, OptimumKind};
+use mapless_core::Scene;
+use rand::{Rng, SeedableRng};
+use serde_json::{json, Value};
+
+type I = i128;
+
+#[derive(Clone, Debug)]
+enum Sh {
+    Poly(Vec<(I, I)>), // counter-clockwise or not: the brute force does not care
+    Seg((I, I), (I, I)),
+}
+
+fn orient(a: (I, I), b: (I, I), c: (I, I)) -> I {
+    ((b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)).signum()
+}
+
+fn on_closed(a: (I, I), b: (I, I), c: (I, I)) -> bool {
+    orient(a, b, c) == 0 && c.0 >= a.0.min(b.0) && c.0 <= a.0.max(b.0) && c.1 >= a.1.min(b.1) && c.1 <= a.1.max(b.1)
+}
+
+fn cross_properly(a: (I, I), b: (I, I), c: (I, I), d: (I, I)) -> bool {
+    orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0
+}
+
+/// Strictly inside a simple polygon (crossing number, exact; boundary points are not inside).
+fn strictly_inside(poly: &[(I, I)], m: (I, I)) -> bool {
+    let n = poly.len();
+    for i in 0..n {
+        if on_closed(poly[i], poly[(i + 1) % n], m) {
+            return false;
+        }
+    }
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if (a.1 > m.1) != (b.1 > m.1) {
+            // x of the crossing compared with m.x, exactly: sign of orient relative to edge direction.
+            let o = orient(a, b, m);
+            if (b.1 > a.1 && o > 0) || (b.1 < a.1 && o < 0) {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+/// Is the leg p→q free (squeeze rules, no turn constraints needed on these scenes)?
+/// All inputs already doubled, so that midpoints of inputs are integers after one more doubling.
+fn leg_free(shapes: &[Sh], p: (I, I), q: (I, I)) -> bool {
+    let mut splits: Vec<(I, I)> = vec![p, q];
+    for s in shapes {
+        match s {
+            Sh::Seg(c, d) => {
+                if cross_properly(p, q, *c, *d) {
+                    return false;
+                }
+            }
+            Sh::Poly(v) => {
+                for i in 0..v.len() {
+                    let (c, d) = (v[i], v[(i + 1) % v.len()]);
+                    if cross_properly(p, q, c, d) {
+                        return false;
+                    }
+                    if on_closed(p, q, c) {
+                        splits.push(c);
+                    }
+                }
+            }
+        }
+    }
+    let dir = (q.0 - p.0, q.1 - p.1);
+    splits.sort_by_key(|c| (c.0 - p.0) * dir.0 + (c.1 - p.1) * dir.1);
+    splits.dedup();
+    for w in splits.windows(2) {
+        let m2 = (w[0].0 + w[1].0, w[0].1 + w[1].1); // twice the midpoint
+        for s in shapes {
+            if let Sh::Poly(v) = s {
+                let v2: Vec<(I, I)> = v.iter().map(|c| (2 * c.0, 2 * c.1)).collect();
+                if strictly_inside(&v2, m2) {
+                    return false;
+                }
+            }
+        }
+    }
+    true
+}
+
+fn brute(shapes: &[Sh], s: (I, I), t: (I, I)) -> Option<f64> {
+    let mut pts = vec![s, t];
+    for sh in shapes {
+        match sh {
+            Sh::Poly(v) => pts.extend(v.iter().copied()),
+            Sh::Seg(a, b) => {
+                pts.push(*a);
+                pts.push(*b);
+            }
+        }
+    }
+    let n = pts.len();
+    let d = |i: usize, j: usize| (((pts[i].0 - pts[j].0) as f64).powi(2) + ((pts[i].1 - pts[j].1) as f64).powi(2)).sqrt();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut done = vec![false; n];
+    dist[0] = 0.0;
+    for _ in 0..n {
+        let mut u = usize::MAX;
+        for i in 0..n {
+            if !done[i] && dist[i].is_finite() && (u == usize::MAX || dist[i] < dist[u]) {
+                u = i;
+            }
+        }
+        if u == usize::MAX {
+            break;
+        }
+        done[u] = true;
+        if u == 1 {
+            return Some(dist[1]);
+        }
+        for v in 0..n {
+            if !done[v] && dist[u] + d(u, v) < dist[v] && leg_free(shapes, pts[u], pts[v]) {
+                dist[v] = dist[u] + d(u, v);
+            }
+        }
+    }
+    None
+}
+
+const C: i64 = 6; // cell size
+
+fn random_shape(rng: &mut impl Rng, cx: i64, cy: i64) -> Option<Sh> {
+    let p = |x: i64, y: i64| ((cx + x) as I, (cy + y) as I);
+    match rng.gen_range(0..9) {
+        0 | 1 | 2 => {
+            // rect; touches the cell border (and so maybe a neighbour) with some probability
+            let x0 = rng.gen_range(0..3);
+            let y0 = rng.gen_range(0..3);
+            let x1 = rng.gen_range(x0 + 1..=C);
+            let y1 = rng.gen_range(y0 + 1..=C);
+            Some(Sh::Poly(vec![p(x0, y0), p(x1, y0), p(x1, y1), p(x0, y1)]))
+        }
+        3 => {
+            // triangle, random orientation (the scene stores it as given)
+            loop {
+                let v: Vec<(I, I)> = (0..3).map(|_| p(rng.gen_range(0..=C), rng.gen_range(0..=C))).collect();
+                if orient(v[0], v[1], v[2]) != 0 {
+                    return Some(Sh::Poly(v));
+                }
+            }
+        }
+        4 => {
+            // convex quad: a diamond with integer corners
+            let (mx, my) = (rng.gen_range(2..=4), rng.gen_range(2..=4));
+            let (a, b) = (rng.gen_range(1..=2), rng.gen_range(1..=2));
+            Some(Sh::Poly(vec![p(mx, my - b), p(mx + a, my), p(mx, my + b), p(mx - a, my)]))
+        }
+        5 => {
+            // L shape (non-convex), in one of four rotations, with a collinear extra vertex
+            let mut v = vec![p(1, 1), p(3, 1), p(5, 1), p(5, 2), p(2, 2), p(2, 5), p(1, 5)];
+            let k = rng.gen_range(0..4);
+            for c in v.iter_mut() {
+                let (x, y) = (c.0 - cx as I - 3, c.1 - cy as I - 3);
+                let (x, y) = match k {
+                    0 => (x, y),
+                    1 => (-y, x),
+                    2 => (-x, -y),
+                    _ => (y, -x),
+                };
+                *c = (x + cx as I + 3, y + cy as I + 3);
+            }
+            Some(Sh::Poly(v))
+        }
+        6 => {
+            // U shape (non-convex)
+            Some(Sh::Poly(vec![p(0, 0), p(5, 0), p(5, 5), p(4, 5), p(4, 1), p(1, 1), p(1, 5), p(0, 5)]))
+        }
+        7 => {
+            // segment strictly inside the cell (touches nothing)
+            loop {
+                let a = p(rng.gen_range(1..=5), rng.gen_range(1..=5));
+                let b = p(rng.gen_range(1..=5), rng.gen_range(1..=5));
+                if a != b {
+                    return Some(Sh::Seg(a, b));
+                }
+            }
+        }
+        _ => None,
+    }
+}
+
+fn to_scene(shapes: &[Sh], s: (I, I), t: (I, I), bounds: Option<i64>, off: f64) -> Option<Scene> {
+    let f = |c: (I, I)| json!([c.0 as f64 + off, c.1 as f64 + off]);
+    let obs: Vec<Value> = shapes
+        .iter()
+        .map(|sh| match sh {
+            Sh::Poly(v) => json!({"kind": "polygon", "vertices": v.iter().map(|c| f(*c)).collect::<Vec<_>>()}),
+            Sh::Seg(a, b) => json!({"kind": "segment", "from": f(*a), "to": f(*b)}),
+        })
+        .collect();
+    let mut v = json!({
+        "format": "mapless/scene@1", "start": f(s), "target": {"kind": "point", "at": f(t)}, "obstacles": obs
+    });
+    if let Some(b) = bounds {
+        v["bounds"] = json!({"min": [off, off], "max": [b as f64 + off, b as f64 + off]});
+    }
+    Scene::from_value(&v).ok()
+}
+
+#[test]
+fn agrees_with_brute_force_on_320_random_scenes() {
+    let mut checked = 0;
+    let mut unreachable = 0;
+    let mut detours = 0;
+    let mut seed = 0u64;
+    let mut failures = vec![];
+    while checked < 320 {
+        seed += 1;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let k = rng.gen_range(2..=4) as i64;
+        let mut shapes = vec![];
+        for i in 0..k {
+            for j in 0..k {
+                if let Some(s) = random_shape(&mut rng, i * C, j * C) {
+                    shapes.push(s);
+                }
+            }
+        }
+        let side = k * C;
+        let bounds = if rng.gen_bool(0.4) { Some(side) } else { None };
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| ((rng.gen_range(0..=side)) as I, (rng.gen_range(0..=side)) as I);
+        let (s, t) = (pick(&mut rng), pick(&mut rng));
+        let off = if seed % 5 == 0 { 1e6 } else { 0.0 };
+        let Some(scene) = to_scene(&shapes, s, t, bounds, off) else { continue };
+        // brute force on doubled coordinates (translation-free lengths, halved back)
+        let dbl: Vec<Sh> = shapes
+            .iter()
+            .map(|sh| match sh {
+                Sh::Poly(v) => Sh::Poly(v.iter().map(|c| (2 * c.0, 2 * c.1)).collect()),
+                Sh::Seg(a, b) => Sh::Seg((2 * a.0, 2 * a.1), (2 * b.0, 2 * b.1)),
+            })
+            .collect();
+        let want = brute(&dbl, (2 * s.0, 2 * s.1), (2 * t.0, 2 * t.1)).map(|d| d / 2.0);
+        let got = optimum(&scene).unwrap();
+        checked += 1;
+        match want {
+            None => {
+                unreachable += 1;
+                if got.kind != OptimumKind::Unreachable {
+                    failures.push(format!("seed {seed}: brute says unreachable, got {:?} {}", got.kind, got.length));
+                }
+            }
+            Some(w) => {
+                if w > scene.n() + 1e-6 {
+                    detours += 1;
+                }
+                if got.kind != OptimumKind::Exact || (got.length - w).abs() > 1e-9 * w.max(1.0) {
+                    failures.push(format!("seed {seed}: brute {w}, got {:?} {} path {:?}", got.kind, got.length, got.path));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
+    eprintln!("{checked} scenes, {unreachable} unreachable, {detours} with a detour");
+    assert!(detours >= 100, "too few scenes where the obstacles matter: {detours}");
+}
