@@ -11,6 +11,9 @@ Each subcommand is one function registered in :data:`COMMANDS` with :func:`comma
         ...
         return 0
 
+A subcommand that lives in another module (say ``mapless/bench/cli.py``) registers itself the
+same way; list that module in :data:`COMMAND_MODULES` so that it is imported before parsing.
+
 Bad input never shows a traceback: every :class:`mapless.MaplessError`, OSError and JSON error
 becomes ONE line on stderr, ``mapless: error: FILE: what``, and exit code 2.
 """
@@ -57,6 +60,9 @@ class Command:
 
 #: name -> Command, in the order registered (the order `mapless --help` lists them).
 COMMANDS: Dict[str, Command] = {}
+
+#: Modules whose import registers more subcommands (with @command), imported by build_parser.
+COMMAND_MODULES: List[str] = []
 
 
 def command(name: str, help: str, configure: Optional[Callable[[argparse.ArgumentParser], None]] = None):
@@ -310,7 +316,12 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    import importlib
+
     from . import __version__
+
+    for module in COMMAND_MODULES:
+        importlib.import_module(module)
 
     parser = _Parser(prog="mapless", description="Navigation in unfamiliar geometric terrain.")
     parser.add_argument("--version", action="version", version=f"mapless {__version__}")
