@@ -5,6 +5,7 @@
 //! (hidden truth, motions, sensors, odometer, budget) → [`robot::Robot`] (the only door a
 //! strategy gets) → [`strategy::Strategy`] → [`run::RunResult`].
 
+pub mod adversary;
 pub mod error;
 pub mod gen;
 pub mod geom;

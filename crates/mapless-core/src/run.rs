@@ -122,6 +122,18 @@ impl RunResult {
 
 /// Run a strategy on a scene.
 pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
+    run_with(scene, cfg, None)
+}
+
+/// Run a strategy on a scene that an online adversary builds while the robot moves (the
+/// lower-bound constructions, [`crate::adversary`]). The result carries the scene as it ended
+/// (`final_scene`: the committed obstacles), so d(S) is computed offline and the run replays as a
+/// static scene.
+pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn crate::world::Adversary>) -> Result<RunResult> {
+    run_with(scene, cfg, Some(adversary))
+}
+
+fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::world::Adversary>>) -> Result<RunResult> {
     let info = find(&cfg.strategy)?;
     if !info.sensors.contains(&cfg.sensor) {
         return Err(Error::Config(format!(
@@ -133,6 +145,10 @@ pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
     let params = info.resolve(&cfg.params)?;
     let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
     let mut world = World::new(scene, cfg.sensor, budget)?;
+    let adversarial = adversary.is_some();
+    if let Some(a) = adversary {
+        world = world.with_adversary(a);
+    }
     let mut strategy = (info.build)(&params);
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let outcome = {
@@ -169,6 +185,10 @@ pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
         reveals: world.reveals().to_vec(),
         assumptions_met: scene.assumptions_met(),
         optimum: None,
-        final_scene: None,
+        final_scene: adversarial.then(|| {
+            let mut fs = scene.clone();
+            fs.obstacles = world.committed().to_vec();
+            fs
+        }),
     })
 }

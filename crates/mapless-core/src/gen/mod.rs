@@ -38,6 +38,13 @@ pub fn families() -> Vec<FamilyInfo> {
     };
     let mut wall = rect_params(0.25);
     wall.push(ParamSpec::float("span", 2.0, Some(0.1), None, "obstacles cover y in [−span·n, span·n]"));
+    wall.push(ParamSpec::float(
+        "angle",
+        0.0,
+        Some(-360.0),
+        Some(360.0),
+        "direction of the wall's normal in degrees (0: the wall x = n; others tilt it, Theorem 2.4)",
+    ));
     let room = rect_params(0.3);
     let mut point = rect_params(0.25);
     point.push(ParamSpec::choice("direction", &["random", "ne", "e"], "random", "where t lies from s (at distance n)"));
@@ -250,10 +257,29 @@ pub fn generate(family: &str, n: f64, seed: u64, params: &Map<String, Value>) ->
     match family {
         "rects-wall" => {
             let span = fget(&m, "span") * n;
+            let angle = fget(&m, "angle");
             let mut pl = Placer::new((n / 8.0).max(2.0), vec![p2(0.0, 0.0)]);
-            scatter(&mut rng, &mut pl, rect(0.5, -span, n - 0.5, span), &m, n, 0.25);
-            let wall = Target::Wall { point: vec![n, 0.0], normal: vec![1.0, 0.0] };
-            build(name, p2(0.0, 0.0), wall, None, &pl.rects)
+            if angle == 0.0 {
+                scatter(&mut rng, &mut pl, rect(0.5, -span, n - 0.5, span), &m, n, 0.25);
+                let wall = Target::Wall { point: vec![n, 0.0], normal: vec![1.0, 0.0] };
+                return build(name, p2(0.0, 0.0), wall, None, &pl.rects);
+            }
+            // A tilted wall through n·u, normal u: obstacles in a box around s and the foot,
+            // kept on the start's side of the wall.
+            let a = angle.to_radians();
+            let u = p2(a.cos(), a.sin());
+            let foot = u.scale(n);
+            let lo = p2(foot.x.min(0.0) - span / 2.0, foot.y.min(0.0) - span / 2.0);
+            let hi = p2(foot.x.max(0.0) + span / 2.0, foot.y.max(0.0) + span / 2.0);
+            scatter(&mut rng, &mut pl, Aabb::new(lo, hi), &m, n, 0.25);
+            let keep: Vec<Aabb> = pl
+                .rects
+                .iter()
+                .copied()
+                .filter(|r| r.corners().iter().all(|c| c.x * u.x + c.y * u.y < n - 0.5))
+                .collect();
+            let wall = Target::Wall { point: vec![foot.x, foot.y], normal: vec![u.x, u.y] };
+            build(name, p2(0.0, 0.0), wall, None, &keep)
         }
         "rects-room" => {
             let b = rect(0.0, 0.0, 2.0 * n, 2.0 * n);

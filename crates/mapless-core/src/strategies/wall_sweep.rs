@@ -210,8 +210,9 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                     if cx.is_finite() {
                         conds.push(Until::X(cx));
                     }
-                    let i = nav.follow(side_toward(&f, via), &conds)?;
+                    let res = nav.follow(side_toward(&f, via), &conds);
                     st.rule1 += nav.xy_from(k).1;
+                    let i = res?;
                     return Ok(i == 1);
                 }
                 if rect.max.y > edge_hi && rect.min.y < edge_lo {
@@ -226,8 +227,9 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 st.rule3_count += 1;
                 let bound = if s.south { edge_lo } else { edge_hi };
                 let k = nav.trace_len();
-                let i = nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)])?;
+                let res = nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)]);
                 st.rule3 += nav.xy_from(k).1;
+                let i = res?;
                 if i == 0 {
                     return Ok(false); // at the corner: go on east
                 }
@@ -241,11 +243,12 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 let caps = [s.tau.min(to_edge.max(0.0)), s.tau];
                 let k = nav.trace_len();
                 let c = if caps[0] > 0.0 || caps[1] > 0.0 {
-                    doubling_corner(nav, sweep_dir, caps)?
+                    doubling_corner(nav, sweep_dir, caps)
                 } else {
-                    None
+                    Ok(None)
                 };
                 st.search += nav.xy_from(k).1;
+                let c = c?;
                 if let Some(c) = c {
                     if c.dist < s.tau {
                         // Rule 1 through the corner found; back to (x + w, y_hit of this contact).
@@ -256,10 +259,11 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                         if cx.is_finite() {
                             conds.push(Until::X(cx));
                         }
-                        let i = nav.follow(c.side, &conds)?;
+                        let res = nav.follow(c.side, &conds);
                         let (_, v) = nav.xy_from(k);
                         st.rule1 += v + c.dist;
                         st.search -= c.dist;
+                        let i = res?;
                         return Ok(i == 1);
                     }
                 }
@@ -274,7 +278,11 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                     true
                 } else {
                     let f = nav.feel()?.ok_or_else(|| End::Failed("wall-sweep: lost contact".into()))?;
-                    nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)])? == 1
+                    let res = nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)]);
+                    if res.is_err() {
+                        st.rule3 += nav.xy_from(k).1;
+                    }
+                    res? == 1
                 };
                 if !reached_edge {
                     st.rule3 += nav.xy_from(k).1;
@@ -283,8 +291,9 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 // At the window's edge: does the obstacle span the window (Rule 2)?
                 let other = if s.south { edge_hi } else { edge_lo };
                 let f = nav.feel()?.ok_or_else(|| End::Failed("wall-sweep: lost contact".into()))?;
-                let i = nav.follow(side_toward(&f, against), &[Until::Corner, Until::Y(other)])?;
+                let res = nav.follow(side_toward(&f, against), &[Until::Corner, Until::Y(other)]);
                 st.rule3 += nav.xy_from(k).1;
+                let i = res?;
                 if i == 1 {
                     st.rule2_count += 1;
                     s.double(st, "rule2");

@@ -1,0 +1,110 @@
+//! The shared building blocks on their own: the doubling walk's 9d + 2 (§5, Baeza-Yates et al.),
+//! greedy paths' monotonicity, frames.
+mod common;
+use mapless_core::geom::p2;
+use mapless_core::robot::Robot;
+use mapless_core::strategies::blocks::{doubling_corner, greedy, is_monotone_se, Dir, Frame, Limits, Mv, Nav};
+use mapless_core::world::{Budget, World};
+use mapless_core::*;
+
+fn one_rect(lo: f64, hi: f64) -> Scene {
+    let json = format!(
+        r#"{{"format":"mapless/scene@1","name":"d","dim":2,"start":[-1,0],
+        "target":{{"kind":"wall","point":[50,0],"normal":[1,0]}},
+        "obstacles":[{{"kind":"rect","min":[0,{lo}],"max":[1,{hi}]}}]}}"#
+    );
+    Scene::from_json(&json).unwrap()
+}
+
+/// Walk from the contact point to a corner; returns (walked, nearest corner distance).
+fn doubling_cost(lo: f64, hi: f64, first: Dir) -> (f64, f64) {
+    let s = one_rect(lo, hi);
+    let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
+    let mut r = Robot::new(&mut w);
+    let mut nav = Nav::new(&mut r, Frame::IDENTITY);
+    match nav.move_to(p2(10.0, 0.0)).unwrap() {
+        Mv::Contact(_) => {}
+        other => panic!("expected a contact, got {other:?}"),
+    }
+    let w0 = nav.walked();
+    let c = doubling_corner(&mut nav, first, [f64::INFINITY, f64::INFINITY]).unwrap().expect("a corner");
+    let walked = nav.walked() - w0;
+    let d = hi.min(-lo);
+    assert!(c.dist <= 4.0 * d + 1.0, "found a corner at {} for nearest {d}", c.dist);
+    (walked, d)
+}
+
+#[test]
+fn doubling_walk_costs_at_most_9d_plus_2() {
+    let mut rng = common::Rng(7);
+    let mut worst: f64 = 0.0;
+    let mut cases = 0;
+    // Systematic: d from 1/64 to 1000 on a log grid, the far corner 1..100 times farther, both
+    // ways round, both first directions.
+    let mut d: f64 = 1.0 / 64.0;
+    while d <= 1000.0 {
+        for far_mul in [1.0, 1.5, 3.0, 100.0] {
+            for near_north in [false, true] {
+                for first in [Dir::N, Dir::S] {
+                    let far = (d * far_mul).max(d);
+                    let (lo, hi) = if near_north { (-far, d) } else { (-d, far) };
+                    let (walked, dd) = doubling_cost(lo, hi, first);
+                    assert!(walked <= 9.0 * dd + 2.0 + 1e-9, "d={dd} far={far} first={first:?}: walked {walked} > 9d+2");
+                    worst = worst.max((walked - 2.0) / dd);
+                    cases += 1;
+                }
+            }
+        }
+        d *= 1.37;
+    }
+    // Random.
+    for _ in 0..500 {
+        let d = (rng.range(-6.0, 7.0)).exp2();
+        let far = d * rng.range(1.0, 50.0);
+        let (lo, hi) = if rng.f() < 0.5 { (-far, d) } else { (-d, far) };
+        let first = if rng.f() < 0.5 { Dir::N } else { Dir::S };
+        let (walked, dd) = doubling_cost(lo, hi, first);
+        assert!(walked <= 9.0 * dd + 2.0 + 1e-9, "random d={dd}: walked {walked} > 9d+2");
+        cases += 1;
+    }
+    eprintln!("doubling walk: {cases} cases, worst (walked − 2)/d = {worst:.3} (bound 9)");
+}
+
+#[test]
+fn doubling_walk_respects_caps() {
+    let (lo, hi) = (-50.0, 60.0);
+    let s = one_rect(lo, hi);
+    let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
+    let mut r = Robot::new(&mut w);
+    let mut nav = Nav::new(&mut r, Frame::IDENTITY);
+    nav.move_to(p2(10.0, 0.0)).unwrap();
+    let c = doubling_corner(&mut nav, Dir::S, [5.0, 7.0]).unwrap();
+    assert!(c.is_none());
+    let y = nav.pos().y;
+    assert!((y + 5.0).abs() < 1e-9 || (y - 7.0).abs() < 1e-9, "stopped at y = {y}");
+}
+
+#[test]
+fn greedy_paths_are_monotone_in_every_frame() {
+    for seed in 0..40 {
+        let s = gen::generate("rects-point", 30.0, seed, &serde_json::Map::new()).unwrap();
+        for f in Frame::all() {
+            for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                let mut w = World::new(&s, sensor, Budget { max_distance: 1e7, max_motions: 1_000_000 }).unwrap();
+                let mut r = Robot::new(&mut w);
+                let mut nav = Nav::new(&mut r, f);
+                let p = nav.pos();
+                let g = greedy(&mut nav, Dir::E, Dir::S, Limits { a: Some(p.x + 25.0), b: Some(-p.y + 25.0), path: None, far: 0.0 });
+                let g = match g {
+                    Ok(g) => g,
+                    Err(mapless_core::strategies::blocks::End::Reached) => continue,
+                    Err(e) => panic!("seed {seed} {f:?}: {e:?}"),
+                };
+                // East-south: x never decreases, y never increases.
+                assert!(is_monotone_se(&g.points, 1e-9), "seed {seed}: not monotone {:?}", g.points);
+                let tr: Vec<(f64, f64)> = w.trace().iter().map(|p| (p.x, p.y)).collect();
+                assert!(common::penetration(&s, &tr, 1e-9).is_none());
+            }
+        }
+    }
+}
