@@ -2,15 +2,21 @@
 //!
 //!     cargo run --release -p mapless-core --example optimum_time -- SCENE.json [...]
 //!     cargo run --release -p mapless-core --example optimum_time -- --random N [SEED]
+//!     (--bounds first: force bounds mode, exact_limit = 0)
 //!
 //! Prints one JSON object per scene: name, obstacles, seconds, optimum, kind, path.
 
-use mapless_core::optimum::{optimum, random_rects};
+use mapless_core::optimum::{optimum_with, random_rects, OptimumOptions};
 use mapless_core::Scene;
 use std::time::Instant;
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let mut opts = OptimumOptions::default();
+    if args.first().map(|s| s.as_str()) == Some("--bounds") {
+        args.remove(0);
+        opts.exact_limit = 0;
+    }
     let mut scenes = vec![];
     if args.first().map(|s| s.as_str()) == Some("--random") {
         let n: usize = args[1].parse().expect("N");
@@ -24,7 +30,7 @@ fn main() {
     }
     for s in scenes {
         let t = Instant::now();
-        let o = optimum(&s).expect("optimum");
+        let o = optimum_with(&s, &opts).expect("optimum");
         let secs = t.elapsed().as_secs_f64();
         let mut v = o.to_value();
         v["name"] = serde_json::json!(s.name);

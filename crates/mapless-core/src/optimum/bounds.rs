@@ -5,7 +5,9 @@
 //!   the nearest visible, taut vertex in each of `cones` equal angular cones, in the spirit
 //!   of Clarkson's construction). Every leg passes the same exact validity test as the exact
 //!   search, so the path is obstacle-free and its length is an upper bound. If the cone
-//!   graph finds no path, upper is +∞ (no claim).
+//!   graph finds no path, upper is +∞ (no claim). The search is weighted A* (f = g + 1.5·h),
+//!   which expands fewer vertices; it changes only how good the upper bound is, not its
+//!   validity.
 //! - lower: the smallest f = g + h on the open list of the exact A* stopped after a budget
 //!   of expansions. With a consistent heuristic, an optimal path always has a vertex on the
 //!   open list with g exact, so min f ≤ d(S). It is at least the straight-line distance
@@ -18,6 +20,9 @@ use crate::scene::Scene;
 
 /// Expansions of the exact search spent on the lower bound.
 pub(crate) const LOWER_BUDGET: usize = 2_000;
+/// Heuristic weight of the upper-bound search (weighted A*: fewer expansions, any path it
+/// returns is still a real path).
+pub(crate) const UPPER_WEIGHT: f64 = 1.5;
 
 pub(crate) fn bracket(search: &Search, _scene: &Scene, opts: &OptimumOptions) -> Optimum {
     let h0 = search.goal.h(search.nodes[0].p);
@@ -30,7 +35,7 @@ pub(crate) fn bracket(search: &Search, _scene: &Scene, opts: &OptimumOptions) ->
         return Optimum { kind: OptimumKind::Bounds, length: len, lower: len, upper: len, path };
     }
     let lower = h0.max(lo.min_open_f);
-    let up = search.run(Mode::Cones(opts.cones.max(1)), usize::MAX);
+    let up = search.run_w(Mode::Cones(opts.cones.max(1)), usize::MAX, UPPER_WEIGHT);
     match up.path {
         Some(path) => {
             let len = polyline_length(&path);

@@ -202,6 +202,11 @@ impl<'a> Search<'a> {
     }
 
     pub fn run(&self, mode: Mode, budget: usize) -> SearchResult {
+        self.run_w(mode, budget, 1.0)
+    }
+
+    /// `weight` > 1: weighted A* (f = g + weight·h), for the upper bound only.
+    pub fn run_w(&self, mode: Mode, budget: usize, weight: f64) -> SearchResult {
         let n = self.nodes.len();
         let goal_idx = n; // virtual: a perpendicular foot on a wall
         let mut g = vec![f64::INFINITY; n + 1];
@@ -211,7 +216,7 @@ impl<'a> Search<'a> {
         let mut heap = BinaryHeap::new();
         let start = self.nodes[0].p;
         g[0] = 0.0;
-        heap.push(HeapItem { f: self.goal.h(start), g: 0.0, idx: 0 });
+        heap.push(HeapItem { f: weight * self.goal.h(start), g: 0.0, idx: 0 });
         let mut scratch = LegScratch::default();
         let mut occ: Vec<(f64, f64, f64)> = Vec::new();
         let mut expanded = 0usize;
@@ -280,6 +285,7 @@ impl<'a> Search<'a> {
                     heap.push(HeapItem { f: gf, g: gf, idx: goal_idx as u32 });
                 }
             }
+
             let (a0, width) = cone.angles();
             occ.clear();
             let mut obit = self.dom.ob_tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]).peekable();
@@ -291,6 +297,16 @@ impl<'a> Search<'a> {
             };
             best_cone.clear();
             best_cone.resize(ncones, (f64::INFINITY, u32::MAX));
+            // Cones outside the taut cone can never be filled: count them as done.
+            for c in 0..ncones {
+                let cs = c as f64 * 2.0 * PI / ncones as f64;
+                let ce = cs + 2.0 * PI / ncones as f64;
+                let rel = wrap2pi(cs - a0);
+                let overlaps = rel <= width || rel + (ce - cs) >= 2.0 * PI;
+                if !overlaps {
+                    best_cone[c].0 = -1.0;
+                }
+            }
             for (item, d2) in self.tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]) {
                 let w = item.data as usize;
                 scanned += 1;
@@ -353,7 +369,7 @@ impl<'a> Search<'a> {
                 }
                 g[w] = gw;
                 parent[w] = v as u32;
-                heap.push(HeapItem { f: gw + self.goal.h(wp), g: gw, idx: w as u32 });
+                heap.push(HeapItem { f: gw + weight * self.goal.h(wp), g: gw, idx: w as u32 });
             }
             if ncones > 0 {
                 for &(dw, w) in best_cone.iter() {
@@ -365,7 +381,7 @@ impl<'a> Search<'a> {
                     if gw < g[w] {
                         g[w] = gw;
                         parent[w] = v as u32;
-                        heap.push(HeapItem { f: gw + self.goal.h(self.nodes[w].p), g: gw, idx: w as u32 });
+                        heap.push(HeapItem { f: gw + weight * self.goal.h(self.nodes[w].p), g: gw, idx: w as u32 });
                     }
                 }
             }
