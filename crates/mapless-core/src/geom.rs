@@ -251,6 +251,38 @@ impl Aabb {
     }
 }
 
+/// An entry of an R-tree (`rstar`): an item's number and its box.
+#[derive(Clone, Copy, Debug)]
+pub struct IndexedBox {
+    pub idx: usize,
+    pub env: rstar::AABB<[f64; 2]>,
+}
+
+impl IndexedBox {
+    pub fn new(idx: usize, b: &Aabb) -> IndexedBox {
+        IndexedBox { idx, env: b.to_rstar() }
+    }
+}
+
+impl rstar::RTreeObject for IndexedBox {
+    type Envelope = rstar::AABB<[f64; 2]>;
+    fn envelope(&self) -> Self::Envelope {
+        self.env
+    }
+}
+
+impl rstar::PointDistance for IndexedBox {
+    fn distance_2(&self, point: &[f64; 2]) -> f64 {
+        self.env.distance_2(point)
+    }
+}
+
+impl Aabb {
+    pub fn to_rstar(&self) -> rstar::AABB<[f64; 2]> {
+        rstar::AABB::from_corners(self.min.to_array(), self.max.to_array())
+    }
+}
+
 /// Length of a polyline.
 pub fn polyline_length(pts: &[P2]) -> f64 {
     pts.windows(2).map(|w| w[0].dist(w[1])).sum()
@@ -313,16 +345,36 @@ mod tests {
             let a = p2(off + 0.1, off + 0.1);
             let b = p2(off + 0.3, off + 0.3);
             let c = p2(off + 0.7, off + 0.7);
-            // In floating point these are not all exactly collinear after the offset, but the
-            // predicate must agree with the exact determinant of the rounded inputs.
-            let naive = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-            let _ = naive;
+            // The rounded inputs need not be collinear; whatever the exact sign, swapping b and
+            // c must flip it, and cyclic rotation must keep it (properties a naive determinant
+            // breaks near collinearity).
             let exact = orient(a, b, c);
-            // Recompute with integers scaled: all inputs are exact multiples of 2^-k; use
-            // the symmetric property instead: swapping b and c must flip the sign.
             assert_eq!(orient(a, c, b), exact.reverse());
-            let d = p2(off + 0.3, off + 0.30000001);
+            assert_eq!(orient(b, c, a), exact);
+            let d = p2(off + 0.3, off + 0.3 + 1e-6);
             assert_eq!(orient(a, b, d), Ordering::Greater);
+        }
+    }
+
+    #[test]
+    fn orient_agrees_with_exact_integer_arithmetic_on_shifted_grids() {
+        // Points on an integer grid shifted by 2^20 (about 1e6): f64 holds them exactly, and
+        // i128 arithmetic gives the true sign to compare with.
+        let mut s = 12345u64;
+        let mut next = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((s >> 33) % 2001) as i64 - 1000
+        };
+        let off: i64 = 1 << 20;
+        for _ in 0..20000 {
+            let (ax, ay, bx, by) = (next() + off, next() + off, next() + off, next() + off);
+            // c on or next to the line a-b to stress near-collinear cases.
+            let k = next();
+            let (cx, cy) = (ax + k * (bx - ax) / 7, ay + k * (by - ay) / 7 + (next() % 2));
+            let det = (bx - ax) as i128 * (cy - ay) as i128 - (by - ay) as i128 * (cx - ax) as i128;
+            let want = det.cmp(&0);
+            let got = orient(p2(ax as f64, ay as f64), p2(bx as f64, by as f64), p2(cx as f64, cy as f64));
+            assert_eq!(got, want);
         }
     }
 

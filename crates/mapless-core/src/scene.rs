@@ -2,8 +2,8 @@
 //! that name the place, validation, and writing back (unknown fields are kept).
 
 use crate::error::{Error, Result};
-use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, P2};
-use rstar::{RTree, RTreeObject, AABB};
+use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, IndexedBox, P2};
+use rstar::RTree;
 use serde_json::{json, Map, Value};
 use std::cmp::Ordering;
 
@@ -634,31 +634,12 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
     Ok(())
 }
 
-struct Env {
-    idx: usize,
-    env: AABB<[f64; 2]>,
-}
-
-impl RTreeObject for Env {
-    type Envelope = AABB<[f64; 2]>;
-    fn envelope(&self) -> Self::Envelope {
-        self.env
-    }
-}
-
 fn check_overlaps(obs: &[Obstacle]) -> Result<()> {
-    let items: Vec<Env> = obs
-        .iter()
-        .enumerate()
-        .map(|(idx, o)| {
-            let b = o.aabb();
-            Env { idx, env: AABB::from_corners(b.min.to_array(), b.max.to_array()) }
-        })
-        .collect();
+    let items: Vec<IndexedBox> = obs.iter().enumerate().map(|(idx, o)| IndexedBox::new(idx, &o.aabb())).collect();
     let tree = RTree::bulk_load(items);
     for (i, o) in obs.iter().enumerate() {
         let b = o.aabb();
-        for e in tree.locate_in_envelope_intersecting(&AABB::from_corners(b.min.to_array(), b.max.to_array())) {
+        for e in tree.locate_in_envelope_intersecting(&b.to_rstar()) {
             let j = e.idx;
             if j <= i {
                 continue;

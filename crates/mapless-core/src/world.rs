@@ -24,10 +24,10 @@
 //! edge that solids share (the bounds count): the test looks at the boundary rays of all solids
 //! at each touching point on the motion.
 
-use crate::geom::{between, cmp_angle, on_segment, orient, orient_i, p2, Aabb, P2};
+use crate::geom::{between, on_segment, orient, orient_i, p2, Aabb, IndexedBox, P2};
 use crate::scene::{Obstacle, Scene, Target, Touching};
 use crate::sensor::{KnownObstacle, SensorKind, Touch};
-use rstar::{RTree, RTreeObject, AABB};
+use rstar::RTree;
 use std::cmp::Ordering;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -108,32 +108,10 @@ struct Wedge {
     r2: P2,
 }
 
-struct Env {
-    idx: usize,
-    env: AABB<[f64; 2]>,
-}
-
-impl RTreeObject for Env {
-    type Envelope = AABB<[f64; 2]>;
-    fn envelope(&self) -> Self::Envelope {
-        self.env
-    }
-}
-
-impl rstar::PointDistance for Env {
-    fn distance_2(&self, point: &[f64; 2]) -> f64 {
-        self.env.distance_2(point)
-    }
-}
-
-fn env_of(b: &Aabb) -> AABB<[f64; 2]> {
-    AABB::from_corners(b.min.to_array(), b.max.to_array())
-}
-
 /// The obstacles as solids, with a spatial index. Adversaries add solids while the robot moves.
 pub struct SolidSet {
     solids: Vec<Solid>,
-    tree: RTree<Env>,
+    tree: RTree<IndexedBox>,
     outside: Option<usize>,
     /// Median obstacle diameter: the first chunk length of incremental segment queries.
     chunk: f64,
@@ -143,7 +121,7 @@ impl SolidSet {
     pub fn from_scene(scene: &Scene) -> SolidSet {
         let mut solids: Vec<Solid> =
             scene.obstacles.iter().enumerate().map(|(i, o)| Solid::from_obstacle(o, i)).collect();
-        let items: Vec<Env> = solids.iter().enumerate().map(|(idx, s)| Env { idx, env: env_of(&s.aabb) }).collect();
+        let items: Vec<IndexedBox> = solids.iter().enumerate().map(|(idx, s)| IndexedBox::new(idx, &s.aabb)).collect();
         let tree = RTree::bulk_load(items);
         let mut diam: Vec<f64> = solids.iter().map(|s| s.aabb.width().max(s.aabb.height())).collect();
         let chunk = if diam.is_empty() {
@@ -164,7 +142,7 @@ impl SolidSet {
     pub fn push(&mut self, ob: &Obstacle, scene_index: usize) -> usize {
         let s = Solid::from_obstacle(ob, scene_index);
         let idx = self.solids.len();
-        self.tree.insert(Env { idx, env: env_of(&s.aabb) });
+        self.tree.insert(IndexedBox::new(idx, &s.aabb));
         self.solids.push(s);
         idx
     }
@@ -182,7 +160,7 @@ impl SolidSet {
     /// Solids whose boxes meet `b` (always including the outside of the bounds).
     fn near(&self, b: &Aabb, out: &mut Vec<usize>) {
         out.clear();
-        out.extend(self.tree.locate_in_envelope_intersecting(&env_of(b)).map(|e| e.idx));
+        out.extend(self.tree.locate_in_envelope_intersecting(&b.to_rstar()).map(|e| e.idx));
         if let Some(o) = self.outside {
             out.push(o);
         }
@@ -1288,7 +1266,6 @@ impl World {
                     return Stop::Budget;
                 }
                 self.walk_to(y);
-                dist += x.dist(y);
                 self.update_follow_contact(x, y, z, z_feature, side, ray.solid);
                 self.after_motion();
                 return Stop::Met(i, u);
@@ -1716,11 +1693,6 @@ fn snap_to_wall(x: P2, point: &[f64], normal: &[f64]) -> P2 {
     }
 }
 
-#[allow(dead_code)]
-fn _angle_check(o: P2, a: P2, b: P2) -> Ordering {
-    cmp_angle(o, a, b)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1736,8 +1708,8 @@ mod tests {
         assert_eq!(cmp_from(x, base, e, n), Ordering::Less);
         assert_eq!(cmp_from(x, base, n, base), Ordering::Less); // base itself is a full turn
         assert_eq!(cmp_from(x, base, e, p2(2., 0.)), Ordering::Equal);
-        // Opposite of base (east) is angle π: after south, before north.
-        assert_eq!(cmp_from(x, p2(0., 1.), p2(0., -1.), p2(1., 0.)), Ordering::Greater);
+        // From north: west is π/2, south (the opposite) π, east 3π/2.
+        assert_eq!(cmp_from(x, p2(0., 1.), p2(0., -1.), p2(1., 0.)), Ordering::Less);
         assert_eq!(cmp_from(x, p2(0., 1.), p2(-1., 0.), p2(0., -1.)), Ordering::Less);
     }
 
