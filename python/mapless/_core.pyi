@@ -32,3 +32,6 @@ def strategies() -> List[Dict[str, Any]]:
 
 def version() -> str:
     """The core library's version."""
+
+def random_rects(n: int, coverage: float = 0.25, seed: int = 0) -> Dict[str, Any]:
+    """A seeded scene of ``n`` random axis-parallel rectangles (normalised mapless/scene@1 dict)."""

@@ -307,6 +307,9 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+from .bench import cli as _bench_cli  # noqa: E402,F401  (registers bench, export, report)
+
+
 # -- entry point ----------------------------------------------------------------------------------
 class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line on stderr and exit code 2."""

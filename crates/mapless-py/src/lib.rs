@@ -7,6 +7,7 @@
 
 mod convert;
 mod errors;
+mod gen;
 
 use mapless_core::run::{default_budget, RunConfig};
 use mapless_core::{Error, Scene, SensorKind};
@@ -134,5 +135,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
+    gen::register(m)?;
     Ok(())
 }

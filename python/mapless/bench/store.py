@@ -1,0 +1,306 @@
+"""The results store: one SQLite file, embedded, nothing to install.
+
+Schema (``PRAGMA user_version = 1``)::
+
+    experiments                       one row per `mapless bench` invocation (or resumed one)
+      id            INTEGER PRIMARY KEY
+      name          TEXT              the spec's name
+      spec          TEXT              the spec's full TOML text
+      spec_hash     TEXT              sha256 of the text, 16 hex digits (--resume looks it up)
+      host          TEXT              where the parent process ran
+      executor      TEXT              "local:N" or "dask:ADDRESS"
+      started       TEXT              ISO 8601 UTC
+      ended         TEXT              ISO 8601 UTC, NULL while running or if killed
+      version       TEXT              mapless version of the parent
+      git_commit    TEXT              "abcdef012345", "+dirty" if the work tree had changes, "" if none
+      planned       INTEGER           number of runs the spec expands to
+
+    runs                              one row per finished run, written once
+      id            INTEGER PRIMARY KEY
+      experiment_id INTEGER           -> experiments.id (the experiment that ran it)
+      key           TEXT UNIQUE       hash of (strategy, params, sensor, family, family_params,
+                                      scene content, n, seed, budget): the run's identity
+      strategy      TEXT, params TEXT (JSON object), sensor TEXT
+      family        TEXT              the scene family, NULL for a scene file
+      family_params TEXT              JSON object, NULL for a scene file
+      scene         TEXT              the scene file (relative to the spec) or the generated name
+      scene_hash    TEXT              -> scenes.hash
+      n             INTEGER           the family's n; for a scene file, its number of obstacles
+      n_obstacles   INTEGER           obstacles in the scene
+      seed          INTEGER           seeds the generator and the strategy's rng
+      budget        TEXT              JSON {max_distance, max_motions} or NULL (the core's default)
+      walked        REAL              distance walked (NULL if the run errored)
+      optimum       REAL              d(S) (NULL if unreachable)
+      optimum_kind  TEXT              exact | bounds | unreachable
+      ratio         REAL              walked / d(S), only for a reached target with d(S) > 0
+      spl           REAL              success weighted by path length: d / max(d, walked), 0 if not reached
+      reached       INTEGER           0 or 1
+      reason        TEXT              "" when reached; the core's reason, or "error: CLASS: message"
+      contacts      INTEGER, motions INTEGER
+      cpu_seconds   REAL              CPU time of the strategy's run (not the optimum)
+      optimum_seconds REAL            CPU time of d(S) (0-ish when the worker had it cached)
+      wall_seconds  REAL              wall time of the whole task in the worker
+      version       TEXT, git_commit TEXT   of the worker that ran it
+      worker        TEXT              "host:pid" of the worker
+      finished      TEXT              ISO 8601 UTC, when the parent stored it
+      run           BLOB              zlib(JSON mapless/run@1 with trace, optimum and ratio)
+
+    scenes                            every scene a run was made on, stored once
+      hash          TEXT PRIMARY KEY  sha256 of the normalised scene JSON, 24 hex digits
+      scene         BLOB              zlib(JSON mapless/scene@1)
+
+Durability: WAL journal, ``synchronous = NORMAL``, and one transaction per finished run,
+written by the parent process only. A process killed at any moment (SIGKILL included) loses at
+most the runs that were in flight; the file is never left corrupt (SQLite's journal), and
+``--resume`` skips every key already stored. The run key leaves out the mapless version: a
+resumed experiment after an upgrade does not run the finished runs again (each row records the
+version and commit that made it).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import os
+import socket
+import sqlite3
+import zlib
+from typing import Any, Dict, Iterable, Iterator, List, Optional, Set
+
+__all__ = ["Store", "SCHEMA_VERSION", "RUN_COLUMNS", "EXPORT_COLUMNS", "now"]
+
+SCHEMA_VERSION = 1
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS experiments (
+    id INTEGER PRIMARY KEY,
+    name TEXT NOT NULL,
+    spec TEXT NOT NULL,
+    spec_hash TEXT NOT NULL,
+    host TEXT NOT NULL,
+    executor TEXT,
+    started TEXT NOT NULL,
+    ended TEXT,
+    version TEXT NOT NULL,
+    git_commit TEXT NOT NULL,
+    planned INTEGER
+);
+CREATE INDEX IF NOT EXISTS experiments_spec_hash ON experiments(spec_hash);
+CREATE TABLE IF NOT EXISTS scenes (
+    hash TEXT PRIMARY KEY,
+    scene BLOB NOT NULL
+);
+CREATE TABLE IF NOT EXISTS runs (
+    id INTEGER PRIMARY KEY,
+    experiment_id INTEGER NOT NULL REFERENCES experiments(id),
+    key TEXT NOT NULL UNIQUE,
+    strategy TEXT NOT NULL,
+    params TEXT NOT NULL,
+    sensor TEXT NOT NULL,
+    family TEXT,
+    family_params TEXT,
+    scene TEXT,
+    scene_hash TEXT REFERENCES scenes(hash),
+    n INTEGER NOT NULL,
+    n_obstacles INTEGER,
+    seed INTEGER NOT NULL,
+    budget TEXT,
+    walked REAL,
+    optimum REAL,
+    optimum_kind TEXT,
+    ratio REAL,
+    spl REAL,
+    reached INTEGER NOT NULL,
+    reason TEXT NOT NULL,
+    contacts INTEGER,
+    motions INTEGER,
+    cpu_seconds REAL,
+    optimum_seconds REAL,
+    wall_seconds REAL,
+    version TEXT,
+    git_commit TEXT,
+    worker TEXT,
+    finished TEXT NOT NULL,
+    run BLOB
+);
+CREATE INDEX IF NOT EXISTS runs_cell ON runs(family, strategy, sensor, n);
+CREATE INDEX IF NOT EXISTS runs_experiment ON runs(experiment_id);
+"""
+
+#: Columns of ``runs`` filled from a worker's row (besides experiment_id, finished, run).
+RUN_COLUMNS = ["key", "strategy", "params", "sensor", "family", "family_params", "scene", "scene_hash", "n",
+               "n_obstacles", "seed", "budget", "walked", "optimum", "optimum_kind", "ratio", "spl", "reached",
+               "reason", "contacts", "motions", "cpu_seconds", "optimum_seconds", "wall_seconds", "version",
+               "git_commit", "worker"]
+
+#: What `mapless export` writes: every column of ``runs`` but the blob, plus the experiment's name.
+EXPORT_COLUMNS = ["id", "experiment_id", "experiment"] + RUN_COLUMNS + ["finished"]
+
+
+def now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+class StoreError(Exception):
+    pass
+
+
+class Store:
+    """A results database. ``Store(path)`` creates the file and the schema if needed."""
+
+    def __init__(self, path: str, readonly: bool = False) -> None:
+        self.path = path
+        if readonly:
+            if not os.path.exists(path):
+                raise FileNotFoundError(2, "No such file or directory", path)
+            self.conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=30)
+        else:
+            d = os.path.dirname(os.path.abspath(path))
+            os.makedirs(d, exist_ok=True)
+            self.conn = sqlite3.connect(path, timeout=30, isolation_level=None)  # explicit transactions
+            self.conn.execute("PRAGMA journal_mode=WAL")
+            self.conn.execute("PRAGMA synchronous=NORMAL")
+            self.conn.execute("PRAGMA foreign_keys=ON")
+        self.conn.row_factory = sqlite3.Row
+        try:
+            uv = self.conn.execute("PRAGMA user_version").fetchone()[0]
+            if not readonly:
+                if uv not in (0, SCHEMA_VERSION):
+                    raise StoreError(f"schema version {uv}, this mapless reads {SCHEMA_VERSION}")
+                self.conn.executescript(SCHEMA)
+                self.conn.execute(f"PRAGMA user_version={SCHEMA_VERSION}")
+            else:
+                have = {r[0] for r in self.conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+                if "runs" not in have or "experiments" not in have:
+                    raise StoreError("not a mapless results database (no runs/experiments tables)")
+        except sqlite3.DatabaseError as e:
+            self.conn.close()
+            raise StoreError(f"not a mapless results database ({e})") from None
+
+    def close(self) -> None:
+        self.conn.close()
+
+    def __enter__(self) -> "Store":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    # -- experiments ----------------------------------------------------------------------------
+    def begin_experiment(self, name: str, spec_text: str, spec_hash: str, executor: str, version: str,
+                         git_commit: str, planned: int) -> int:
+        cur = self.conn.execute("BEGIN IMMEDIATE")
+        try:
+            cur = self.conn.execute(
+                "INSERT INTO experiments (name, spec, spec_hash, host, executor, started, version, git_commit, planned)"
+                " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                (name, spec_text, spec_hash, socket.gethostname(), executor, now(), version, git_commit, planned))
+            self.conn.execute("COMMIT")
+        except BaseException:
+            self.conn.execute("ROLLBACK")
+            raise
+        return int(cur.lastrowid)
+
+    def latest_experiment(self, spec_hash: str) -> Optional[int]:
+        r = self.conn.execute("SELECT id FROM experiments WHERE spec_hash = ? ORDER BY id DESC LIMIT 1",
+                              (spec_hash,)).fetchone()
+        return None if r is None else int(r[0])
+
+    def reopen_experiment(self, exp_id: int, executor: str) -> None:
+        self.conn.execute("UPDATE experiments SET ended = NULL, executor = ? WHERE id = ?", (executor, exp_id))
+
+    def end_experiment(self, exp_id: int) -> None:
+        self.conn.execute("UPDATE experiments SET ended = ? WHERE id = ?", (now(), exp_id))
+
+    def experiments(self) -> List[Dict[str, Any]]:
+        return [dict(r) for r in self.conn.execute("SELECT * FROM experiments ORDER BY id")]
+
+    # -- runs -------------------------------------------------------------------------------------
+    def keys(self, keys: Optional[Iterable[str]] = None) -> Set[str]:
+        """The run keys already stored (all of them, or those among ``keys``)."""
+        if keys is None:
+            return {r[0] for r in self.conn.execute("SELECT key FROM runs")}
+        want = list(keys)
+        have: Set[str] = set()
+        for i in range(0, len(want), 500):
+            chunk = want[i:i + 500]
+            q = f"SELECT key FROM runs WHERE key IN ({','.join('?' * len(chunk))})"
+            have.update(r[0] for r in self.conn.execute(q, chunk))
+        return have
+
+    def add_run(self, exp_id: int, row: Dict[str, Any]) -> bool:
+        """Store one finished run (and its scene) in one transaction. False if its key was
+        already stored (nothing written)."""
+        cols = RUN_COLUMNS + ["experiment_id", "finished", "run"]
+        vals = [row.get(c) for c in RUN_COLUMNS] + [exp_id, now(), row.get("run_blob")]
+        self.conn.execute("BEGIN IMMEDIATE")
+        try:
+            if row.get("scene_hash") and row.get("scene_blob") is not None:
+                self.conn.execute("INSERT OR IGNORE INTO scenes (hash, scene) VALUES (?, ?)",
+                                  (row["scene_hash"], row["scene_blob"]))
+            cur = self.conn.execute(
+                f"INSERT OR IGNORE INTO runs ({', '.join(cols)}) VALUES ({', '.join('?' * len(cols))})", vals)
+            self.conn.execute("COMMIT")
+        except BaseException:
+            self.conn.execute("ROLLBACK")
+            raise
+        return cur.rowcount == 1
+
+    def count(self, exp_id: Optional[int] = None) -> int:
+        if exp_id is None:
+            return int(self.conn.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
+        return int(self.conn.execute("SELECT COUNT(*) FROM runs WHERE experiment_id = ?", (exp_id,)).fetchone()[0])
+
+    def rows(self, columns: Optional[List[str]] = None, where: str = "", args: Iterable[Any] = ()) -> Iterator[Dict[str, Any]]:
+        """Rows of ``runs`` (no blob unless asked), joined with the experiment's name."""
+        columns = columns or [c for c in EXPORT_COLUMNS]
+        sel = ", ".join("e.name AS experiment" if c == "experiment" else f"r.{c}" for c in columns)
+        q = f"SELECT {sel} FROM runs r JOIN experiments e ON e.id = r.experiment_id {where} ORDER BY r.id"
+        for r in self.conn.execute(q, tuple(args)):
+            yield dict(r)
+
+    def run_result(self, run_id: int) -> Optional[Dict[str, Any]]:
+        r = self.conn.execute("SELECT run FROM runs WHERE id = ?", (run_id,)).fetchone()
+        return None if r is None or r[0] is None else json.loads(zlib.decompress(r[0]))
+
+    def scene(self, scene_hash: str) -> Optional[Dict[str, Any]]:
+        r = self.conn.execute("SELECT scene FROM scenes WHERE hash = ?", (scene_hash,)).fetchone()
+        return None if r is None else json.loads(zlib.decompress(r[0]))
+
+    def integrity(self) -> str:
+        return str(self.conn.execute("PRAGMA integrity_check").fetchone()[0])
+
+    # -- export -----------------------------------------------------------------------------------
+    def export_csv(self, out: str) -> int:
+        import csv
+
+        n = 0
+        with open(out, "w", newline="", encoding="utf-8") as f:
+            w = csv.DictWriter(f, fieldnames=EXPORT_COLUMNS)
+            w.writeheader()
+            for row in self.rows():
+                w.writerow(row)
+                n += 1
+        return n
+
+    def export_parquet(self, out: str) -> int:
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+        except ImportError:
+            raise StoreError("--parquet needs pyarrow: pip install 'mapless[parquet]' (or pip install pyarrow)") from None
+        rows = list(self.rows())
+        types = {"id": pa.int64(), "experiment_id": pa.int64(), "n": pa.int64(), "n_obstacles": pa.int64(),
+                 "seed": pa.uint64(), "reached": pa.bool_(), "contacts": pa.int64(), "motions": pa.int64()}
+        for c in ("walked", "optimum", "ratio", "spl", "cpu_seconds", "optimum_seconds", "wall_seconds"):
+            types[c] = pa.float64()
+        arrays = []
+        for c in EXPORT_COLUMNS:
+            vals = [r[c] for r in rows]
+            t = types.get(c, pa.string())
+            if c == "reached":
+                vals = [None if v is None else bool(v) for v in vals]
+            arrays.append(pa.array(vals, type=t))
+        table = pa.Table.from_arrays(arrays, names=EXPORT_COLUMNS)
+        pq.write_table(table, out)
+        return len(rows)
