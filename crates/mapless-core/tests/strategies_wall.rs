@@ -79,27 +79,37 @@ fn check_theorem_2_2(name: &str, n: f64, d: f64, st: &SweepStats) -> f64 {
 }
 
 fn family_evidence(family: &str, params: Map<String, Value>) {
+    let t0 = std::time::Instant::now();
+    let mut t_opt = 0.0;
+    let mut t_pen = 0.0;
     let mut worst_ratio: f64 = 0.0;
     let mut min_c = f64::INFINITY;
     let mut total = 0;
     for seed in 0..SEEDS {
         let n = 16.0 + (seed % 7) as f64 * 9.0; // 16, 25, 34, ... (square and non-square n)
         let scene = gen::generate(family, n, seed, &params).unwrap();
+        let t1 = std::time::Instant::now();
         let d = mapless_core::optimum::optimum(&scene).unwrap().length;
+        t_opt += t1.elapsed().as_secs_f64();
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
             let name = format!("{family} n={n} seed={seed} {sensor:?}");
             let r = run_sweep(&scene, sensor);
             assert!(r.reached, "{name}: {}", r.reason);
+            let t1 = std::time::Instant::now();
             if let Some(p) = common::penetration(&scene, &r.trace, 1e-9) {
                 panic!("{name}: {p}");
             }
+            t_pen += t1.elapsed().as_secs_f64();
             check_theorem_2_1(&name, n, &r, sensor);
             min_c = min_c.min(check_theorem_2_2(&name, n, d, &r.st));
             worst_ratio = worst_ratio.max(r.walked / d / n.sqrt());
             total += 1;
         }
     }
-    eprintln!("{family}: {total} runs; worst R/(d·√n) = {worst_ratio:.3}; min d/W_f = {min_c:.3}");
+    eprintln!(
+        "{family}: {total} runs; worst R/(d·√n) = {worst_ratio:.3}; min d/W_f = {min_c:.3} ({:.1}s, optimum {t_opt:.1}s, validator {t_pen:.1}s)",
+        t0.elapsed().as_secs_f64()
+    );
 }
 
 #[test]
@@ -185,7 +195,7 @@ fn wall_sweep_against_py_adversary() {
     assert!(e.to_string().contains("tactile"), "{e}");
     let mut ratios = vec![];
     for k in 0..SEEDS {
-        let n = 16.0 + k as f64;
+        let n = 16.0 + k as f64 / 2.0; // 200 values of n in [16, 115.5]
         let cfg = RunConfig::new("wall-sweep", SensorKind::Tactile);
         let r = mapless_core::adversary::run("adversary:py-wall", n, &Map::new(), &cfg).unwrap();
         let fs = r.final_scene.clone().expect("final scene");
@@ -193,12 +203,11 @@ fn wall_sweep_against_py_adversary() {
         let name = format!("py n={n}");
         assert!(r.reached, "{name}: {}", r.reason);
         assert!(common::penetration(&fs, &common::tuples(&r), 1e-9).is_none(), "{name}: penetration");
-        // Replaying the run on the committed scene as a static scene walks the same path.
-        let again = run(&fs, &RunConfig::new("wall-sweep", SensorKind::Tactile)).unwrap();
-        assert!((again.walked - r.walked).abs() <= 1e-9 * r.walked, "{name}: replay differs");
         let d = mapless_core::optimum::optimum(&fs).unwrap().length;
-        // Stats by re-running on the static scene (identical path).
+        // Replaying the run on the committed scene as a static scene walks the same path (and
+        // gives the sweep's statistics).
         let rr = run_sweep(&fs, SensorKind::Tactile);
+        assert!((rr.walked - r.walked).abs() <= 1e-9 * r.walked, "{name}: replay differs");
         check_theorem_2_1(&name, n, &rr, SensorKind::Tactile);
         check_theorem_2_2(&name, n, d, &rr.st);
         ratios.push((n, r.walked / d));
