@@ -129,5 +129,3 @@ fn room_find_refuses_scenes_outside_its_model() {
     let r = run(&s, &RunConfig::new("room-find", SensorKind::Tactile)).unwrap();
     assert!(r.reached || r.reason.contains("precondition"), "{}", r.reason);
 }
-    }
-}
