@@ -85,8 +85,9 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
     let t = f1.to_local(tw);
     // 1. Greedy ⟨+x,+y⟩ to s'.
     let w0 = nav.walked();
-    let g = greedy(&mut nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
+    let g = greedy(&mut nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 });
     st.greedy1 = nav.walked() - w0;
+    let g = g?;
     // F2: the sweep walks "east" to t's line; in F2, s' has t's y.
     let f2 = match g.end {
         GreedyEnd::BLimit => f1,
@@ -102,17 +103,19 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
     let w1 = nav2.walked();
     let n_sweep = (t2.x - s2.x).max(1.0);
     let mut ss = SweepStats::default();
-    sweep(&mut nav2, n_sweep, s2.y, SweepGoal { x_goal: Some(t2.x), tilt: None }, 4.0 * n_sweep, &mut ss)?;
+    let r = sweep(&mut nav2, n_sweep, s2.y, SweepGoal { x_goal: Some(t2.x), tilt: None }, 4.0 * n_sweep, &mut ss);
     st.sweep = nav2.walked() - w1;
     st.sweep_stats = ss;
+    r?;
     // 3. Mirror so that y0 ≥ n; greedy ⟨−y,−x⟩ back to y = n.
     let p = nav2.pos();
     let f3 = if p.y < t2.y { f2.mirror_y() } else { f2 };
     let mut nav3 = nav2.with(f3);
     let t3 = f3.to_local(tw);
     let w2 = nav3.walked();
-    let back = greedy(&mut nav3, Dir::S, Dir::W, Limits { a: Some(-t3.y), b: None, path: None, far: 0.0 })?;
+    let back = greedy(&mut nav3, Dir::S, Dir::W, Limits { a: Some(-t3.y), b: None, path: None, far: 0.0 });
     st.greedy2 = nav3.walked() - w2;
+    let back = back?;
     // 4. The room of Theorem 3.2: mirror y so that t is north-east of P; P read from (x0, n).
     let f4 = f3.mirror_y();
     let mut nav4 = nav3.with(f4);
