@@ -39,6 +39,7 @@ pub(crate) struct SearchResult {
     /// Smallest f on the open list when stopped by the budget (a lower bound on d(S)).
     pub min_open_f: f64,
     pub exhausted: bool,
+    #[allow(dead_code)]
     pub expanded: usize,
 }
 
