@@ -18,6 +18,8 @@ def _bench_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--jobs", "-j", type=int, default=None, metavar="N", help="worker processes (default: one per core)")
     p.add_argument("--dask", default=None, metavar="tcp://HOST:PORT|local",
                    help="run on a Dask cluster (`local`: start a LocalCluster on 127.0.0.1)")
+    p.add_argument("--dask-timeout", type=float, default=30.0, metavar="S",
+                   help="seconds to wait for the Dask scheduler (default 30)")
     p.add_argument("--resume", action="store_true", help="run only what the store does not hold yet")
     p.add_argument("--report", default=None, metavar="FILE.html|FILE.md", help="write the report when done")
     p.add_argument("--no-progress", dest="progress", action="store_false", default=None, help="no progress bar")
@@ -60,7 +62,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     path = args.spec or default_spec_path()
     spec = _load(path)
     try:
-        res = run_bench(spec, args.db, jobs=args.jobs, dask=args.dask, resume=args.resume, progress=args.progress)
+        res = run_bench(spec, args.db, jobs=args.jobs, dask=args.dask, resume=args.resume, progress=args.progress,
+                        dask_timeout=args.dask_timeout)
     except (BenchError, StoreError) as e:
         raise CliError(args.db, str(e)) from None
     except ExecutorError as e:

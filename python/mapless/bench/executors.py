@@ -96,7 +96,7 @@ class DaskExecutor(Executor):
     """``address = "local"``: a LocalCluster of ``jobs`` single-threaded worker processes on
     127.0.0.1; otherwise the scheduler address (``tcp://HOST:PORT``)."""
 
-    def __init__(self, address: str, jobs: Optional[int] = None) -> None:
+    def __init__(self, address: str, jobs: Optional[int] = None, timeout: float = 30.0) -> None:
         try:
             from distributed import Client, LocalCluster
         except ImportError:
@@ -111,7 +111,7 @@ class DaskExecutor(Executor):
                 self._client = Client(self._cluster)
                 self.name = f"dask:local:{n}"
             else:
-                self._client = Client(address, timeout=30)
+                self._client = Client(address, timeout=timeout)
                 self.name = f"dask:{address}"
         except (OSError, TimeoutError, ValueError) as e:
             if self._cluster is not None:
@@ -161,9 +161,9 @@ class DaskExecutor(Executor):
                 self._cluster.close()
 
 
-def make_executor(jobs: Optional[int] = None, dask: Optional[str] = None) -> Executor:
+def make_executor(jobs: Optional[int] = None, dask: Optional[str] = None, dask_timeout: float = 30.0) -> Executor:
     if dask:
-        return DaskExecutor(dask, jobs)
+        return DaskExecutor(dask, jobs, dask_timeout)
     if jobs == 1:
         return InlineExecutor()
     return LocalExecutor(jobs)

@@ -53,13 +53,15 @@ def _progress(console: Any, total: int, enabled: bool):
 
 
 def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[str] = None, resume: bool = False,
-              progress: Optional[bool] = None, out: TextIO = sys.stdout, err: TextIO = sys.stderr,
-              limit: Optional[int] = None) -> BenchResult:
+              progress: Optional[bool] = None, out: Optional[TextIO] = None, err: Optional[TextIO] = None,
+              limit: Optional[int] = None, dask_timeout: float = 30.0) -> BenchResult:
     """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests)."""
     from rich.console import Console
 
     from .. import __version__
 
+    out = out or sys.stdout
+    err = err or sys.stderr
     console = Console(file=err, stderr=True)
     store = Store(db)
     try:
@@ -71,7 +73,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
         todo = [t for t in spec.tasks if t["key"] not in have]
         if limit is not None:
             todo = todo[:limit]
-        executor = make_executor(jobs, dask)
+        executor = make_executor(jobs, dask, dask_timeout)
         try:
             exp_id = store.latest_experiment(spec.hash) if resume else None
             if exp_id is None:
@@ -95,7 +97,10 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
         finally:
             executor.close()
         res = BenchResult(exp_id, len(keys), len(have), ran, errors, seconds, executor.name)
-        print_summary(store, exp_id, res, Console(file=out))
+        oc = Console(file=out)
+        if not oc.is_terminal:
+            oc = Console(file=out, width=160)
+        print_summary(store, exp_id, res, oc)
         return res
     finally:
         store.close()

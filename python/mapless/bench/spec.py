@@ -53,7 +53,7 @@ TOP_KEYS = {"format", "name", "description", "sensors", "seeds", "budget", "budg
             "scenes"}
 STRATEGY_KEYS = {"name", "params", "sensors", "families", "optional", "label"}
 FAMILY_KEYS = {"name", "n", "params", "seeds", "optional", "budget", "budgets"}
-SCENE_KEYS = {"path", "seeds", "budget", "budgets"}
+SCENE_KEYS = {"path", "seeds", "budget", "budgets", "optional"}
 BUDGET_KEYS = {"max_distance", "max_motions"}
 
 
@@ -379,6 +379,9 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
                 raise SpecError(f"{at}.path", f"no scene files (*.json) in {_j(p)}")
         elif os.path.isfile(full):
             files = [full]
+        elif _optional(s, at):
+            warn(f"{at}: no such file or folder: {_j(p)}: skipped")
+            continue
         else:
             raise SpecError(f"{at}.path", f"no such file or folder: {_j(p)}")
         seeds = _seeds(s["seeds"], f"{at}.seeds") if "seeds" in s else top_seeds

@@ -1,0 +1,374 @@
+"""``mapless report``: one self-contained HTML page (PNG plots embedded as base64) or the same
+tables as Markdown, from a results store.
+
+For each scene family and each strategy cell (strategy/sensor/params):
+
+- ratio against n on log-log axes (median per n, quartiles as error bars), the fitted exponent
+  (least squares of log ratio on log n over every reached run, with a 95% confidence interval
+  from the t distribution), and the theorem's curve for the family's problem, scaled to the data
+  (wall and point-to-point: sqrt(n), Theorems 2.4 and 4.1; room: 2^sqrt(3 log2 n), Theorem 3.1);
+- box plots of the ratio per n;
+- the worst run (a run that did not reach, else the largest ratio) drawn on its scene.
+
+Scene files (no family) get the tables only.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import math
+import statistics
+from typing import Any, Callable, Dict, List, Optional, Tuple
+
+from .spec import label
+from .store import Store
+
+__all__ = ["write_report", "fit_exponent", "THEOREMS", "collect"]
+
+#: problem -> (curve name, f(n), citation)
+THEOREMS: Dict[str, Tuple[str, Callable[[float], float], str]] = {
+    "wall": ("√n", lambda n: math.sqrt(n), "Theorem 2.4 (wall problem, O(√n)); Ω(√n) for any deterministic robot [26]"),
+    "point": ("√n", lambda n: math.sqrt(n), "Theorem 4.1 (point to point, O(√n))"),
+    "room": ("2^√(3 log n)", lambda n: 2.0 ** math.sqrt(3.0 * math.log2(max(n, 1.0))),
+             "Theorem 3.1 (room problem, O(2^√(3 log n)))"),
+}
+
+# two-sided 95% t quantiles by degrees of freedom (normal beyond the table)
+_T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228,
+        12: 2.179, 15: 2.131, 20: 2.086, 25: 2.060, 30: 2.042, 40: 2.021, 60: 2.000, 120: 1.980}
+
+
+def _t95(dof: int) -> float:
+    if dof <= 0:
+        return float("inf")
+    best = 1.960
+    for k in sorted(_T95):
+        if dof <= k:
+            return _T95[k]
+    return best
+
+
+def fit_exponent(ns: List[float], ratios: List[float]) -> Optional[Dict[str, float]]:
+    """Least squares of log(ratio) on log(n): ``{slope, lo, hi, intercept, points}`` (95% CI on
+    the slope), or None with fewer than two distinct n."""
+    pts = [(math.log(n), math.log(r)) for n, r in zip(ns, ratios) if n > 0 and r is not None and r > 0]
+    if len({x for x, _ in pts}) < 2:
+        return None
+    k = len(pts)
+    mx = sum(x for x, _ in pts) / k
+    my = sum(y for _, y in pts) / k
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    sxy = sum((x - mx) * (y - my) for x, y in pts)
+    slope = sxy / sxx
+    icpt = my - slope * mx
+    if k > 2:
+        sse = sum((y - icpt - slope * x) ** 2 for x, y in pts)
+        se = math.sqrt(sse / (k - 2) / sxx)
+        half = _t95(k - 2) * se
+    else:
+        half = float("inf")
+    return {"slope": slope, "lo": slope - half, "hi": slope + half, "intercept": icpt, "points": k}
+
+
+# -- data ---------------------------------------------------------------------------------------
+def collect(store: Store) -> Dict[str, Any]:
+    cols = ["id", "family", "scene", "scene_hash", "strategy", "sensor", "params", "family_params", "n", "seed",
+            "ratio", "reached", "reason", "walked", "optimum", "optimum_kind", "spl", "cpu_seconds"]
+    fams: Dict[str, Dict[str, List[Dict[str, Any]]]] = {}
+    for r in store.rows(cols):
+        fam = r["family"] or "scene files"
+        if r["family"] and r["family_params"] not in (None, "{}"):
+            fp = json.loads(r["family_params"])
+            fam += " " + " ".join(f"{k}={v}" for k, v in sorted(fp.items()))
+        fams.setdefault(fam, {}).setdefault(label(r["strategy"], r["sensor"], r["params"]), []).append(r)
+    return {"families": fams, "experiments": store.experiments()}
+
+
+def _q(xs: List[float], q: float) -> float:
+    xs = sorted(xs)
+    if len(xs) == 1:
+        return xs[0]
+    pos = q * (len(xs) - 1)
+    lo = int(math.floor(pos))
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+def _problem(store: Store, rows: List[Dict[str, Any]]) -> Optional[str]:
+    from .families import problem_of
+
+    for r in rows:
+        if r["scene_hash"]:
+            sc = store.scene(r["scene_hash"])
+            if sc is not None:
+                return problem_of(sc)
+    return None
+
+
+def _cell_table(cells: Dict[str, List[Dict[str, Any]]]) -> Tuple[List[str], List[List[str]], Dict[str, Any]]:
+    head = ["strategy", "n", "runs", "reached", "median ratio", "p90 ratio", "worst ratio", "mean SPL", "CPU ms"]
+    body: List[List[str]] = []
+    fits: Dict[str, Any] = {}
+    for lab in sorted(cells):
+        rs = cells[lab]
+        by_n: Dict[int, List[Dict[str, Any]]] = {}
+        for r in rs:
+            by_n.setdefault(r["n"], []).append(r)
+        for n in sorted(by_n):
+            g = by_n[n]
+            ratios = [r["ratio"] for r in g if r["ratio"] is not None]
+            spl = [r["spl"] for r in g if r["spl"] is not None]
+            cpu = [r["cpu_seconds"] for r in g if r["cpu_seconds"] is not None]
+            errs = sum(1 for r in g if r["reason"].startswith("error:"))
+            body.append([lab, str(n), str(len(g)), f"{sum(r['reached'] for r in g)}/{len(g)}" + (f" ({errs} err)" if errs else ""),
+                         _fmt(statistics.median(ratios) if ratios else None),
+                         _fmt(_q(ratios, 0.9) if ratios else None), _fmt(max(ratios) if ratios else None),
+                         _fmt(statistics.fmean(spl) if spl else None),
+                         _fmt(1000 * statistics.fmean(cpu) if cpu else None, "{:.2f}")])
+        ok = [r for r in rs if r["ratio"] is not None]
+        fits[lab] = fit_exponent([r["n"] for r in ok], [r["ratio"] for r in ok])
+    return head, body, fits
+
+
+def _fmt(x: Optional[float], f: str = "{:.3g}") -> str:
+    return "–" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f.format(x)
+
+
+def _fit_text(fit: Optional[Dict[str, float]]) -> str:
+    if not fit:
+        return "–"
+    hi = "∞" if not math.isfinite(fit["hi"]) else f"{fit['hi']:.3f}"
+    lo = "-∞" if not math.isfinite(fit["lo"]) else f"{fit['lo']:.3f}"
+    return f"{fit['slope']:.3f} [{lo}, {hi}]"
+
+
+# -- plots --------------------------------------------------------------------------------------
+def _png(fig: Any) -> str:
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=80, bbox_inches="tight")
+    plt.close(fig)
+    return base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _growth_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]], fits: Dict[str, Any], problem: Optional[str]) -> Optional[str]:
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    any_pts = False
+    all_n: List[int] = []
+    first_medians: List[float] = []
+    for i, lab in enumerate(sorted(cells)):
+        by_n: Dict[int, List[float]] = {}
+        for r in cells[lab]:
+            if r["ratio"] is not None and r["ratio"] > 0:
+                by_n.setdefault(r["n"], []).append(r["ratio"])
+        if not by_n:
+            continue
+        ns = sorted(by_n)
+        med = [statistics.median(by_n[n]) for n in ns]
+        lo = [m - _q(by_n[n], 0.25) for n, m in zip(ns, med)]
+        hi = [_q(by_n[n], 0.75) - m for n, m in zip(ns, med)]
+        fit = fits.get(lab)
+        tag = f" (exp {fit['slope']:.2f})" if fit else ""
+        line = ax.errorbar(ns, med, yerr=[lo, hi], marker="o", ms=4, capsize=3, lw=1.3, label=lab + tag)
+        if fit:
+            xs = [min(ns), max(ns)]
+            ax.plot(xs, [math.exp(fit["intercept"]) * x ** fit["slope"] for x in xs], ls="-", lw=0.8, alpha=0.6,
+                    color=line[0].get_color())
+        all_n += ns
+        first_medians.append(med[0] / 1.0)
+        any_pts = True
+    if not any_pts:
+        plt.close(fig)
+        return None
+    if problem in THEOREMS and len(set(all_n)) >= 2:
+        name, f, cite = THEOREMS[problem]
+        n0, n1 = min(all_n), max(all_n)
+        xs = [n0 * (n1 / n0) ** (k / 40) for k in range(41)]
+        scale = statistics.median(first_medians) / f(n0)
+        ax.plot(xs, [scale * f(x) for x in xs], ls="--", color="#555", lw=1.2, label=f"{name} (shape, scaled): {cite.split(' (')[0]}")
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_formatter(ScalarFormatter())
+        axis.set_minor_formatter(NullFormatter())
+    ax.set_xticks(sorted(set(all_n)))
+    ax.set_xlabel("n")
+    ax.set_ylabel("ratio = walked / d(S)")
+    ax.set_title(f"{fam}: ratio against n")
+    ax.grid(True, which="both", alpha=0.25)
+    ax.legend(fontsize=7, loc="upper left")
+    return _png(fig)
+
+
+def _box_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]]) -> Optional[str]:
+    import matplotlib.pyplot as plt
+
+    labs = [lab for lab in sorted(cells) if any(r["ratio"] for r in cells[lab])]
+    ns = sorted({r["n"] for lab in labs for r in cells[lab] if r["ratio"]})
+    if not labs or not ns:
+        return None
+    fig, ax = plt.subplots(figsize=(max(6.4, 0.5 * len(ns) * len(labs) + 2), 4.2))
+    width = 0.8 / len(labs)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, lab in enumerate(labs):
+        data, pos = [], []
+        for j, n in enumerate(ns):
+            xs = [r["ratio"] for r in cells[lab] if r["n"] == n and r["ratio"]]
+            if xs:
+                data.append(xs)
+                pos.append(j + (i - (len(labs) - 1) / 2) * width)
+        if data:
+            bp = ax.boxplot(data, positions=pos, widths=width * 0.9, patch_artist=True, manage_ticks=False)
+            for b in bp["boxes"]:
+                b.set_facecolor(colors[i % len(colors)])
+                b.set_alpha(0.6)
+            ax.plot([], [], color=colors[i % len(colors)], lw=6, alpha=0.6, label=lab)
+    ax.set_xticks(range(len(ns)))
+    ax.set_xticklabels([str(n) for n in ns])
+    ax.set_yscale("log")
+    ax.set_xlabel("n")
+    ax.set_ylabel("ratio")
+    ax.set_title(f"{fam}: ratio per n")
+    ax.grid(True, axis="y", which="both", alpha=0.25)
+    ax.legend(fontsize=7, loc="upper left")
+    return _png(fig)
+
+
+def _worst(rows: List[Dict[str, Any]]) -> Optional[Dict[str, Any]]:
+    failed = [r for r in rows if not r["reached"] and not r["reason"].startswith("error:")]
+    if failed:
+        return max(failed, key=lambda r: (r["n"], r["walked"] or 0.0))
+    ok = [r for r in rows if r["ratio"] is not None]
+    return max(ok, key=lambda r: r["ratio"]) if ok else None
+
+
+def _worst_plot(store: Store, lab: str, r: Dict[str, Any]) -> Optional[str]:
+    import matplotlib.pyplot as plt
+
+    from ..plot import plot_scene
+    from ..result import RunResult
+    from ..scene import Scene
+
+    d = store.run_result(r["id"])
+    sd = store.scene(r["scene_hash"]) if r["scene_hash"] else None
+    if d is None or sd is None:
+        return None
+    final = d.pop("final_scene", None)
+    scene = Scene(final if final is not None else sd)
+    run = RunResult(d, scene=scene)
+    fig, ax = plt.subplots(figsize=(5.2, 4.6))
+    what = f"ratio {r['ratio']:.3g}" if r["ratio"] is not None else (r["reason"] or "not reached")
+    plot_scene(scene, run, ax=ax, title=f"{lab}, n={r['n']} seed {r['seed']}: {what}"[:90])
+    ax.title.set_fontsize(8)
+    leg = ax.get_legend()
+    if leg is not None:
+        for t in leg.get_texts():
+            t.set_fontsize(7)
+    return _png(fig)
+
+
+# -- output -------------------------------------------------------------------------------------
+def _md_table(head: List[str], body: List[List[str]]) -> str:
+    out = ["| " + " | ".join(head) + " |", "|" + "|".join("---" if i < 1 else "---:" for i in range(len(head))) + "|"]
+    out += ["| " + " | ".join(c.replace("|", "\\|") for c in row) + " |" for row in body]
+    return "\n".join(out)
+
+
+def _html_table(head: List[str], body: List[List[str]]) -> str:
+    h = "".join(f"<th>{html.escape(c)}</th>" for c in head)
+    rows = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in body)
+    return f"<table><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table>"
+
+
+def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
+    import matplotlib
+
+    plots = (fmt == "html") if plots is None else plots
+    if plots:
+        matplotlib.use("Agg", force=False)
+    data = collect(store)
+    exps = data["experiments"]
+    total = store.count()
+    sections: List[Tuple[str, str]] = []  # (md, html)
+    exp_head = ["id", "name", "host", "executor", "started", "ended", "mapless", "commit", "planned", "stored"]
+    exp_body = [[str(e["id"]), e["name"], e["host"], e["executor"] or "", e["started"], e["ended"] or "(not finished)",
+                 e["version"], e["git_commit"] or "", str(e["planned"]), str(store.count(e["id"]))] for e in exps]
+    fit_head = ["family", "strategy", "fitted exponent [95% CI]", "points", "theorem"]
+    fit_body: List[List[str]] = []
+    fam_sections: List[Tuple[str, str]] = []
+    for fam in sorted(data["families"]):
+        cells = data["families"][fam]
+        head, body, fits = _cell_table(cells)
+        problem = None if fam == "scene files" else _problem(store, [r for rs in cells.values() for r in rs])
+        theorem = THEOREMS[problem][2] if problem in THEOREMS else ""
+        if fam != "scene files":
+            for lab in sorted(cells):
+                f = fits.get(lab)
+                fit_body.append([fam, lab, _fit_text(f), str(f["points"]) if f else "0", theorem])
+        md = [f"### {fam}", "", (f"Problem: {problem}; {theorem}." if problem else "Scene files: n is the number of obstacles."), "",
+              _md_table(head, body), ""]
+        ht = [f"<h2>{html.escape(fam)}</h2>",
+              f"<p>{html.escape(f'Problem: {problem}; {theorem}.' if problem else 'Scene files: n is the number of obstacles.')}</p>",
+              _html_table(head, body)]
+        if plots and fam != "scene files":
+            g = _growth_plot(fam, cells, fits, problem)
+            b = _box_plot(fam, cells)
+            imgs = [x for x in (g, b) if x]
+            if imgs:
+                ht.append('<div class="plots">' + "".join(
+                    f'<img alt="{html.escape(fam)} plot" src="data:image/png;base64,{x}">' for x in imgs) + "</div>")
+        if plots:
+            worst = []
+            for lab in sorted(cells):
+                w = _worst(cells[lab])
+                if w is not None:
+                    png = _worst_plot(store, lab, w)
+                    if png:
+                        worst.append(f'<figure><img alt="worst run {html.escape(lab)}" src="data:image/png;base64,{png}">'
+                                     f"<figcaption>worst run of {html.escape(lab)}: {html.escape(w['scene'] or '')}, "
+                                     f"seed {w['seed']}</figcaption></figure>")
+            if worst:
+                ht.append("<h3>Worst run in each cell</h3><div class=\"plots\">" + "".join(worst) + "</div>")
+        fam_sections.append(("\n".join(md), "\n".join(ht)))
+    title = "mapless experiment report"
+    md_out = [f"# {title}", "", f"{total} runs in {len(exps)} experiment{'s' if len(exps) != 1 else ''}.", "",
+              "## Experiments", "", _md_table(exp_head, exp_body), "",
+              "## Fitted exponents (ratio ~ n^e, least squares on log-log, 95% CI)", "",
+              _md_table(fit_head, fit_body) if fit_body else "(no family runs)", "", "## Per family and n", ""]
+    md_out += [m for m, _ in fam_sections]
+    if fmt == "md":
+        return "\n".join(md_out).rstrip() + "\n"
+    css = ("body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
+           "table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 8px;"
+           "text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}"
+           ".plots{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}figcaption{font-size:12px;color:#555}")
+    parts = [f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{title}</title><style>{css}</style></head><body>",
+             f"<h1>{title}</h1><p>{total} runs in {len(exps)} experiment{'s' if len(exps) != 1 else ''}. "
+             "Ratio = walked / d(S) over runs that reached the target; d(S) is the exact offline optimum.</p>",
+             "<h2>Experiments</h2>", _html_table(exp_head, exp_body),
+             "<h2>Fitted exponents</h2><p>ratio ≈ c·n<sup>e</sup>: least squares of log ratio on log n over every "
+             "reached run; 95% confidence interval from the t distribution. The theorem's curve is drawn "
+             "dashed on each plot for its shape, scaled to the data at the smallest n.</p>",
+             _html_table(fit_head, fit_body) if fit_body else "<p>(no family runs)</p>"]
+    parts += [h for _, h in fam_sections]
+    parts.append("</body></html>")
+    return "\n".join(parts)
+
+
+def write_report(store: Store, out: str, fmt: str = "html") -> None:
+    import os
+
+    text = build(store, fmt)
+    d = os.path.dirname(out)
+    if d:
+        os.makedirs(d, exist_ok=True)
+    with open(out, "w", encoding="utf-8") as f:
+        f.write(text)
