@@ -12,17 +12,6 @@ from conftest import EXAMPLES, example_paths
 
 CASES = [(p, s, sen) for p in example_paths() for s in ("bug2", "greedy") for sen in ("tactile", "vision")]
 
-# Known failures of the core, named for what breaks; they turn into passes when it is fixed.
-KNOWN = {
-    ("sealed", "bug2"): "world lets the robot cross a sealed corner pinch, so bug2 misjudges reachability",
-    ("unreachable", "greedy", "vision"): "world lets the robot cross a sealed corner pinch into a closed ring",
-}
-
-
-def known(name, strategy, sensor):
-    return KNOWN.get((name, strategy, sensor)) or KNOWN.get((name, strategy))
-
-
 def test_each_case_has_an_example():
     names = {p.stem for p in example_paths()}
     assert {"wall", "room", "touching", "segment", "nonconvex", "sealed", "unreachable"} <= names
@@ -35,10 +24,7 @@ def test_each_case_has_an_example():
 
 
 @pytest.mark.parametrize("path, strategy, sensor", CASES, ids=lambda x: getattr(x, "stem", x))
-def test_run_agrees_with_the_optimum(path, strategy, sensor, request):
-    why = known(path.stem, strategy, sensor)
-    if why:
-        request.applymarker(pytest.mark.xfail(reason=why, strict=False))
+def test_run_agrees_with_the_optimum(path, strategy, sensor):
     scene = mapless.Scene.load(path)
     r = mapless.run(scene, strategy, sensor=sensor)
     assert r.trace[0].tolist() == [float(x) for x in scene.start]

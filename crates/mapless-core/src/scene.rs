@@ -191,25 +191,28 @@ fn non_json_literal(text: &str) -> Option<&'static str> {
 impl Scene {
     /// Parse and validate a scene from JSON text.
     pub fn from_json(text: &str) -> Result<Scene> {
+        if text.trim().is_empty() {
+            return Err(Error::Parse("empty file (no JSON)".into()));
+        }
         let v: Value = match serde_json::from_str(text) {
             Ok(v) => v,
             Err(e) => {
+                let at = format!("line {} column {}", e.line(), e.column());
                 if let Some(lit) = non_json_literal(text) {
-                    return Err(Error::Parse(format!(
-                        "line {} column {}: {lit} is not a number in JSON; coordinates must be finite",
-                        e.line(),
-                        e.column()
-                    )));
+                    return Err(Error::Parse(format!("{at}: {lit} is not a number in JSON; coordinates must be finite")));
                 }
+                // serde_json's message without its own " at line L column C" tail.
+                let raw = e.to_string();
+                let msg = raw.split(" at line ").next().unwrap_or(&raw).to_string();
                 let what = match e.classify() {
-                    serde_json::error::Category::Eof => "truncated JSON (unexpected end of file)".to_string(),
-                    _ => format!("not valid JSON ({e})"),
+                    serde_json::error::Category::Eof => "truncated JSON (the file ends inside a value)".to_string(),
+                    _ if msg.starts_with("number out of range") => {
+                        "number out of range; coordinates must be finite".to_string()
+                    }
+                    _ if msg == "expected ident" || msg == "expected value" => "not valid JSON (expected a value)".to_string(),
+                    _ => format!("not valid JSON ({msg})"),
                 };
-                return Err(Error::Parse(if e.classify() == serde_json::error::Category::Eof {
-                    format!("line {} column {}: {what}", e.line(), e.column())
-                } else {
-                    what
-                }));
+                return Err(Error::Parse(format!("{at}: {what}")));
             }
         };
         Scene::from_value(&v)
@@ -667,7 +670,11 @@ pub fn interiors_overlap(a: &Obstacle, b: &Obstacle) -> Option<String> {
     for &(a0, a1) in &ea {
         for &(b0, b1) in &eb {
             if segments_cross_properly(a0, a1, b0, b1) {
-                return Some("their boundaries cross".into());
+                return Some(match (a.is_segment(), b.is_segment()) {
+                    (true, true) => "the segments cross".into(),
+                    (true, false) | (false, true) => "the segment crosses the other obstacle's boundary".into(),
+                    _ => "their boundaries cross".into(),
+                });
             }
         }
     }

@@ -513,6 +513,10 @@ pub struct World {
     scratch: Vec<usize>,
     /// Vision range (infinite by default).
     vision_range: f64,
+    /// Where boundary following left a `Point`/`FullLoop` point, and the heading it took
+    /// there: coming back to a vertex, the robot has looped only if it would leave the same
+    /// way (at a point where solids touch it may pass through again from another sector).
+    marks: Vec<(P2, P2)>,
 }
 
 impl World {
@@ -549,6 +553,7 @@ impl World {
             committed: scene.obstacles.clone(),
             scratch: vec![],
             vision_range: f64::INFINITY,
+            marks: vec![],
         };
         w.reached = w.on_target(w.pos);
         // The start may be on a boundary.
@@ -843,6 +848,7 @@ impl World {
             return Stop::Arrived;
         }
         let p = self.pos;
+        self.marks.clear();
         if let Some(adv) = self.adversary.as_mut() {
             adv.before_motion(p, q, &mut self.set, &mut self.committed);
             self.ensure_known_len();
@@ -1037,9 +1043,35 @@ impl World {
         }
     }
 
-    /// Choose the heading at x: rotate from the back direction through free space to the
-    /// first boundary ray with solid on the followed side.
+    /// Choose the heading at x. The robot stands in one free sector around x, the one it came
+    /// into from `back`; the sector is bounded clockwise by a ray with solid on its right and
+    /// counter-clockwise by a ray with solid on its left. Following with the solid on the left
+    /// walks along the counter-clockwise bound, on the right along the clockwise bound. If the
+    /// robot came along a boundary ray (back lies on it), the solid side of that ray says on
+    /// which side of it the sector lies, and the ray itself may be the bound (the robot turns
+    /// back). Otherwise rotate from back through free space to the first bound.
     fn choose_heading(x: P2, back: P2, side: Side, rays: &[Ray]) -> Option<Ray> {
+        let along_back = |r: &Ray| orient_i(x, back, r.to) == 0 && same_direction(x, back, r.to);
+        let back_rays: Vec<&Ray> = rays.iter().filter(|r| along_back(r)).collect();
+        let back_solid_left = back_rays.iter().any(|r| r.solid_left);
+        let back_solid_right = back_rays.iter().any(|r| r.solid_right);
+        if back_solid_left != back_solid_right {
+            // Solid on the left of the back ray: the sector is clockwise of it, so the back
+            // ray is the sector's counter-clockwise bound (and vice versa).
+            let bound_here = match side {
+                Side::Left => back_solid_left,
+                Side::Right => back_solid_right,
+            };
+            if bound_here {
+                return back_rays
+                    .iter()
+                    .find(|r| match side {
+                        Side::Left => r.solid_left,
+                        Side::Right => r.solid_right,
+                    })
+                    .map(|r| **r);
+            }
+        }
         let mut best: Option<Ray> = None;
         for r in rays {
             let ok = match side {
@@ -1124,6 +1156,29 @@ impl World {
                 Some(r) => r,
                 None => return Stop::NotInContact,
             };
+            // Returns to a vertex: a loop only if the robot would leave the same way.
+            for (i, u) in until.iter().enumerate() {
+                let pt = match u {
+                    Until::Point(pt) => *pt,
+                    Until::FullLoop => start,
+                    _ => continue,
+                };
+                if x.dist(pt) > tol(pt) {
+                    continue;
+                }
+                let same_dir = |m: &(P2, P2)| orient_i(x, m.1, ray.to) == 0 && same_direction(x, m.1, ray.to);
+                let any_mark = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt));
+                let same = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt) && same_dir(m));
+                let arrived = pieces > 1 && !(matches!(u, Until::FullLoop) && dist == 0.0);
+                if arrived && (!any_mark || same) {
+                    self.settle_contact_at(x);
+                    self.after_motion();
+                    return Stop::Met(i, *u);
+                }
+                if !same {
+                    self.marks.push((pt, ray.to));
+                }
+            }
             // Vertex conditions at x (not at the very start).
             if pieces > 1 {
                 let turned = match heading_dir {
@@ -1204,10 +1259,13 @@ impl World {
                             None
                         }
                     }
-                    Until::Point(pt) => point_param(x, z, pt, tol(pt)).filter(|_| self.same_side_of_wall(x, z, pt, side)),
+                    // A point at the piece's end is judged at the top of the next piece.
+                    Until::Point(pt) => point_param(x, z, pt, tol(pt))
+                        .filter(|_| self.same_side_of_wall(x, z, pt, side) && z.dist(pt) > tol(pt)),
                     Until::FullLoop => {
                         if dist > 0.0 || pieces > 1 {
-                            point_param(x, z, start, tol(start)).filter(|_| self.same_side_of_wall(x, z, start, side))
+                            point_param(x, z, start, tol(start))
+                                .filter(|_| self.same_side_of_wall(x, z, start, side) && z.dist(start) > tol(start))
                         } else {
                             None
                         }

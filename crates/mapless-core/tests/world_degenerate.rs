@@ -400,3 +400,41 @@ fn wall_target_is_reached_on_the_line() {
     }
 }
 
+
+#[test]
+fn sealed_pinch_on_the_line_of_motion_bug2_goes_round_the_union() {
+    // Two pairs: one touching along an edge, one only at a corner (14,0) on the m-line. Under
+    // sealed the corner is closed: bug2 stops at it, goes round, and still reaches the target
+    // (returning to the pinch from the other side is not a loop).
+    let obs = r#"{"kind":"rect","min":[4,-6],"max":[6,0]},{"kind":"rect","min":[4,0],"max":[6,6]},
+                 {"kind":"rect","min":[12,-6],"max":[14,0]},{"kind":"rect","min":[14,0],"max":[16,6]}"#;
+    let s = scene(obs, [0., 0.], [20., 0.], r#","touching":"sealed""#);
+    for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+        let r = run(&s, &RunConfig::new("bug2", sensor)).unwrap();
+        assert!(r.reached, "{}", r.reason);
+        // Never straight through the pinch from the north-west sector to the south-east one.
+        let through = r.trace.windows(3).any(|w| {
+            w[1] == p2(14., 0.) && w[0].y == 0.0 && w[0].x < 14.0 && w[2].y == 0.0 && w[2].x > 14.0
+        });
+        assert!(!through, "{:?}", r.trace);
+        no_penetration_run(&s, &r);
+    }
+}
+
+#[test]
+fn sealed_ring_closed_at_a_corner_keeps_greedy_out() {
+    let ring = r#"{"kind":"rect","min":[8,-4],"max":[10,2]},{"kind":"rect","min":[10,2],"max":[16,4]},
+                  {"kind":"rect","min":[14,-4],"max":[16,2]},{"kind":"rect","min":[8,-6],"max":[14,-4]}"#;
+    let s = scene(ring, [0., 0.], [12., 0.], r#","touching":"sealed""#);
+    for strat in ["greedy", "bug2"] {
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            let r = run(&s, &RunConfig::new(strat, sensor)).unwrap();
+            assert!(!r.reached, "{strat} {sensor:?} got into a sealed ring: {:?}", r.trace);
+        }
+    }
+}
+
+fn no_penetration_run(s: &Scene, r: &RunResult) {
+    let t: Vec<(f64, f64)> = r.trace.iter().map(|p| (p.x, p.y)).collect();
+    assert!(common::penetration(s, &t, 1e-9).is_none());
+}

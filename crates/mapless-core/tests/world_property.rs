@@ -195,6 +195,23 @@ fn sealed_grid_scenes_bug2_reaches_exactly_the_reachable_targets() {
             scene.obstacles.retain(|o| ring.iter().all(|q| interiors_overlap(o, q).is_none()));
             scene.obstacles.extend(ring);
         }
+        if seed % 4 == 3 {
+            // Pairs of rects touching only at a corner, across the line from start to target:
+            // the straight motion meets a pinch.
+            let (a, b) = (scene.start2(), match &scene.target { Target::Point(t) => p2(t[0], t[1]), _ => unreachable!() });
+            for j in 1..4 {
+                let m = a.lerp(b, j as f64 / 4.0);
+                let (cx, cy) = (m.x.round(), m.y.round());
+                let pair = [
+                    Obstacle::new(Shape::Rect { min: p2(cx - 2.0, cy - 2.0), max: p2(cx, cy) }),
+                    Obstacle::new(Shape::Rect { min: p2(cx, cy), max: p2(cx + 2.0, cy + 2.0) }),
+                ];
+                if pair.iter().all(|q| !q.contains_strictly(a) && !q.contains_strictly(b) && !(q.aabb().contains(a)) && !(q.aabb().contains(b))) {
+                    scene.obstacles.retain(|o| pair.iter().all(|q| interiors_overlap(o, q).is_none()));
+                    scene.obstacles.extend(pair);
+                }
+            }
+        }
         scene.touching = Touching::Sealed;
         if scene.validate().is_err() {
             continue;
