@@ -35,3 +35,4 @@ def version() -> str:
 
 def random_rects(n: int, coverage: float = 0.25, seed: int = 0) -> Dict[str, Any]:
     """A seeded scene of ``n`` random axis-parallel rectangles (normalised mapless/scene@1 dict)."""
+def movingai_scenes(map_text: str, scen_text: str, query: Optional[int] = None) -> List[Dict[str, Any]]: ...

@@ -8,6 +8,7 @@
 mod convert;
 mod errors;
 mod gen;
+mod movingai;
 
 use mapless_core::run::{default_budget, RunConfig};
 use mapless_core::{Error, Scene, SensorKind};
@@ -136,5 +137,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
+    movingai::register(m)?;
     Ok(())
 }

@@ -1,0 +1,38 @@
+"""MovingAI grid maps as mapless scenes.
+
+A ``.map`` file (``type octile``, ``height H``, ``width W``, ``map``, then H rows) and its
+``.scen`` file of queries become one scene per query: blocked cells merged into few maximal
+rectangles, ``bounds`` the map's rectangle, ``"touching": "sealed"`` (the grid-map convention),
+and start and goal the query's lattice points. See ``shared/maps/README.md`` for the conventions.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import List, Optional
+
+from . import _core
+from .scene import Scene
+
+__all__ = ["load_movingai", "default_scen_path"]
+
+
+def default_scen_path(map_path: str) -> Optional[str]:
+    """The scenario file beside a map, by the two usual names (``X.map.scen``, ``X.scen``)."""
+    for cand in (map_path + ".scen", os.path.splitext(map_path)[0] + ".scen"):
+        if os.path.exists(cand):
+            return cand
+    return None
+
+
+def load_movingai(map_path: str, scen_path: Optional[str] = None, query: Optional[int] = None) -> List[Scene]:
+    """Scenes for one query (``query``, 0-based) or all queries of a scenario file."""
+    with open(map_path, encoding="utf-8") as f:
+        map_text = f.read()
+    if scen_path is None:
+        scen_path = default_scen_path(map_path)
+        if scen_path is None:
+            raise FileNotFoundError(2, "no scenario file beside the map (give --scen)", map_path)
+    with open(scen_path, encoding="utf-8") as f:
+        scen_text = f.read()
+    return [Scene.from_dict(d) for d in _core.movingai_scenes(map_text, scen_text, query)]
