@@ -196,9 +196,9 @@ def _growth_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]], fits: Dict[st
 
     ax.set_xscale("log")
     ax.set_yscale("log")
-    for axis in (ax.xaxis, ax.yaxis):
-        axis.set_major_formatter(ScalarFormatter())
-        axis.set_minor_formatter(NullFormatter())
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    _log_y(ax)
     ax.set_xticks(sorted(set(all_n)))
     ax.set_xlabel("n")
     ax.set_ylabel("ratio = walked / d(S)")
@@ -206,6 +206,15 @@ def _growth_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]], fits: Dict[st
     ax.grid(True, which="both", alpha=0.25)
     ax.legend(fontsize=7, loc="upper left")
     return _png(fig)
+
+
+def _log_y(ax: Any) -> None:
+    """Plain numbers on a log y axis; the minor ticks labelled too when it spans little."""
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    ax.yaxis.set_major_formatter(ScalarFormatter())
+    lo, hi = ax.get_ylim()
+    ax.yaxis.set_minor_formatter(ScalarFormatter() if hi / max(lo, 1e-12) < 30 else NullFormatter())
 
 
 def _box_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]]) -> Optional[str]:
@@ -234,6 +243,7 @@ def _box_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]]) -> Optional[str]
     ax.set_xticks(range(len(ns)))
     ax.set_xticklabels([str(n) for n in ns])
     ax.set_yscale("log")
+    _log_y(ax)
     ax.set_xlabel("n")
     ax.set_ylabel("ratio")
     ax.set_title(f"{fam}: ratio per n")

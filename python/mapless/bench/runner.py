@@ -54,8 +54,10 @@ def _progress(console: Any, total: int, enabled: bool):
 
 def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[str] = None, resume: bool = False,
               progress: Optional[bool] = None, out: Optional[TextIO] = None, err: Optional[TextIO] = None,
-              limit: Optional[int] = None, dask_timeout: float = 30.0) -> BenchResult:
-    """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests)."""
+              limit: Optional[int] = None, dask_timeout: float = 30.0, executor: Any = None) -> BenchResult:
+    """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests);
+    ``executor`` (an :class:`~mapless.bench.executors.Executor`, closed here) overrides
+    ``jobs``/``dask``."""
     from rich.console import Console
 
     from .. import __version__
@@ -73,7 +75,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
         todo = [t for t in spec.tasks if t["key"] not in have]
         if limit is not None:
             todo = todo[:limit]
-        executor = make_executor(jobs, dask, dask_timeout)
+        executor = executor or make_executor(jobs, dask, dask_timeout)
         try:
             exp_id = store.latest_experiment(spec.hash) if resume else None
             if exp_id is None:
