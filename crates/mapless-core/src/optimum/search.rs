@@ -219,7 +219,7 @@ impl<'a> Search<'a> {
         g[0] = 0.0;
         heap.push(HeapItem { f: weight * self.goal.h(start), g: 0.0, idx: 0 });
         let mut scratch = LegScratch::default();
-        let mut occ: Vec<(f64, f64, f64)> = Vec::new();
+        let mut occ: Vec<Occ> = Vec::new();
         let mut expanded = 0usize;
         let mut best_cone: Vec<(f64, u32)> = Vec::new();
         while let Some(HeapItem { f, idx, .. }) = heap.pop() {
@@ -390,57 +390,99 @@ impl<'a> Search<'a> {
         SearchResult { path: None, min_open_f: f64::INFINITY, exhausted: false, expanded }
     }
 
-    /// The open angular interval that obstacle i hides from x beyond its farthest vertex:
-    /// (farthest distance, start angle, end angle). None when x is on or in its bounding box.
-    fn occluder(&self, x: P2, i: usize) -> Option<(f64, f64, f64)> {
+    /// The open angular interval that obstacle i hides from x beyond the farthest point of
+    /// its facing edges.
+    /// None when x is on or in its bounding box, or the interval is degenerate.
+    fn occluder(&self, x: P2, i: usize) -> Option<Occ> {
         let ob = &self.dom.obs[i];
         let bb = crate::geom::Aabb::of_points(&ob.pts);
         if bb.contains(x) {
             return None;
         }
-        let t0 = (ob.pts[0].y - x.y).atan2(ob.pts[0].x - x.x);
-        let (mut lo, mut hi, mut far) = (0.0f64, 0.0f64, 0.0f64);
-        for q in &ob.pts {
-            let t = (q.y - x.y).atan2(q.x - x.x);
-            let mut d = t - t0;
-            if d > PI {
-                d -= 2.0 * PI;
-            } else if d < -PI {
-                d += 2.0 * PI;
+        // Extreme vertices by exact orientation (x is outside the convex obstacle, so its
+        // vertices span less than 180° from x); among collinear ones, the nearest.
+        let (mut lo_pt, mut hi_pt, mut far) = (ob.pts[0], ob.pts[0], 0.0f64);
+        for &q in &ob.pts {
+            match orient(x, lo_pt, q) {
+                Ordering::Less => lo_pt = q,
+                Ordering::Equal if q.dist_2(x) < lo_pt.dist_2(x) => lo_pt = q,
+                _ => {}
             }
-            lo = lo.min(d);
-            hi = hi.max(d);
-            far = far.max(q.dist(x));
+            match orient(x, hi_pt, q) {
+                Ordering::Greater => hi_pt = q,
+                Ordering::Equal if q.dist_2(x) < hi_pt.dist_2(x) => hi_pt = q,
+                _ => {}
+            }
         }
-        if hi - lo <= 4.0 * MARGIN || hi - lo >= PI - 4.0 * MARGIN {
+        // Every ray strictly inside the interval enters the interior through an edge that
+        // faces x, so beyond the farthest end of a facing edge the ray is inside or past.
+        let n = ob.pts.len();
+        if ob.kind == super::visibility::ObKind::Seg {
+            far = ob.pts[0].dist(x).max(ob.pts[1].dist(x));
+        } else {
+            for k in 0..n {
+                let (a, b) = (ob.pts[k], ob.pts[(k + 1) % n]);
+                if orient(a, b, x) == Ordering::Less {
+                    far = far.max(a.dist(x)).max(b.dist(x));
+                }
+            }
+        }
+        if orient(x, lo_pt, hi_pt) != Ordering::Greater {
             return None;
         }
-        Some((far, t0 + lo + MARGIN, t0 + hi - MARGIN))
+        let lo = (lo_pt.y - x.y).atan2(lo_pt.x - x.x);
+        let mut hi = (hi_pt.y - x.y).atan2(hi_pt.x - x.x);
+        if hi < lo {
+            hi += 2.0 * PI;
+        }
+        if hi - lo <= 4.0 * MARGIN {
+            return None;
+        }
+        Some(Occ { far, lo: lo + MARGIN, hi: hi - MARGIN, ob: i as u32, lo_pt, hi_pt })
+    }
+
+    /// Sealed scenes: do obstacles a and b touch at a point of the ray from x through pa and
+    /// pb (their extreme vertices on a common ray)? Then the ray cannot pass between them.
+    fn seals(&self, x: P2, a: u32, pa: P2, b: u32, pb: P2) -> bool {
+        if !self.dom.sealed || orient(x, pa, pb) != Ordering::Equal {
+            return false;
+        }
+        if pa == pb {
+            return true;
+        }
+        let on = |ob: u32, q: P2| {
+            let o = &self.dom.obs[ob as usize];
+            let n = o.pts.len();
+            (0..n).any(|k| crate::geom::on_segment(o.pts[k], o.pts[(k + 1) % n], q))
+        };
+        on(a, pb) || on(b, pa)
     }
 
     /// Are all directions of the cone [a0, a0+width] hidden beyond radius r (by occluders
     /// lying within r, or by the bounding box of all vertices)?
-    fn covered(&self, x: P2, r: f64, a0: f64, width: f64, occ: &[(f64, f64, f64)]) -> bool {
-        // Pieces (start, end, start closed, end closed) of open intervals, in cone coordinates;
-        // a piece cut at the cone's start direction is closed there.
-        let mut iv: Vec<(f64, f64, bool, bool)> = Vec::with_capacity(occ.len() + 8);
-        let push = |lo: f64, hi: f64, iv: &mut Vec<(f64, f64, bool, bool)>| {
+    fn covered(&self, x: P2, r: f64, a0: f64, width: f64, occ: &[Occ]) -> bool {
+        // Pieces of open intervals in cone coordinates: (start, end, start closed, end
+        // closed, obstacle and extreme vertex at the start, at the end). A piece cut at the
+        // cone's start direction is closed there.
+        type End = Option<(u32, P2)>;
+        let mut iv: Vec<(f64, f64, bool, bool, End, End)> = Vec::with_capacity(occ.len() + 8);
+        let push = |lo: f64, hi: f64, le: End, he: End, iv: &mut Vec<(f64, f64, bool, bool, End, End)>| {
             let len = hi - lo;
             if len <= 0.0 {
                 return;
             }
             let s = wrap2pi(lo - a0);
             if s + len > 2.0 * PI {
-                iv.push((s, 2.0 * PI, false, true));
-                iv.push((0.0, s + len - 2.0 * PI, true, false));
+                iv.push((s, 2.0 * PI, false, true, le, None));
+                iv.push((0.0, s + len - 2.0 * PI, true, false, None, he));
             } else {
-                iv.push((s, s + len, false, false));
+                iv.push((s, s + len, false, false, le, he));
             }
         };
         let rr = r * (1.0 - 1e-12);
-        for &(far, lo, hi) in occ {
-            if far < rr {
-                push(lo, hi, &mut iv);
+        for o in occ {
+            if o.far < rr {
+                push(o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)), &mut iv);
             }
         }
         let b = self.bbox;
@@ -448,19 +490,26 @@ impl<'a> Search<'a> {
             if dist < rr {
                 let half = (dist / rr).clamp(-1.0, 1.0).acos() - MARGIN;
                 if half > 0.0 {
-                    push(centre - half, centre + half, &mut iv);
+                    push(centre - half, centre + half, None, None, &mut iv);
                 }
             }
         }
         iv.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.2.cmp(&a.2)));
-        let (mut cur, mut cur_closed) = (0.0f64, false);
-        for (s, e, sc, ec) in iv.iter().copied() {
+        let (mut cur, mut cur_closed, mut cur_end): (f64, bool, End) = (0.0, false, None);
+        for (s, e, sc, ec, se, ee) in iv.iter().copied() {
             if !(s < cur || (s == cur && (sc || cur_closed))) {
-                return false;
+                // A gap. Sealed scenes: a hair-width gap between two obstacles that touch on
+                // the ray between them is closed.
+                let bridged = s - cur < 3.0 * MARGIN
+                    && matches!((cur_end, se), (Some((a, pa)), Some((b2, pb))) if self.seals(x, a, pa, b2, pb));
+                if !bridged {
+                    return false;
+                }
             }
             if e > cur || (e == cur && ec) {
                 cur = e;
                 cur_closed = ec;
+                cur_end = ee;
             }
             if cur > width || (cur == width && cur_closed) {
                 return true;
@@ -468,4 +517,15 @@ impl<'a> Search<'a> {
         }
         false
     }
+}
+
+/// An occluder: beyond distance `far`, directions strictly between `lo` and `hi` (radians,
+/// shrunk by a margin) are hidden; `lo_pt`/`hi_pt` are the extreme vertices of obstacle `ob`.
+pub(crate) struct Occ {
+    far: f64,
+    lo: f64,
+    hi: f64,
+    ob: u32,
+    lo_pt: P2,
+    hi_pt: P2,
 }
