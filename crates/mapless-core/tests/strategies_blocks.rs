@@ -108,3 +108,44 @@ fn greedy_paths_are_monotone_in_every_frame() {
         }
     }
 }
+
+fn dir_of(v: mapless_core::P2) -> Dir {
+    if v.x > 0.5 {
+        Dir::E
+    } else if v.x < -0.5 {
+        Dir::W
+    } else if v.y > 0.5 {
+        Dir::N
+    } else {
+        Dir::S
+    }
+}
+
+/// Regression: in a mirrored frame the local tangent at a corner is the *other* edge; a doubling
+/// leg that ends exactly on a corner (d a power of two) must still turn back along the face, not
+/// round the corner. Every frame, corners at distances that coincide with the legs' ends.
+#[test]
+fn doubling_walk_from_a_corner_in_every_frame() {
+    for f in Frame::all() {
+        for (lo, hi) in [(-1.0, 5.0), (-5.0, 1.0), (-2.0, 4.0), (-4.0, 2.0), (-1.5, 8.0), (-16.0, 3.0)] {
+            for first_world in [p2(0.0, 1.0), p2(0.0, -1.0)] {
+                let s = one_rect(lo, hi);
+                let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
+                let mut r = Robot::new(&mut w);
+                let mut nav = Nav::new(&mut r, f);
+                let q = f.to_local(p2(10.0, 0.0));
+                assert!(matches!(nav.move_to(q).unwrap(), Mv::Contact(_)));
+                let w0 = nav.walked();
+                let first = dir_of(f.to_local(first_world));
+                let c = doubling_corner(&mut nav, first, [f64::INFINITY, f64::INFINITY]).unwrap().unwrap();
+                let d: f64 = hi.min(-lo);
+                let walked = nav.walked() - w0;
+                assert!(walked <= 9.0 * d + 2.0 + 1e-9, "{f:?} lo={lo} hi={hi}: walked {walked}");
+                assert!((c.dist - d).abs() < 1e-9 || c.dist <= 4.0 * d + 1.0, "{f:?}: corner at {}", c.dist);
+                // The robot is at a corner of the rectangle.
+                let p = f.to_world(nav.pos());
+                assert!((p.x == 0.0) && (p.y == lo || p.y == hi), "{f:?} lo={lo} hi={hi}: at {p:?}");
+            }
+        }
+    }
+}

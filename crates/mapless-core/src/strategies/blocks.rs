@@ -399,8 +399,17 @@ impl<'a, 'w> Nav<'a, 'w> {
     }
 
     fn feel_of(&self, t: crate::sensor::Touch) -> Step<Feel> {
-        let tl = self.frame.to_local(t.tangent);
-        let tangent = if self.frame.reflects() { tl.scale(-1.0) } else { tl };
+        // The world's tangent keeps the obstacle on the left in world orientation. A reflecting
+        // frame swaps left and right: on an edge, the local tangent is the reverse; at a (convex)
+        // corner it is the other edge, the one the world's clockwise walk takes: the world
+        // tangent turned a quarter counter-clockwise.
+        let tangent = if !self.frame.reflects() {
+            self.frame.to_local(t.tangent)
+        } else if t.at_corner {
+            self.frame.to_local(p2(-t.tangent.y, t.tangent.x))
+        } else {
+            self.frame.to_local(t.tangent).scale(-1.0)
+        };
         if !(tangent.x.abs() < 1e-12 || tangent.y.abs() < 1e-12) {
             return fail(format!(
                 "precondition: touched an edge that is not axis-parallel at ({}, {}); §2–§5 assume oriented rectangles",
@@ -487,6 +496,8 @@ impl<'a, 'w> Nav<'a, 'w> {
 /// the tangent (obstacle on the left) says it; at a corner, Left walks along the tangent and
 /// Right along the reverse of the edge that arrives.
 pub fn side_toward(f: &Feel, d: Dir) -> Side {
+    // On an edge the two ways are ±tangent; at a convex corner Right walks the tangent turned a
+    // quarter counter-clockwise (e.g. at a south-west corner: Left east, Right north).
     if f.tangent.dot(d.v()) > 0.5 {
         Side::Left
     } else {
@@ -753,7 +764,8 @@ pub fn doubling_corner(nav: &mut Nav, first: Dir, caps: [f64; 2]) -> Step<Option
             let side = side_toward(&f, d);
             let c = d.coord(p) + reach;
             let met = nav.follow(side, &[Until::Corner, d.until(c)])?;
-            if met == 0 {
+            let at_corner = met == 0 || nav.feel()?.map_or(false, |f| f.at_corner);
+            if at_corner {
                 let dist = (d.coord(nav.pos()) - d.coord(p)).abs();
                 return Ok(Some(Corner { dir: d, dist, side }));
             }
