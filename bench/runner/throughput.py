@@ -2,7 +2,7 @@
 127.0.0.1), on one fixed spec. Each configuration runs the spec into a fresh database, and its
 rows are checked to be the same as the first configuration's.
 
-    .venv/bin/python bench/runner/throughput.py [--seeds 40] [--repeat 2]
+    .venv/bin/python bench/runner/throughput.py [--seeds 100] [--repeat 2]
 
 Prints a Markdown table (the one in BENCHMARKS.md, "Experiment runner").
 """
@@ -51,7 +51,7 @@ def rows(db: str):
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--seeds", type=int, default=40)
+    ap.add_argument("--seeds", type=int, default=100)
     ap.add_argument("--repeat", type=int, default=2, help="best of this many runs per configuration")
     args = ap.parse_args()
     with warnings.catch_warnings():
@@ -64,11 +64,11 @@ def main() -> int:
     out = []
     cpu = os.cpu_count()
     with tempfile.TemporaryDirectory() as tmp, open(os.devnull, "w") as null:
-        for name, kw in configs:
+        for name, base_kw in configs:
             best = None
             for rep in range(args.repeat):
                 db = os.path.join(tmp, f"{len(out)}-{rep}.sqlite")
-                kw = dict(kw)
+                kw = dict(base_kw)
                 if kw.pop("_workers", None) == 1:  # a pool of one process (not inline): process overhead
                     kw["executor"] = LocalExecutor(1)
                 t0 = time.perf_counter()

@@ -10,7 +10,7 @@ from collections import deque
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from typing import Any, Dict, Iterable, Iterator, Optional
 
-from .worker import execute
+from .worker import execute, execute_many
 
 __all__ = ["Executor", "LocalExecutor", "InlineExecutor", "DaskExecutor", "make_executor", "ExecutorError"]
 
@@ -19,9 +19,22 @@ class ExecutorError(Exception):
     pass
 
 
+def chunks(tasks: Iterable[Dict[str, Any]], size: int) -> Iterator[List[Dict[str, Any]]]:
+    buf: List[Dict[str, Any]] = []
+    for t in tasks:
+        buf.append(t)
+        if len(buf) >= size:
+            yield buf
+            buf = []
+    if buf:
+        yield buf
+
+
 class Executor:
     name = "?"
     workers = 1
+    #: tasks per round trip to a worker (set by the runner from the number of tasks)
+    chunk = 1
 
     def run(self, tasks: Iterable[Dict[str, Any]]) -> Iterator[Dict[str, Any]]:  # pragma: no cover
         raise NotImplementedError
@@ -63,8 +76,8 @@ class LocalExecutor(Executor):
                                          initializer=_init_worker)
 
     def run(self, tasks: Iterable[Dict[str, Any]]) -> Iterator[Dict[str, Any]]:
-        it = iter(tasks)
-        limit = 4 * self.workers
+        it = chunks(tasks, self.chunk)
+        limit = 2 * self.workers
         pending: "set[Future]" = set()
         order: "deque[Future]" = deque()
         exhausted = False
@@ -75,7 +88,7 @@ class LocalExecutor(Executor):
                 except StopIteration:
                     exhausted = True
                     break
-                f = self._pool.submit(execute, t)
+                f = self._pool.submit(execute_many, t)
                 pending.add(f)
                 order.append(f)
             if not pending:
@@ -83,10 +96,11 @@ class LocalExecutor(Executor):
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
             for f in done:
                 try:
-                    yield f.result()
+                    rows = f.result()
                 except Exception as e:  # a worker died (segfault, out of memory): stop here
                     raise ExecutorError(f"a worker process died ({type(e).__name__}: {e}); "
                                         "the finished runs are stored, --resume runs the rest") from None
+                yield from rows
 
     def close(self) -> None:
         self._pool.shutdown(wait=False, cancel_futures=True)
@@ -123,8 +137,8 @@ class DaskExecutor(Executor):
     def run(self, tasks: Iterable[Dict[str, Any]]) -> Iterator[Dict[str, Any]]:
         from distributed import as_completed
 
-        it = iter(tasks)
-        limit = 4 * self.workers
+        it = chunks(tasks, self.chunk)
+        limit = 2 * self.workers
         ac = as_completed()
         inflight = 0
         exhausted = False
@@ -137,7 +151,7 @@ class DaskExecutor(Executor):
                 except StopIteration:
                     exhausted = True
                     return
-                ac.add(self._client.submit(execute, t, key=f"mapless-run-{t['key']}", pure=False))
+                ac.add(self._client.submit(execute_many, t, key=f"mapless-runs-{t[0]['key']}", pure=False))
                 inflight += 1
 
         fill()
@@ -151,7 +165,7 @@ class DaskExecutor(Executor):
                                     "the finished runs are stored, --resume runs the rest") from None
             f.release()
             fill()
-            yield row
+            yield from row
 
     def close(self) -> None:
         try:

@@ -76,6 +76,8 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
         if limit is not None:
             todo = todo[:limit]
         executor = executor or make_executor(jobs, dask, dask_timeout)
+        # short runs go in chunks (fewer round trips), at most 8 per chunk and 16 chunks per worker
+        executor.chunk = max(1, min(8, len(todo) // (16 * max(1, executor.workers))))
         try:
             exp_id = store.latest_experiment(spec.hash) if resume else None
             if exp_id is None:

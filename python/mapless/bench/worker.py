@@ -16,9 +16,9 @@ import subprocess
 import time
 import zlib
 from collections import OrderedDict
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
-__all__ = ["execute", "git_commit", "scene_for"]
+__all__ = ["execute", "execute_many", "git_commit", "scene_for"]
 
 _OPT_CACHE: "OrderedDict[str, Tuple[Dict[str, Any], float]]" = OrderedDict()
 _OPT_CACHE_SIZE = 32
@@ -138,3 +138,8 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         row["reason"] = f"error: {type(e).__name__}: {msg}"[:2000]
     row["wall_seconds"] = time.time() - wall0
     return row
+
+
+def execute_many(tasks: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """Several tasks in one call (fewer round trips for short runs)."""
+    return [execute(t) for t in tasks]
