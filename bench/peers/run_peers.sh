@@ -3,6 +3,7 @@
 # the same seeded random-rectangle scenes (25% coverage).
 #
 #   bash bench/peers/run_peers.sh [N ...]          # default: 100 400 1000 10000 100000
+#   bash bench/peers/run_peers.sh --degenerate     # the degenerate scenes of bench/peers/degenerate/
 #
 # Env: SEEDS (scenes per N, default 3), TIMEOUT (seconds per peer run, default 120),
 #      PEER_MAX_N (largest N given to the peers, default 1000: above it they time out).
@@ -13,6 +14,8 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 out="$root/bench/out/peers"
 venv="$root/bench/.venv-peers"
+degenerate=0
+if [ "${1:-}" = "--degenerate" ]; then degenerate=1; shift; fi
 ns=("$@")
 [ ${#ns[@]} -eq 0 ] && ns=(100 400 1000 10000 100000)
 timeout_s="${TIMEOUT:-120}"
@@ -29,6 +32,10 @@ fi
 
 mkdir -p "$out"
 (cd "$root" && cargo build --release -q -p mapless-core --example dump_scenes --example optimum_time)
+if [ "$degenerate" = 1 ]; then
+  "$venv/bin/python" "$here/degenerate.py" | tee "$out/degenerate.md"
+  exit 0
+fi
 "$root/target/release/examples/dump_scenes" "$out" "${ns[@]}" > "$out/scenes.txt"
 
 while read -r scene; do
