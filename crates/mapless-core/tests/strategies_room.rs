@@ -129,3 +129,59 @@ fn room_find_refuses_scenes_outside_its_model() {
     let r = run(&s, &RunConfig::new("room-find", SensorKind::Tactile)).unwrap();
     assert!(r.reached || r.reason.contains("precondition"), "{}", r.reason);
 }
+
+/// Rectangular rooms (§3 end, Theorem 3.2): [0, 2rn] × [0, 2n], t = (rn, n), r = N/n in [1, 4];
+/// the paper's T(n, r) = O(r·n·2^√(3 log n)), here against c·r·n·2^√(3 log n) with c = 16(2 + √2)
+/// (tactile 13c) for the recursive version.
+#[test]
+fn room_find_rectangular_rooms() {
+    let mut worst = 0.0f64;
+    for seed in 0..SEEDS {
+        let half = 10.0 + (seed % 5) as f64 * 6.0;
+        let ratio = 1.0 + (seed % 7) as f64 * 0.5;
+        let mut params = Map::new();
+        params.insert("ratio".into(), json!(ratio));
+        // Half the rooms turned on their side (taller than wide): the frame is swapped.
+        let scene = gen::generate("rects-room", half, seed, &params).unwrap();
+        let scene = if seed % 2 == 1 { transpose(&scene) } else { scene };
+        for version in [Version::Recursive, Version::NonRecursive] {
+            for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                let name = format!("rect room r={ratio} n={half} seed={seed} {version:?} {sensor:?}");
+                let (reached, reason, walked, trace, _st) = run_room(&scene, sensor, version);
+                assert!(reached, "{name}: {reason}");
+                if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
+                    panic!("{name}: {p}");
+                }
+                if version == Version::Recursive {
+                    let c = 16.0 * (2.0 + 2f64.sqrt()) * if sensor == SensorKind::Tactile { 13.0 } else { 1.0 };
+                    let b = c * ratio * half * 2f64.powf((3.0 * half.log2()).sqrt());
+                    assert!(walked <= b, "{name}: walked {walked} > {b}");
+                    worst = worst.max(walked / b);
+                }
+            }
+        }
+    }
+    eprintln!("rectangular rooms: worst walked/bound {worst:.4}");
+}
+
+/// The scene mirrored in the diagonal (x ↔ y).
+fn transpose(s: &Scene) -> Scene {
+    let mut t = s.clone();
+    t.start = vec![s.start[1], s.start[0]];
+    if let Target::Point(p) = &s.target {
+        t.target = Target::Point(vec![p[1], p[0]]);
+    }
+    if let Some((a, b)) = &s.bounds {
+        t.bounds = Some((vec![a[1], a[0]], vec![b[1], b[0]]));
+    }
+    t.obstacles = s
+        .obstacles
+        .iter()
+        .map(|o| match &o.shape {
+            Shape::Rect { min, max } => Obstacle::new(Shape::Rect { min: mapless_core::p2(min.y, min.x), max: mapless_core::p2(max.y, max.x) }),
+            _ => o.clone(),
+        })
+        .collect();
+    t.validate().unwrap();
+    t
+}

@@ -65,6 +65,7 @@ pub fn families() -> Vec<FamilyInfo> {
         FamilyInfo { name: "rects-room", summary: "random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3)", params: {
             let mut r = room;
             r.push(ParamSpec::choice("start", &["corner", "boundary", "inside"], "corner", "where s is"));
+            r.push(ParamSpec::float("ratio", 1.0, Some(1.0), None, "rectangular room: [0, 2·ratio·n] × [0, 2n], t = (ratio·n, n) (§3, r = N/n)"));
             r
         } },
         FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params: point },
@@ -282,26 +283,30 @@ pub fn generate(family: &str, n: f64, seed: u64, params: &Map<String, Value>) ->
             build(name, p2(0.0, 0.0), wall, None, &keep)
         }
         "rects-room" => {
-            let b = rect(0.0, 0.0, 2.0 * n, 2.0 * n);
-            let t = p2(n, n);
+            let rr = fget(&m, "ratio").max(1.0);
+            let big = q(rr * n);
+            let b = Aabb::new(p2(0.0, 0.0), p2(2.0 * big, 2.0 * n));
+            let t = p2(big, n);
             let s = match sget(&m, "start") {
                 "boundary" => {
-                    let u = rng.gen_range(0.0..8.0 * n);
-                    let side = (u / (2.0 * n)).floor();
-                    let r = u - side * 2.0 * n;
-                    match side as i32 {
-                        0 => p2(r, 0.0),
-                        1 => p2(2.0 * n, r),
-                        2 => p2(2.0 * n - r, 2.0 * n),
-                        _ => p2(0.0, 2.0 * n - r),
+                    let (w, h) = (2.0 * big, 2.0 * n);
+                    let u = rng.gen_range(0.0..2.0 * (w + h));
+                    if u < w {
+                        p2(u, 0.0)
+                    } else if u < w + h {
+                        p2(w, u - w)
+                    } else if u < 2.0 * w + h {
+                        p2(2.0 * w + h - u, h)
+                    } else {
+                        p2(0.0, 2.0 * (w + h) - u)
                     }
                 }
-                "inside" => p2(rng.gen_range(0.0..2.0 * n), rng.gen_range(0.0..2.0 * n)),
+                "inside" => p2(rng.gen_range(0.0..2.0 * big), rng.gen_range(0.0..2.0 * n)),
                 _ => p2(0.0, 0.0),
             };
             let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
             // Obstacles do not touch the walls (§3).
-            scatter(&mut rng, &mut pl, rect(0.5, 0.5, 2.0 * n - 0.5, 2.0 * n - 0.5), &m, n, 0.25);
+            scatter(&mut rng, &mut pl, rect(0.5, 0.5, 2.0 * big - 0.5, 2.0 * n - 0.5), &m, n, 0.25);
             build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)
         }
         "rects-point" => {
