@@ -8,7 +8,7 @@
 
 from . import errors
 from ._core import __version__
-from .api import optimum, run, strategies
+from .api import families, generate, optimum, run, strategies
 from .errors import ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
@@ -19,6 +19,8 @@ __all__ = [
     "run",
     "optimum",
     "strategies",
+    "families",
+    "generate",
     "errors",
     "MaplessError",
     "SceneError",

@@ -11,7 +11,7 @@ from .errors import ConfigError, SceneError
 from .result import RunResult
 from .scene import PathLike, Scene
 
-__all__ = ["run", "optimum", "strategies", "as_scene"]
+__all__ = ["run", "optimum", "strategies", "families", "generate", "as_scene"]
 
 SceneLike = Union[Scene, Dict[str, Any], PathLike]
 
@@ -82,3 +82,20 @@ def optimum(scene: SceneLike) -> Dict[str, Any]:
 def strategies() -> List[Dict[str, Any]]:
     """Every registered strategy: name, summary, citation, sensors, params (type/default/range)."""
     return _core.strategies()
+
+
+def families() -> List[Dict[str, Any]]:
+    """The seeded scene families: name, summary, params (type/default/range)."""
+    return _core.families()
+
+
+def generate(family: str, n: float, seed: int = 0, **params: Any) -> Scene:
+    """A seeded scene of ``family`` at size ``n`` (the start–target distance of the paper).
+
+    >>> s = generate("rects-wall", 64, seed=1)
+    >>> s.target["kind"]
+    'wall'
+    """
+    import json
+
+    return Scene.from_dict(_core.generate(family, float(n), int(seed), json.dumps(params)))

@@ -88,8 +88,9 @@ impl ParamSpec {
     }
 
     /// Check and normalise a user-supplied value (numbers may come as strings from the CLI).
-    fn check(&self, strategy: &str, v: &Value) -> Result<Value> {
-        let bad = |why: String| Error::Config(format!("strategy {strategy}: parameter {}: {why}", self.name));
+    /// `owner` names who declares it in errors ("strategy bug2", "family bricks").
+    fn check(&self, owner: &str, v: &Value) -> Result<Value> {
+        let bad = |why: String| Error::Config(format!("{owner}: parameter {}: {why}", self.name));
         let as_num = |v: &Value| -> Option<f64> {
             match v {
                 Value::Number(n) => n.as_f64(),
@@ -161,6 +162,29 @@ impl Params {
     }
 }
 
+/// Check given parameters against declarations (names, types, ranges) and fill defaults.
+/// `owner` names the declarer in errors: "strategy bug2", "family bricks".
+pub fn resolve_params(owner: &str, specs: &[ParamSpec], given: &BTreeMap<String, Value>) -> Result<Params> {
+    for k in given.keys() {
+        if !specs.iter().any(|p| p.name == k) {
+            let known: Vec<&str> = specs.iter().map(|p| p.name).collect();
+            return Err(Error::Config(format!(
+                "{owner}: unknown parameter {k:?} (known: {})",
+                if known.is_empty() { "none".to_string() } else { known.join(", ") }
+            )));
+        }
+    }
+    let mut out = BTreeMap::new();
+    for p in specs {
+        let v = match given.get(p.name) {
+            Some(v) => p.check(owner, v)?,
+            None => p.default.clone(),
+        };
+        out.insert(p.name.to_string(), v);
+    }
+    Ok(Params(out))
+}
+
 /// A registered strategy: what it is, where the paper defines it, what it needs.
 pub struct StrategyInfo {
     pub name: &'static str,
@@ -175,25 +199,7 @@ pub struct StrategyInfo {
 impl StrategyInfo {
     /// Check user parameters against the declarations; fill defaults.
     pub fn resolve(&self, given: &BTreeMap<String, Value>) -> Result<Params> {
-        for k in given.keys() {
-            if !self.params.iter().any(|p| p.name == k) {
-                let known: Vec<&str> = self.params.iter().map(|p| p.name).collect();
-                return Err(Error::Config(format!(
-                    "strategy {}: unknown parameter {k:?} (known: {})",
-                    self.name,
-                    if known.is_empty() { "none".to_string() } else { known.join(", ") }
-                )));
-            }
-        }
-        let mut out = BTreeMap::new();
-        for p in &self.params {
-            let v = match given.get(p.name) {
-                Some(v) => p.check(self.name, v)?,
-                None => p.default.clone(),
-            };
-            out.insert(p.name.to_string(), v);
-        }
-        Ok(Params(out))
+        resolve_params(&format!("strategy {}", self.name), &self.params, given)
     }
 
     pub fn to_value(&self) -> Value {

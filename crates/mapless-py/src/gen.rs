@@ -2,9 +2,8 @@
 //!
 //! `random_rects(n, coverage, seed)`: the core's seeded scene of `n` random axis-parallel
 //! rectangles (`mapless_core::optimum::random_rects`), as a normalised `mapless/scene@1` dict.
-//! The scene families of `mapless_core::gen` are bound here too once they land
-//! (`generate(family, n, seed, params_json)`, `families()`); the runner looks for them with
-//! `hasattr(_core, "generate")` and falls back to its own built-in families until then.
+//! `families()` and `generate(family, n, seed, params_json)`: the core's seeded scene families
+//! (`mapless_core::gen`), which the benchmark runner and `mapless gen` use.
 
 use crate::convert;
 use pyo3::prelude::*;
@@ -19,5 +18,46 @@ pub fn random_rects(py: Python<'_>, n: usize, coverage: f64, seed: u64) -> PyRes
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(random_rects, m)?)?;
+    m.add_function(wrap_pyfunction!(families, m)?)?;
+    m.add_function(wrap_pyfunction!(generate, m)?)?;
     Ok(())
+}
+
+/// The core's scene families: name, summary and declared parameters of each.
+#[pyfunction]
+pub fn families(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    mapless_core::gen::families()
+        .iter()
+        .map(|f| {
+            let v = serde_json::json!({
+                "name": f.name,
+                "summary": f.summary,
+                "params": f.params.iter().map(|p| p.to_value()).collect::<Vec<_>>(),
+            });
+            convert::to_py(py, &v)
+        })
+        .collect()
+}
+
+/// A seeded scene of a core family at size n (the paper's n: the distance from s to t).
+#[pyfunction]
+#[pyo3(signature = (family, n, seed=0, params_json="{}"))]
+pub fn generate(py: Python<'_>, family: &str, n: f64, seed: u64, params_json: &str) -> PyResult<PyObject> {
+    let params: serde_json::Map<String, serde_json::Value> = if params_json.trim().is_empty() {
+        serde_json::Map::new()
+    } else {
+        match serde_json::from_str::<serde_json::Value>(params_json) {
+            Ok(serde_json::Value::Object(m)) => m,
+            _ => {
+                return Err(crate::errors::to_py(
+                    py,
+                    mapless_core::Error::Config(format!("family {family}: parameters must be a JSON object")),
+                ))
+            }
+        }
+    };
+    let scene = py
+        .allow_threads(|| mapless_core::gen::generate(family, n, seed, &params))
+        .map_err(crate::errors::err(py))?;
+    convert::to_py(py, &scene.to_value())
 }
