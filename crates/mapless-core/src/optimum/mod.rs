@@ -17,12 +17,15 @@
 //! are read from an R-tree in order of distance from v; each one is filtered by the taut
 //! cone at v and the tangency at w (two exact orientation tests) before any visibility
 //! test, and the visibility of a surviving leg is decided by an R-tree query of the edges
-//! meeting the leg's bounding box followed by exact predicates. The scan around v stops as
-//! soon as the obstacles already met (convex ones, as angular intervals that they hide
-//! beyond their farthest point) together with the bounding box of all vertices hide the
-//! whole cone: every vertex farther away is then invisible from v. The hiding test uses
-//! floating-point angles shrunk by a margin, so it can only stop late, never early: it is a
-//! pruning rule, not a decision.
+//! whose boxes the leg meets (a slab test, early exit at the first crossing) followed by
+//! exact predicates. The scan around v stops as
+//! soon as the obstacles already met, together with the bounding box of all vertices, hide
+//! the whole cone: every vertex farther away is then invisible from v. A convex obstacle
+//! hides the open angular interval between its extreme vertices (found by exact orientation)
+//! beyond the farthest end of its edges facing v; in sealed scenes a hair-width gap between
+//! two such intervals is closed when the two obstacles touch on the ray between them (the
+//! ray cannot pass a touching point). The angles are floating point, shrunk by a margin, so
+//! the hiding test can only stop late, never early: it is a pruning rule, not a decision.
 //!
 //! Why this rather than the peers' full visibility graph (O(N²) edges, O(N² log N) or more
 //! to build): the work is proportional to the vertices A* actually expands (those with
@@ -38,7 +41,8 @@
 //!
 //! # Rules (the world must agree)
 //! - A leg may touch obstacles and run along their edges, never enter an interior, and never
-//!   cross a segment obstacle through its relative interior (its endpoints may be passed).
+//!   cross a segment obstacle through its relative interior (its endpoints may be passed);
+//!   a path that bends at a point inside a segment leaves on the side it came from.
 //! - `sealed`: in addition, at every point of a leg that touches obstacles, one whole open
 //!   side of the leg must be free of all of them (so no passage through a point where two
 //!   obstacles touch, and no run along an edge two obstacles share, the outside of `bounds`
@@ -47,6 +51,11 @@
 //!   is valid, or at a point where the wall meets an obstacle edge or the bounds.
 //! - Every turn, crossing and incidence decision is [`crate::geom::orient`] or an exact
 //!   coordinate comparison.
+//!
+//! Known limit: one A* state per vertex. Exactness of the taut pruning under ties rests on
+//! "a non-taut valid turn can be shortcut"; the one turn rule that is not about tautness
+//! (no turning across a segment at a T-junction, squeeze scenes) could in principle lose an
+//! exact tie between two parents on opposite sides of that segment.
 
 mod bounds;
 mod search;

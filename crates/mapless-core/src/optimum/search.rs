@@ -1,9 +1,7 @@
 //! Lazy A* over the tangent visibility graph (see the module docs of `optimum`).
 
-use super::visibility::{Domain, LegScratch, Node, NodeItem};
+use super::visibility::{Domain, LegScratch, Node};
 use crate::geom::{orient, p2, P2};
-use rstar::primitives::GeomWithData;
-use rstar::RTree;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
@@ -138,7 +136,7 @@ pub(crate) struct Search<'a> {
     /// 0 = start; then goal nodes (point target or wall crossings), then bends.
     pub n_goal_nodes: usize,
     pub goal: Goal,
-    tree: RTree<NodeItem>,
+    grid: CellGrid,
     bbox: crate::geom::Aabb,
     stats: (std::cell::Cell<usize>, std::cell::Cell<usize>),
 }
@@ -190,11 +188,10 @@ impl<'a> Search<'a> {
         }
         let n_goal_nodes = nodes.len() - 1;
         nodes.extend(dom.bends.iter().cloned());
-        let items: Vec<NodeItem> = nodes.iter().enumerate().map(|(i, n)| GeomWithData::new([n.p.x, n.p.y], i as u32)).collect();
-        let tree = RTree::bulk_load(items);
         let pts: Vec<P2> = nodes.iter().map(|n| n.p).collect();
         let bbox = crate::geom::Aabb::of_points(&pts);
-        Search { dom, nodes, n_goal_nodes, goal, tree, bbox, stats: Default::default() }
+        let grid = CellGrid::new(dom, &pts, bbox);
+        Search { dom, nodes, n_goal_nodes, goal, grid, bbox, stats: Default::default() }
     }
 
     #[inline]
@@ -222,6 +219,8 @@ impl<'a> Search<'a> {
         let mut occ: Vec<Occ> = Vec::new();
         let mut expanded = 0usize;
         let mut best_cone: Vec<(f64, u32)> = Vec::new();
+        let mut ob_stamp = vec![0u32; self.dom.obs.len()];
+        let mut stamp_id = 0u32;
         while let Some(HeapItem { f, idx, .. }) = heap.pop() {
             let v = idx as usize;
             if closed[v] {
@@ -289,9 +288,8 @@ impl<'a> Search<'a> {
 
             let (a0, width) = cone.angles();
             occ.clear();
-            let mut obit = self.dom.ob_tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]).peekable();
-            let mut scanned = 0usize;
-            let mut next_check = 8usize;
+            stamp_id += 1;
+            let (ci, cj) = self.grid.cell_of(vp);
             let ncones = match mode {
                 Mode::Cones(k) => k.max(1),
                 Mode::Exact => 0,
@@ -308,69 +306,45 @@ impl<'a> Search<'a> {
                     best_cone[c].0 = -1.0;
                 }
             }
-            for (item, d2) in self.tree.nearest_neighbor_iter_with_distance_2(&[vp.x, vp.y]) {
-                let w = item.data as usize;
-                scanned += 1;
-                self.stats.0.set(self.stats.0.get() + 1);
-                if scanned >= next_check {
-                    next_check = next_check * 3 / 2;
-                    let r = d2.sqrt();
-                    while let Some((ob, od2)) = obit.peek() {
-                        if *od2 > d2 {
-                            break;
+            let kmax = self.grid.max_ring(ci, cj);
+            'rings: for k in 0..=kmax {
+                // Ring k: cells at Chebyshev distance k from v's cell.
+                let (i0, i1) = (ci as i64 - k as i64, ci as i64 + k as i64);
+                let (j0, j1) = (cj as i64 - k as i64, cj as i64 + k as i64);
+                for gj in j0.max(0)..=j1.min(self.grid.ny as i64 - 1) {
+                    let edge_row = gj == j0 || gj == j1;
+                    let hi = i1.min(self.grid.nx as i64 - 1);
+                    let mut gi = i0.max(0);
+                    if !edge_row && gi != i0 {
+                        gi = i1; // interior rows: only the two ends belong to the ring
+                    }
+                    while gi <= hi {
+                        let c = gj as usize * self.grid.nx + gi as usize;
+                        for &o in self.grid.obs_in(c) {
+                            if ob_stamp[o as usize] != stamp_id {
+                                ob_stamp[o as usize] = stamp_id;
+                                if let Some(iv) = self.occluder(vp, o as usize) {
+                                    occ.push(iv);
+                                }
+                            }
                         }
-                        let oi_ = ob.data as usize;
-                        obit.next();
-                        if let Some(iv) = self.occluder(vp, oi_) {
-                            occ.push(iv);
+                        for &w in self.grid.nodes_in(c) {
+                            let w = w as usize;
+                            self.stats.0.set(self.stats.0.get() + 1);
+                            self.consider(v, w, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight);
                         }
+                        gi = if edge_row || gi == i1 { gi + 1 } else { i1 };
+                    }
+                }
+                if k >= 1 {
+                    let r = k as f64 * self.grid.cs;
+                    if ncones > 0 && best_cone.iter().all(|b| b.0 < r) {
+                        break 'rings;
                     }
                     if self.covered(vp, r, a0, width, &occ) {
-                        break;
+                        break 'rings;
                     }
-
                 }
-                if closed[w] || w == v {
-                    continue;
-                }
-                let wn = &self.nodes[w];
-                let wp = wn.p;
-                if wp == vp {
-                    continue;
-                }
-                if !cone.allows(wp) {
-                    continue;
-                }
-                if wn.bend && wrap_side(wn, vp).is_none() {
-                    continue;
-                }
-                let dw = d2.sqrt();
-                let gw = gv + dw;
-                if gw >= g[w] {
-                    continue;
-                }
-                if ncones > 0 {
-                    let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
-                    let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
-                    if best_cone[c].0 <= dw {
-                        continue;
-                    }
-                    if !turn_ok(wp) || !self.dom.leg_ok(vp, wp, &mut scratch) {
-                        continue;
-                    }
-                    best_cone[c] = (dw, w as u32);
-                    if best_cone.iter().all(|b| b.0 < dw) {
-                        break;
-                    }
-                    continue;
-                }
-                self.stats.1.set(self.stats.1.get() + 1);
-                if !turn_ok(wp) || !self.dom.leg_ok(vp, wp, &mut scratch) {
-                    continue;
-                }
-                g[w] = gw;
-                parent[w] = v as u32;
-                heap.push(HeapItem { f: gw + weight * self.goal.h(wp), g: gw, idx: w as u32 });
             }
             if ncones > 0 {
                 for &(dw, w) in best_cone.iter() {
@@ -388,6 +362,68 @@ impl<'a> Search<'a> {
             }
         }
         SearchResult { path: None, min_open_f: f64::INFINITY, exhausted: false, expanded }
+    }
+
+    /// Relax the edge v→w if it is taut at v, tangent at w, shorter, and valid.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn consider(
+        &self,
+        v: usize,
+        w: usize,
+        vp: P2,
+        gv: f64,
+        cone: &Cone,
+        up: Option<P2>,
+        cross: &[(P2, P2)],
+        best_cone: &mut [(f64, u32)],
+        closed: &[bool],
+        g: &mut [f64],
+        parent: &mut [u32],
+        heap: &mut BinaryHeap<HeapItem>,
+        scratch: &mut LegScratch,
+        weight: f64,
+    ) {
+        if closed[w] || w == v {
+            return;
+        }
+        let wn = &self.nodes[w];
+        let wp = wn.p;
+        if wp == vp || !cone.allows(wp) {
+            return;
+        }
+        if wn.bend && wrap_side(wn, vp).is_none() {
+            return;
+        }
+        let dw = vp.dist(wp);
+        let gw = gv + dw;
+        if gw >= g[w] {
+            return;
+        }
+        let turn_ok = match up {
+            Some(u) => cross.iter().all(|&(c, d)| oi(c, d, u) * oi(c, d, wp) >= 0),
+            None => true,
+        };
+        if !turn_ok {
+            return;
+        }
+        let ncones = best_cone.len();
+        if ncones > 0 {
+            let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
+            let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
+            if best_cone[c].0 <= dw || !self.dom.leg_ok(vp, wp, scratch) {
+                return;
+            }
+            best_cone[c] = (dw, w as u32);
+            return;
+        }
+        self.stats.1.set(self.stats.1.get() + 1);
+        if !self.dom.leg_ok(vp, wp, scratch) {
+            return;
+        }
+        g[w] = gw;
+        parent[w] = v as u32;
+        heap.push(HeapItem { f: gw + weight * self.goal.h(wp), g: gw, idx: w as u32 });
     }
 
     /// The open angular interval that obstacle i hides from x beyond the farthest point of
@@ -528,4 +564,90 @@ pub(crate) struct Occ {
     ob: u32,
     lo_pt: P2,
     hi_pt: P2,
+}
+
+/// A uniform grid over the vertices' bounding box: the vertices in each cell, and the
+/// occluding (convex) obstacles whose bounding box meets each cell. Scanning rings of cells
+/// around v visits vertices roughly by distance: after ring k, every unvisited vertex is at
+/// least k·cs away.
+struct CellGrid {
+    x0: f64,
+    y0: f64,
+    cs: f64,
+    nx: usize,
+    ny: usize,
+    node_start: Vec<u32>,
+    node_items: Vec<u32>,
+    ob_start: Vec<u32>,
+    ob_items: Vec<u32>,
+}
+
+impl CellGrid {
+    fn new(dom: &Domain, pts: &[P2], bbox: crate::geom::Aabb) -> CellGrid {
+        let (w, h) = (bbox.width().max(1e-9), bbox.height().max(1e-9));
+        let cs = ((w * h / pts.len().max(1) as f64) * 3.0).sqrt().max(w.max(h) / 4096.0).max(1e-9);
+        let nx = ((w / cs).floor() as usize + 1).min(4096);
+        let ny = ((h / cs).floor() as usize + 1).min(4096);
+        let mut g = CellGrid { x0: bbox.min.x, y0: bbox.min.y, cs, nx, ny, node_start: vec![], node_items: vec![], ob_start: vec![], ob_items: vec![] };
+        let cells: Vec<usize> = pts.iter().map(|&p| {
+            let (i, j) = g.cell_of(p);
+            j * nx + i
+        }).collect();
+        let (s, it) = csr(nx * ny, cells.iter().enumerate().map(|(k, &c)| (c, k as u32)));
+        g.node_start = s;
+        g.node_items = it;
+        let mut pairs = vec![];
+        for (k, ob) in dom.obs.iter().enumerate() {
+            if ob.kind == super::visibility::ObKind::Frame || !ob.convex {
+                continue;
+            }
+            let bb = crate::geom::Aabb::of_points(&ob.pts);
+            let (i0, j0) = g.cell_of(bb.min);
+            let (i1, j1) = g.cell_of(bb.max);
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    pairs.push((j * nx + i, k as u32));
+                }
+            }
+        }
+        let (s, it) = csr(nx * ny, pairs.into_iter());
+        g.ob_start = s;
+        g.ob_items = it;
+        g
+    }
+    #[inline]
+    fn cell_of(&self, p: P2) -> (usize, usize) {
+        let i = ((p.x - self.x0) / self.cs).floor().clamp(0.0, (self.nx - 1) as f64) as usize;
+        let j = ((p.y - self.y0) / self.cs).floor().clamp(0.0, (self.ny - 1) as f64) as usize;
+        (i, j)
+    }
+    fn max_ring(&self, i: usize, j: usize) -> usize {
+        i.max(self.nx - 1 - i).max(j).max(self.ny - 1 - j)
+    }
+    #[inline]
+    fn nodes_in(&self, c: usize) -> &[u32] {
+        &self.node_items[self.node_start[c] as usize..self.node_start[c + 1] as usize]
+    }
+    #[inline]
+    fn obs_in(&self, c: usize) -> &[u32] {
+        &self.ob_items[self.ob_start[c] as usize..self.ob_start[c + 1] as usize]
+    }
+}
+
+fn csr(n: usize, pairs: impl Iterator<Item = (usize, u32)>) -> (Vec<u32>, Vec<u32>) {
+    let pairs: Vec<(usize, u32)> = pairs.collect();
+    let mut start = vec![0u32; n + 1];
+    for &(c, _) in &pairs {
+        start[c + 1] += 1;
+    }
+    for c in 0..n {
+        start[c + 1] += start[c];
+    }
+    let mut fill = start.clone();
+    let mut items = vec![0u32; pairs.len()];
+    for &(c, x) in &pairs {
+        items[fill[c] as usize] = x;
+        fill[c] += 1;
+    }
+    (start, items)
 }

@@ -5,7 +5,6 @@
 
 use crate::geom::{on_segment, orient, P2};
 use crate::scene::{Scene, Shape, Touching};
-use rstar::primitives::{GeomWithData, Rectangle};
 use rstar::{RTree, RTreeObject, AABB};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -80,8 +79,6 @@ pub(crate) struct Node {
     pub cross: Vec<(P2, P2)>,
 }
 
-pub(crate) type NodeItem = GeomWithData<[f64; 2], u32>;
-pub(crate) type ObItem = GeomWithData<Rectangle<[f64; 2]>, u32>;
 
 pub(crate) struct Domain {
     pub obs: Vec<Ob>,
@@ -90,8 +87,6 @@ pub(crate) struct Domain {
     pub bounds: Option<crate::geom::Aabb>,
     /// Bend vertices only (start and targets are added by the search).
     pub bends: Vec<Node>,
-    /// Obstacles usable as occluders (convex polygons and segments), by bounding box.
-    pub ob_tree: RTree<ObItem>,
 }
 
 #[inline]
@@ -195,17 +190,7 @@ impl Domain {
             }
         }
         let edges = RTree::bulk_load(items);
-        let ob_items: Vec<ObItem> = obs[..n_real]
-            .iter()
-            .enumerate()
-            .filter(|(_, ob)| ob.convex)
-            .map(|(i, ob)| {
-                let bb = crate::geom::Aabb::of_points(&ob.pts);
-                GeomWithData::new(Rectangle::from_corners(bb.min.to_array(), bb.max.to_array()), i as u32)
-            })
-            .collect();
-        let ob_tree = RTree::bulk_load(ob_items);
-        let mut d = Domain { obs, edges, sealed, bounds, bends: vec![], ob_tree };
+        let mut d = Domain { obs, edges, sealed, bounds, bends: vec![] };
         d.bends = d.make_bends(n_real);
         d
     }
