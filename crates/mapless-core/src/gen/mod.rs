@@ -68,7 +68,12 @@ pub fn families() -> Vec<FamilyInfo> {
             r.push(ParamSpec::float("ratio", 1.0, Some(1.0), None, "rectangular room: [0, 2·ratio·n] × [0, 2n], t = (ratio·n, n) (§3, r = N/n)"));
             r
         } },
-        FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params: point },
+        FamilyInfo {
+            name: "room-comb",
+            summary: "a room crossed by tall vertical bars 1 apart with random bottoms: each greedy ⟨+x,+y⟩ path of Oriented-Room-Find gains one bar (§3's worst case for the iteration count)",
+            params: vec![ParamSpec::float("height", 1.2, Some(0.1), Some(2.0), "bar height as a multiple of n")],
+        },
+                FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params: point },
         FamilyInfo { name: "bricks", summary: "columns of touching bricks (the robot squeezes through the joints), staggered", params: bricks },
         FamilyInfo { name: "staircase", summary: "thin walls each reaching a step further south than the last: Rule 3's worst case", params: stairs },
         FamilyInfo { name: "lopsided", summary: "walls far longer on one side of the robot's line than the other", params: lop },
@@ -77,18 +82,11 @@ pub fn families() -> Vec<FamilyInfo> {
 }
 
 /// Resolved parameters (declared defaults filled in; unknown names rejected).
+/// Names, types and ranges checked once, by the same code as strategy parameters.
 fn resolve(fam: &FamilyInfo, given: &Map<String, Value>) -> Result<Map<String, Value>> {
-    let mut out = Map::new();
-    for k in given.keys() {
-        if !fam.params.iter().any(|p| p.name == k) {
-            let known: Vec<&str> = fam.params.iter().map(|p| p.name).collect();
-            return Err(Error::Config(format!("family {}: unknown parameter {k:?} (known: {})", fam.name, known.join(", "))));
-        }
-    }
-    for p in &fam.params {
-        out.insert(p.name.to_string(), given.get(p.name).cloned().unwrap_or_else(|| p.default.clone()));
-    }
-    Ok(out)
+    let given: std::collections::BTreeMap<String, Value> = given.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    let p = crate::strategy::resolve_params(&format!("family {}", fam.name), &fam.params, &given)?;
+    Ok(p.0.into_iter().collect())
 }
 
 fn fget(m: &Map<String, Value>, k: &str) -> f64 {
@@ -309,7 +307,23 @@ pub fn generate(family: &str, n: f64, seed: u64, params: &Map<String, Value>) ->
             scatter(&mut rng, &mut pl, rect(0.5, 0.5, 2.0 * big - 0.5, 2.0 * n - 0.5), &m, n, 0.25);
             build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)
         }
-        "rects-point" => {
+        "room-comb" => {
+            let b = Aabb::new(p2(0.0, 0.0), p2(2.0 * n, 2.0 * n));
+            let (s, t) = (p2(0.0, 0.0), p2(n, n));
+            let hgt = fget(&m, "height") * n;
+            let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
+            let mut x = 1.0;
+            while x + 1.0 <= 2.0 * n - 0.5 {
+                let lo = rng.gen_range(0.5..(0.8 * n).max(0.6));
+                let hi = (lo + hgt).min(2.0 * n - 0.5);
+                if hi - lo >= 1.0 {
+                    pl.try_push(rect(x, lo, x + 1.0, hi), 0.25);
+                }
+                x += 2.0;
+            }
+            build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)
+        }
+                "rects-point" => {
             let phi = match sget(&m, "direction") {
                 "ne" => std::f64::consts::FRAC_PI_4,
                 "e" => 0.0,
