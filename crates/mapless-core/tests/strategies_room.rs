@@ -45,14 +45,18 @@ fn run_room(scene: &Scene, sensor: SensorKind, v: Version) -> (bool, String, f64
 fn evidence(start: &str, version: Version) {
     let mut params = Map::new();
     params.insert("start".into(), json!(start));
+    evidence_on("rects-room", params, start, version);
+}
+
+fn evidence_on(family: &str, params: Map<String, serde_json::Value>, start: &str, version: Version) {
     let mut worst = 0.0f64;
     let mut worst_ratio = 0.0f64;
     for seed in 0..SEEDS {
         let half = 12.0 + (seed % 6) as f64 * 7.0; // room half-side n: 12, 19, 26, ...
-        let scene = gen::generate("rects-room", half, seed, &params).unwrap();
+        let scene = gen::generate(family, half, seed, &params).unwrap();
         let d = mapless_core::optimum::optimum(&scene).unwrap().length;
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
-            let name = format!("room {start} {version:?} n={half} seed={seed} {sensor:?}");
+            let name = format!("{family} {start} {version:?} n={half} seed={seed} {sensor:?}");
             let (reached, reason, walked, trace, st) = run_room(&scene, sensor, version);
             assert!(reached, "{name}: {reason}");
             if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
@@ -72,7 +76,7 @@ fn evidence(start: &str, version: Version) {
             worst_ratio = worst_ratio.max(walked / d);
         }
     }
-    eprintln!("room {start} {version:?}: {} runs; worst walked/bound = {worst:.4}; worst ratio R/d = {worst_ratio:.2}", 2 * SEEDS);
+    eprintln!("{family} {start} {version:?}: {} runs; worst walked/bound = {worst:.4}; worst ratio R/d = {worst_ratio:.2}", 2 * SEEDS);
 }
 
 #[test]
@@ -83,6 +87,13 @@ fn room_find_nonrecursive_corner() {
 #[test]
 fn room_find_recursive_corner() {
     evidence("corner", Version::Recursive);
+}
+
+/// The comb of tall bars (many iterations, long greedy paths), both versions.
+#[test]
+fn room_find_comb() {
+    evidence_on("room-comb", Map::new(), "corner", Version::Recursive);
+    evidence_on("room-comb", Map::new(), "corner", Version::NonRecursive);
 }
 
 #[test]

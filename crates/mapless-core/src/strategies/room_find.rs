@@ -202,7 +202,7 @@ impl Room {
                 return arrive(nav, t);
             }
             // ---- Step 2: greedy ⟨+x,+y⟩ from t' until x = N or y = n.
-            let g = greedy(nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
+            greedy(nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
             let p = nav.pos();
             if p.dist(t) <= tl {
                 return arrive(nav, t);
@@ -212,7 +212,6 @@ impl Room {
             }
             // ---- Step 3.
             let north = p.y >= t.y - tl; // hit y = n to the west of t
-            let _ = g;
             if north {
                 // Greedy ⟨+x,−y⟩ from (x̂, n) until (N, ŷ) or the old path.
                 let h = greedy(nav, Dir::E, Dir::S, Limits { a: Some(t.x), b: None, path: Some(&path), far: 0.0 })?;
@@ -436,8 +435,7 @@ fn run_room(robot: &mut Robot, room: &mut Room) -> Step<RoomEnd> {
     // Walk to the corner: greedy ⟨−x,−y⟩ to a wall, then along the wall.
     let p = nav.pos();
     if p != cl {
-        let g = greedy(&mut nav, Dir::W, Dir::S, Limits { a: Some(-cl.x), b: Some(-cl.y), path: None, far: 0.0 })?;
-        let _ = g;
+        greedy(&mut nav, Dir::W, Dir::S, Limits { a: Some(-cl.x), b: Some(-cl.y), path: None, far: 0.0 })?;
         let q = nav.pos();
         if q.dist(cl) > tol_at(cl) {
             // On the west wall (x = c.x) or the south wall (y = c.y): slide along it.

@@ -109,7 +109,6 @@ pub struct SweepGoal {
 }
 
 struct State {
-    n: f64,
     sqrt_n: f64,
     yc: f64,
     w: f64,
@@ -145,7 +144,7 @@ fn cap_x(s: &State, goal: &SweepGoal) -> f64 {
 /// Theorem 2.4 switch point. `far` is how far east to aim when no cap applies.
 pub fn sweep(nav: &mut Nav, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> Step<()> {
     let n = n.max(1e-9);
-    let mut s = State { n, sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
+    let mut s = State { sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
     st.n = n;
     st.last_doubling = "initial";
     let k0 = nav.trace_len();
@@ -153,7 +152,6 @@ pub fn sweep(nav: &mut Nav, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut
     st.w_final = s.w;
     st.tau_final = s.tau;
     st.horizontal = nav.xy_from(k0).0;
-    let _ = s.n;
     r
 }
 
@@ -183,7 +181,6 @@ fn sweep_inner(nav: &mut Nav, s: &mut State, goal: SweepGoal, far: f64, st: &mut
 /// Apply Rules 1–3 at the obstacle the robot has just hit, until it can go on east. Returns
 /// true when a goal (the cap) was reached meanwhile.
 fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepStats) -> Step<bool> {
-    let y_hit = nav.pos().y;
     for _ in 0..100_000 {
         let p = nav.pos();
         if p.x >= cap_x(s, goal) - tol_at(p) {
@@ -299,7 +296,6 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                     s.double(st, "rule2");
                     s.counter = 0;
                     s.south = true;
-                    let _ = y_hit;
                     continue;
                 }
                 // A corner short of the other edge: the sweep is complete (Rule 3, second case).
@@ -358,9 +354,6 @@ fn run_wall(robot: &mut Robot, n_param: f64, st: &mut SweepStats) -> Step<()> {
         Target::Wall { point, normal } => (p2(point[0], point[1]), p2(normal[0], normal[1])),
         Target::Point(_) => return fail("wall-sweep needs a wall target (§2); use point-to-point for a point"),
     };
-    if robot.bounds().is_some() {
-        // Allowed, but the paper's wall problem has no room: say so if the walls are touched.
-    }
     let start = robot.position();
     let (frame, pl, dl) = wall_frame(start, point, normal);
     let mut nav = Nav::new(robot, frame);
@@ -396,6 +389,3 @@ impl Strategy for WallSweep {
         navigate_stats(robot, self.n).0
     }
 }
-
-#[allow(dead_code)]
-fn _unused(_: End) {}
