@@ -88,12 +88,23 @@ fn family_evidence(family: &str, params: Map<String, Value>) {
     for seed in 0..SEEDS {
         let n = 16.0 + (seed % 7) as f64 * 9.0; // 16, 25, 34, ... (square and non-square n)
         let scene = gen::generate(family, n, seed, &params).unwrap();
-        let t1 = std::time::Instant::now();
-        let d = mapless_core::optimum::optimum(&scene).unwrap().length;
-        t_opt += t1.elapsed().as_secs_f64();
+        // d(S) from the exact optimum when Theorem 2.2 has something to check (W_f > n); when
+        // W_f = n the check is d(S) ≥ n, true of every path to a wall at distance n, and the
+        // ratio below uses d(S) ≥ n (so it over-states the ratio).
+        let mut d: Option<f64> = None;
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
             let name = format!("{family} n={n} seed={seed} {sensor:?}");
             let r = run_sweep(&scene, sensor);
+            let d = if r.st.w_final > n {
+                *d.get_or_insert_with(|| {
+                    let t1 = std::time::Instant::now();
+                    let v = mapless_core::optimum::optimum(&scene).unwrap().length;
+                    t_opt += t1.elapsed().as_secs_f64();
+                    v
+                })
+            } else {
+                n
+            };
             assert!(r.reached, "{name}: {}", r.reason);
             let t1 = std::time::Instant::now();
             if let Some(p) = common::penetration(&scene, &r.trace, 1e-9) {
