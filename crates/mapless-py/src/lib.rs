@@ -7,6 +7,7 @@
 
 mod convert;
 mod errors;
+mod adversary;
 mod gen;
 mod movingai;
 
@@ -104,6 +105,11 @@ fn run(
             Err(e) => return Err(errors::to_py(py, e)),
         }
     }
+    result_to_py(py, &result)
+}
+
+/// A run result as a dict whose `trace` is an (N, 2) float64 numpy array.
+pub(crate) fn result_to_py(py: Python<'_>, result: &mapless_core::RunResult) -> PyResult<PyObject> {
     let mut value = result.to_value();
     if let Some(o) = value.as_object_mut() {
         o.remove("trace");
@@ -137,6 +143,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
+    adversary::register(m)?;
     movingai::register(m)?;
     Ok(())
 }

@@ -1,0 +1,53 @@
+//! Runs against the lower-bound adversaries, which build the scene while the robot moves.
+
+use crate::errors;
+use mapless_core::run::RunConfig;
+use mapless_core::{Error, SensorKind};
+use pyo3::prelude::*;
+
+/// Run `strategy` against adversary `name` (e.g. "py-wall" or "adversary:py-wall") with the
+/// paper's n. The result carries `final_scene`, the scene as the adversary committed it, and
+/// (with `optimum`) d(S) of that scene, computed offline like any other.
+#[pyfunction]
+#[pyo3(signature = (name, n, strategy, sensor="tactile", params_json="{}", seed=0, optimum=true))]
+#[allow(clippy::too_many_arguments)]
+pub fn run_adversary(
+    py: Python<'_>,
+    name: &str,
+    n: f64,
+    strategy: &str,
+    sensor: &str,
+    params_json: &str,
+    seed: u64,
+    optimum: bool,
+) -> PyResult<PyObject> {
+    let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
+    let params: std::collections::BTreeMap<String, serde_json::Value> = match serde_json::from_str(params_json) {
+        Ok(serde_json::Value::Object(o)) => o.into_iter().collect(),
+        _ if params_json.trim().is_empty() => Default::default(),
+        _ => return Err(errors::to_py(py, Error::Config("parameters must be a JSON object".into()))),
+    };
+    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget: None };
+    let mut result = py
+        .allow_threads(|| mapless_core::adversary::run(name, n, &serde_json::Map::new(), &cfg))
+        .map_err(errors::err(py))?;
+    if optimum {
+        if let Some(scene) = result.final_scene.clone() {
+            let opt = py.allow_threads(|| mapless_core::optimum::optimum(&scene)).map_err(errors::err(py))?;
+            result.attach_optimum(opt.to_value());
+        }
+    }
+    crate::result_to_py(py, &result)
+}
+
+/// The adversaries' names.
+#[pyfunction]
+pub fn adversaries() -> Vec<&'static str> {
+    mapless_core::adversary::names()
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(run_adversary, m)?)?;
+    m.add_function(wrap_pyfunction!(adversaries, m)?)?;
+    Ok(())
+}
