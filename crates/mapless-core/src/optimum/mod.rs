@@ -14,11 +14,12 @@
 //! once with its exact distance.
 //!
 //! Edges are never built in advance. When a vertex v is expanded, the candidate vertices
-//! are read from an R-tree in order of distance from v; each one is filtered by the taut
-//! cone at v and the tangency at w (two exact orientation tests) before any visibility
-//! test, and the visibility of a surviving leg is decided by an R-tree query of the edges
-//! whose boxes the leg meets (a slab test, early exit at the first crossing) followed by
-//! exact predicates. The scan around v stops as
+//! are read from a uniform grid of cells (about three vertices per cell) in rings of growing
+//! Chebyshev radius around v's cell, so after ring k every unread vertex is at least k cell
+//! sides away; each one is filtered by the taut cone at v and the tangency at w (two exact
+//! orientation tests) before any visibility test, and the visibility of a surviving leg is
+//! decided by an R-tree query of the edges whose boxes the leg meets (a slab test, early
+//! exit at the first crossing) followed by exact predicates. The scan around v stops as
 //! soon as the obstacles already met, together with the bounding box of all vertices, hide
 //! the whole cone: every vertex farther away is then invisible from v. A convex obstacle
 //! hides the open angular interval between its extreme vertices (found by exact orientation)
@@ -30,14 +31,17 @@
 //! Why this rather than the peers' full visibility graph (O(N²) edges, O(N² log N) or more
 //! to build): the work is proportional to the vertices A* actually expands (those with
 //! g + h below d(S)) times the vertices visible from each of them inside its taut cone, which
-//! in cluttered scenes is a small constant. Cost per expansion: O(k log N) for the R-tree
-//! scans, k the number of vertices met before the cone is hidden, plus O(m log N) per leg
-//! test, m the edges in the leg's box. Worst case (an empty plane with obstacles far apart)
-//! is O(N) candidates per expansion, i.e. O(N² log N) overall, like the peers; on random
-//! scenes it is close to O(E·k·log N) with E ≪ N expansions. A triangulation with a funnel
-//! (Polyanya) would be faster still on huge maps but needs a constrained triangulation of
-//! the free space with exact predicates, which this crate does not have; the R-tree and
-//! the predicates are already here.
+//! in cluttered scenes is a small constant. Cost per expansion: O(k) for the ring scan, k the
+//! number of vertices met before the cone is hidden, plus O(log N + m) per leg test, m the
+//! edges whose boxes the leg meets. Worst case (an empty plane with obstacles far apart)
+//! is O(N) candidates per expansion, i.e. O(N²) leg tests overall, like the peers. On the
+//! benchmark's random rectangles (25% coverage, start and target at opposite corners) k is
+//! a few hundred and does not grow with N, and A* expands E = 499, 3 597 and 47 345
+//! vertices for N = 10³, 10⁴, 10⁵ (about a tenth of the 4N corners), so the total is
+//! about O(N·k·log N), with no N² term. A triangulation with a funnel (Polyanya) would be
+//! faster still on huge maps but needs a constrained triangulation of the free space with
+//! exact predicates, which this crate does not have; the R-tree and the predicates are
+//! already here.
 //!
 //! # Rules (the world must agree)
 //! - A leg may touch obstacles and run along their edges, never enter an interior, and never
