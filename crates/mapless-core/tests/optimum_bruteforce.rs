@@ -1,7 +1,7 @@
 //! d(S) against an independent brute force: every pair of vertices (all of them, convex or
 //! not) plus start and target, a visibility test written here with exact i128 integer
 //! arithmetic on integer-grid scenes (no code shared with mapless's geometry), then
-//! Dijkstra. 320 seeded random scenes mixing rects, convex and non-convex polygons and
+//! Dijkstra. 1000 seeded random scenes mixing rects, convex and non-convex polygons and
 //! segments, with and without bounds, with touching obstacles (squeeze).
 
 use mapless_core::optimum::{optimum, OptimumKind};
@@ -212,13 +212,13 @@ fn to_scene(shapes: &[Sh], s: (I, I), t: (I, I), bounds: Option<i64>, off: f64) 
 }
 
 #[test]
-fn agrees_with_brute_force_on_320_random_scenes() {
+fn agrees_with_brute_force_on_1000_random_scenes() {
     let mut checked = 0;
     let mut unreachable = 0;
     let mut detours = 0;
     let mut seed = 0u64;
     let mut failures = vec![];
-    while checked < 320 {
+    while checked < 1000 {
         seed += 1;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let k = rng.gen_range(2..=4) as i64;
@@ -267,4 +267,71 @@ fn agrees_with_brute_force_on_320_random_scenes() {
     assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
     eprintln!("{checked} scenes, {unreachable} unreachable, {detours} with a detour");
     assert!(detours >= 100, "too few scenes where the obstacles matter: {detours}");
+}
+
+/// Metamorphic checks on the same random scenes, for what the brute force above does not
+/// model (sealed touching, wall targets): sealed is never shorter than squeeze (and
+/// unreachable under squeeze stays unreachable sealed); a wall through the target point is
+/// never farther than the point; paths start at the start and end on the target.
+#[test]
+fn sealed_and_wall_targets_are_consistent_on_random_scenes() {
+    let mut n = 0;
+    for seed in 1..2000u64 {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let k = rng.gen_range(2..=4) as i64;
+        let mut shapes = vec![];
+        for i in 0..k {
+            for j in 0..k {
+                if let Some(s) = random_shape(&mut rng, i * C, j * C) {
+                    shapes.push(s);
+                }
+            }
+        }
+        let side = k * C;
+        let bounds = if rng.gen_bool(0.4) { Some(side) } else { None };
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| ((rng.gen_range(0..=side)) as I, (rng.gen_range(0..=side)) as I);
+        let (s, t) = (pick(&mut rng), pick(&mut rng));
+        let Some(squeeze) = to_scene(&shapes, s, t, bounds, 0.0) else { continue };
+        let mut sealed = squeeze.clone();
+        sealed.touching = mapless_core::Touching::Sealed;
+        let a = optimum(&squeeze).unwrap();
+        let b = optimum(&sealed).unwrap();
+        n += 1;
+        match (a.kind, b.kind) {
+            (OptimumKind::Exact, OptimumKind::Exact) => {
+                assert!(b.length >= a.length - 1e-9 * a.length.max(1.0), "seed {seed}: sealed {} < squeeze {}", b.length, a.length)
+            }
+            (OptimumKind::Exact, OptimumKind::Unreachable) => {}
+            (OptimumKind::Unreachable, OptimumKind::Unreachable) => {}
+            other => panic!("seed {seed}: squeeze/sealed kinds {other:?}"),
+        }
+        for o in [&a, &b] {
+            if o.kind == OptimumKind::Exact {
+                assert_eq!(o.path[0].to_array().to_vec(), squeeze.start);
+                assert_eq!(o.path.last().unwrap().to_array(), [t.0 as f64, t.1 as f64]);
+                assert!(o.length >= squeeze.n() - 1e-9);
+            }
+        }
+        // A wall through t with a random normal.
+        let normal = [rng.gen_range(-3..=3) as f64, rng.gen_range(-3..=3) as f64];
+        if normal == [0.0, 0.0] {
+            continue;
+        }
+        for (sc, pt) in [(&squeeze, &a), (&sealed, &b)] {
+            let mut w = sc.clone();
+            w.target = mapless_core::Target::Wall { point: vec![t.0 as f64, t.1 as f64], normal: normal.to_vec() };
+            let ow = optimum(&w).unwrap();
+            if pt.kind == OptimumKind::Exact {
+                assert_eq!(ow.kind, OptimumKind::Exact, "seed {seed}: point reachable, wall not");
+                assert!(ow.length <= pt.length + 1e-9 * pt.length.max(1.0), "seed {seed}: wall {} > point {}\n{}\nwall path {:?}\npoint path {:?}", ow.length, pt.length, w.to_json(), ow.path, pt.path);
+            }
+            if ow.kind == OptimumKind::Exact {
+                let e = ow.path.last().unwrap();
+                let side = (e.x - t.0 as f64) * normal[0] + (e.y - t.1 as f64) * normal[1];
+                assert!(side.abs() <= 1e-9 * 100.0, "seed {seed}: path ends off the wall ({side})");
+                assert!(ow.length >= w.n() - 1e-9);
+            }
+        }
+    }
+    assert!(n >= 300, "{n}");
 }

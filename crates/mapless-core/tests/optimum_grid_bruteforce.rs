@@ -186,7 +186,7 @@ fn brute(g: &G, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
 fn sealed_grids_agree_with_lattice_brute_force() {
     let mut failures = vec![];
     let (mut checked, mut unreachable, mut pinches) = (0, 0, 0);
-    for seed in 0..200u64 {
+    for seed in 0..500u64 {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1000 + seed);
         let (w, h) = (rng.gen_range(3..=8) as i64, rng.gen_range(3..=8) as i64);
         let p = rng.gen_range(0.2..0.5);
@@ -224,5 +224,5 @@ fn sealed_grids_agree_with_lattice_brute_force() {
     }
     eprintln!("{checked} grids, {unreachable} unreachable, {pinches} with a diagonal pinch");
     assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
-    assert!(checked >= 150 && unreachable >= 10 && pinches >= 50);
+    assert!(checked >= 400 && unreachable >= 50 && pinches >= 200);
 }

@@ -84,6 +84,14 @@ pub(crate) fn wrap_side(w: &Node, u: P2) -> Option<bool> {
     }
 }
 
+/// Does the direction v→f leave the bend vertex v outside its blocked sector S (so that a
+/// turn there stays in the free arc the path arrived in)? Always true for a non-bend vertex
+/// and for a segment end (S has no interior).
+#[inline]
+fn leaves_free(vn: &Node, f: P2) -> bool {
+    !vn.bend || vn.b1 == vn.b2 || !super::visibility::arc_contains(vn.p, vn.b1, vn.b2, f, true)
+}
+
 /// The directions allowed after bending at v (arrived from u): a closed cone.
 #[derive(Clone, Copy)]
 enum Cone {
@@ -152,7 +160,12 @@ impl<'a> Search<'a> {
                 // Ends of the wall's free intervals: where the wall line meets any edge.
                 let mut pts = vec![];
                 let side = |x: P2| x.sub(p).dot(n);
-                let add_edge = |c: P2, d: P2, pts: &mut Vec<P2>| {
+                // A crossing inside an edge is computed in floating point, so it may lie a hair
+                // inside the obstacle; it is moved off the edge to its right (the outside of a
+                // counter-clockwise polygon, the inside of the clockwise bounds frame), to both
+                // sides for a segment, by the least step that the exact predicate confirms
+                // (about 1e-13 relative: the end point may miss the wall by that much).
+                let add_edge = |c: P2, d: P2, kind: Option<super::visibility::ObKind>, pts: &mut Vec<P2>| {
                     let (sc, sd) = (side(c), side(d));
                     if sc == 0.0 {
                         pts.push(c);
@@ -161,20 +174,47 @@ impl<'a> Search<'a> {
                         pts.push(d);
                     }
                     if (sc < 0.0 && sd > 0.0) || (sc > 0.0 && sd < 0.0) {
-                        pts.push(c.lerp(d, sc / (sc - sd)));
+                        let q = c.lerp(d, sc / (sc - sd));
+                        let e = d.sub(c).unit();
+                        let right = p2(e.y, -e.x);
+                        let nudge = |dir: P2, want: Ordering| -> Option<P2> {
+                            let mut eps = 1e-13 * q.mag();
+                            for _ in 0..40 {
+                                let q2 = q.add(dir.scale(eps));
+                                if orient(c, d, q2) == want {
+                                    return Some(q2);
+                                }
+                                eps *= 2.0;
+                            }
+                            None
+                        };
+                        match kind {
+                            None => pts.push(q),
+                            Some(super::visibility::ObKind::Seg) => {
+                                pts.extend(nudge(right, Ordering::Less));
+                                pts.extend(nudge(right.scale(-1.0), Ordering::Greater));
+                            }
+                            Some(_) => {
+                                if orient(c, d, q) == Ordering::Less {
+                                    pts.push(q);
+                                } else {
+                                    pts.extend(nudge(right, Ordering::Less));
+                                }
+                            }
+                        }
                     }
                 };
                 for ob in &dom.obs {
                     let m = ob.pts.len();
                     let ne = if ob.kind == super::visibility::ObKind::Seg { 1 } else { m };
                     for k in 0..ne {
-                        add_edge(ob.pts[k], ob.pts[(k + 1) % m], &mut pts);
+                        add_edge(ob.pts[k], ob.pts[(k + 1) % m], Some(ob.kind), &mut pts);
                     }
                 }
                 if let Some(b) = dom.bounds {
                     let c = b.corners();
                     for k in 0..4 {
-                        add_edge(c[k], c[(k + 1) % 4], &mut pts);
+                        add_edge(c[k], c[(k + 1) % 4], None, &mut pts);
                     }
                 }
                 pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
@@ -278,7 +318,7 @@ impl<'a> Search<'a> {
                 let t = vp.sub(p).dot(nn) / nn.norm_2();
                 let fpt = vp.sub(nn.scale(t));
                 let gf = gv + vp.dist(fpt);
-                if gf < g[goal_idx] && self.dom.in_bounds(fpt) && cone.allows(fpt) && turn_ok(fpt) && self.dom.leg_ok(vp, fpt, &mut scratch) {
+                if gf < g[goal_idx] && self.dom.in_bounds(fpt) && leaves_free(vn, fpt) && turn_ok(fpt) && self.dom.leg_ok(vp, fpt, &mut scratch) {
                     g[goal_idx] = gf;
                     parent[goal_idx] = v as u32;
                     foot = fpt;
@@ -389,7 +429,14 @@ impl<'a> Search<'a> {
         }
         let wn = &self.nodes[w];
         let wp = wn.p;
-        if wp == vp || !cone.allows(wp) {
+        if wp == vp {
+            return;
+        }
+        // Computed end points (wall crossings) may sit a hair off the straight continuation:
+        // for them only validity is required, not tautness (an extra valid edge cannot make
+        // the result wrong, only the search larger).
+        let computed = w >= 1 && w <= self.n_goal_nodes && matches!(self.goal, Goal::Wall { .. });
+        if !(cone.allows(wp) || (computed && self.nodes[v].bend && leaves_free(&self.nodes[v], wp))) {
             return;
         }
         if wn.bend && wrap_side(wn, vp).is_none() {
