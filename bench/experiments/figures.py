@@ -23,8 +23,10 @@ FIG = os.path.join(ROOT, "docs", "figures")
 EXPERIMENTS = [
     # §2, the wall problem, against Papadimitriou-Yannakakis' adversary: Omega(sqrt n) for all.
     ("wall-sweep", {}, "adversary:py-wall", "tactile", "16..65536", 1),
-    ("bug2", {}, "adversary:py-wall", "tactile", "16..16384", 1),
-    ("greedy", {}, "adversary:py-wall", "tactile", "16..16384", 1),
+    # (bug2 and greedy cost far more time per run here: n^3-like in d(S) of the final scene and
+    # in their following, so their range stops at 2048.)
+    ("bug2", {}, "adversary:py-wall", "tactile", "16..2048", 1),
+    ("greedy", {}, "adversary:py-wall", "tactile", "16..2048", 1),
     # §2 on random oriented rectangles.
     ("wall-sweep", {}, "rects-wall", "tactile", "16..1024", 5),
     ("wall-sweep", {}, "rects-wall", "vision", "16..1024", 5),
@@ -59,6 +61,7 @@ def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="n up to 256 and 2 seeds (a smoke run)")
     ap.add_argument("--only", help="run only experiments whose slug contains this")
+    ap.add_argument("--reuse", action="store_true", help="reuse docs/figures/SLUG.json from an earlier run of this script")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(ROOT, "python"))
     from mapless import experiment
@@ -73,6 +76,16 @@ def main() -> int:
             ns = ns.split("..")[0] + "..256"
             seeds = min(seeds, 2)
         t0 = time.time()
+        cached = os.path.join(FIG, name + ".json")
+        if args.reuse and os.path.exists(cached):
+            with open(cached) as f:
+                d = json.load(f)
+            if d.get("ns") and str(d["ns"][-1]).rstrip("0").rstrip(".") == ns.split("..")[-1]:
+                keys = experiment.Fit.__dataclass_fields__.keys()
+                fit = experiment.Fit(**{k: (tuple(v) if k == "ci" else v) for k, v in d.items() if k in keys})
+                rows.append((strategy, params, family, sensor, ns, seeds, fit, None, d.get("seconds", 0.0)))
+                print(f"{fit.summary()}  (reused)", flush=True)
+                continue
         try:
             fit = experiment.growth(strategy, family, ns, seeds=seeds, sensor=sensor, params=params)
         except Exception as e:  # a failed run is a result too: record it
