@@ -211,6 +211,26 @@ fn to_scene(shapes: &[Sh], s: (I, I), t: (I, I), bounds: Option<i64>, off: f64) 
     Scene::from_value(&v).ok()
 }
 
+/// The random case of a seed: shapes on a k x k grid of cells, start, target, optional bounds,
+/// and the generator to draw more from.
+fn random_case(seed: u64) -> (Vec<Sh>, (I, I), (I, I), Option<i64>, rand_chacha::ChaCha8Rng) {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let k = rng.gen_range(2..=4) as i64;
+    let mut shapes = vec![];
+    for i in 0..k {
+        for j in 0..k {
+            if let Some(s) = random_shape(&mut rng, i * C, j * C) {
+                shapes.push(s);
+            }
+        }
+    }
+    let side = k * C;
+    let bounds = if rng.gen_bool(0.4) { Some(side) } else { None };
+    let pick = |rng: &mut rand_chacha::ChaCha8Rng| ((rng.gen_range(0..=side)) as I, (rng.gen_range(0..=side)) as I);
+    let (s, t) = (pick(&mut rng), pick(&mut rng));
+    (shapes, s, t, bounds, rng)
+}
+
 #[test]
 fn agrees_with_brute_force_on_1000_random_scenes() {
     let mut checked = 0;
@@ -220,20 +240,8 @@ fn agrees_with_brute_force_on_1000_random_scenes() {
     let mut failures = vec![];
     while checked < 1000 {
         seed += 1;
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let k = rng.gen_range(2..=4) as i64;
-        let mut shapes = vec![];
-        for i in 0..k {
-            for j in 0..k {
-                if let Some(s) = random_shape(&mut rng, i * C, j * C) {
-                    shapes.push(s);
-                }
-            }
-        }
-        let side = k * C;
-        let bounds = if rng.gen_bool(0.4) { Some(side) } else { None };
-        let pick = |rng: &mut rand_chacha::ChaCha8Rng| ((rng.gen_range(0..=side)) as I, (rng.gen_range(0..=side)) as I);
-        let (s, t) = (pick(&mut rng), pick(&mut rng));
+        #[allow(unused_mut, unused_variables)]
+        let (shapes, s, t, bounds, mut rng) = random_case(seed);
         let off = if seed % 5 == 0 { 1e6 } else { 0.0 };
         let Some(scene) = to_scene(&shapes, s, t, bounds, off) else { continue };
         // brute force on doubled coordinates (translation-free lengths, halved back)
@@ -277,20 +285,8 @@ fn agrees_with_brute_force_on_1000_random_scenes() {
 fn sealed_and_wall_targets_are_consistent_on_random_scenes() {
     let mut n = 0;
     for seed in 1..2000u64 {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        let k = rng.gen_range(2..=4) as i64;
-        let mut shapes = vec![];
-        for i in 0..k {
-            for j in 0..k {
-                if let Some(s) = random_shape(&mut rng, i * C, j * C) {
-                    shapes.push(s);
-                }
-            }
-        }
-        let side = k * C;
-        let bounds = if rng.gen_bool(0.4) { Some(side) } else { None };
-        let pick = |rng: &mut rand_chacha::ChaCha8Rng| ((rng.gen_range(0..=side)) as I, (rng.gen_range(0..=side)) as I);
-        let (s, t) = (pick(&mut rng), pick(&mut rng));
+        #[allow(unused_mut, unused_variables)]
+        let (shapes, s, t, bounds, mut rng) = random_case(seed);
         let Some(squeeze) = to_scene(&shapes, s, t, bounds, 0.0) else { continue };
         let mut sealed = squeeze.clone();
         sealed.touching = mapless_core::Touching::Sealed;
