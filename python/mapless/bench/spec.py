@@ -240,6 +240,22 @@ def _sensors(v: Any, at: str) -> List[str]:
     return list(dict.fromkeys(vals))
 
 
+def _named(entry: Any, keys: Any, at: str, known: Any, noun: str, desc: str, state: str, warn: Any) -> Optional[str]:
+    """The checked ``name`` of a ``[[strategies]]`` or ``[[families]]`` entry, or None when it is
+    ``optional`` and not known (skipped with a warning)."""
+    _check_keys(entry, keys, at)
+    name = entry.get("name")
+    if not isinstance(name, str):
+        raise SpecError(f"{at}.name", f"expected a {noun} name, got {_j(name)}")
+    optional = _optional(entry, at)
+    if name not in known:
+        if optional:
+            warn(f"{at}: {desc} {_j(name)} is not {state} yet: skipped")
+            return None
+        raise SpecError(f"{at}.name", f"unknown {desc} {_j(name)} (known: {', '.join(known)})")
+    return name
+
+
 def _optional(d: Dict[str, Any], at: str) -> bool:
     v = d.get("optional", False)
     if not isinstance(v, bool):
@@ -285,16 +301,9 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     strats: List[Tuple[str, List[Dict[str, Any]], List[str], Optional[List[str]]]] = []
     for i, s in enumerate(raw_strats):
         at = f"strategies[{i}]"
-        _check_keys(s, STRATEGY_KEYS, at)
-        sname = s.get("name")
-        if not isinstance(sname, str):
-            raise SpecError(f"{at}.name", f"expected a strategy name, got {_j(sname)}")
-        optional = _optional(s, at)
-        if sname not in registry:
-            if optional:
-                warn(f"{at}: strategy {_j(sname)} is not registered yet: skipped")
-                continue
-            raise SpecError(f"{at}.name", f"unknown strategy {_j(sname)} (known: {', '.join(registry)})")
+        sname = _named(s, STRATEGY_KEYS, at, registry, "strategy", "strategy", "registered", warn)
+        if sname is None:
+            continue
         info = registry[sname]
         grid = _grid(s.get("params"), f"{at}.params")
         _check_strategy_params(info, grid, f"{at}.params")
@@ -324,17 +333,11 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     declared_families = set()
     for i, f in enumerate(raw_fams):
         at = f"families[{i}]"
-        _check_keys(f, FAMILY_KEYS, at)
-        fname = f.get("name")
-        if not isinstance(fname, str):
-            raise SpecError(f"{at}.name", f"expected a family name, got {_j(fname)}")
-        declared_families.add(fname)
-        optional = _optional(f, at)
-        if fname not in known_families:
-            if optional:
-                warn(f"{at}: scene family {_j(fname)} is not available yet: skipped")
-                continue
-            raise SpecError(f"{at}.name", f"unknown scene family {_j(fname)} (known: {', '.join(known_families)})")
+        if isinstance(f, dict) and isinstance(f.get("name"), str):
+            declared_families.add(f["name"])
+        fname = _named(f, FAMILY_KEYS, at, known_families, "family", "scene family", "available", warn)
+        if fname is None:
+            continue
         family = known_families[fname]
         if "n" not in f:
             raise SpecError(f"{at}.n", "missing (the sizes to generate, e.g. n = [16, 64, 256])")
