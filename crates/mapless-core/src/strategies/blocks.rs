@@ -153,6 +153,16 @@ pub fn fail<T>(s: impl Into<String>) -> Step<T> {
     Err(End::Failed(s.into()))
 }
 
+/// The outcome of a whole strategy run: the world decides arrival; a run that returned without
+/// reaching the target failed with `unfinished` as the reason.
+pub fn outcome_of<T>(robot: &Robot, r: Step<T>, unfinished: &str) -> crate::strategy::Outcome {
+    match r {
+        Ok(_) if robot.reached() => crate::strategy::Outcome::Reached,
+        Ok(_) => crate::strategy::Outcome::Failed(unfinished.into()),
+        Err(e) => e.outcome(),
+    }
+}
+
 /// A signed permutation of the axes: world = M · local, M orthogonal with entries 0, ±1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {

@@ -15,7 +15,7 @@
 //!   sweep goes north to the line y = n; the rest is the same by symmetry.
 //! - **The room version** is a parameter (`version`, default recursive as in Theorem 3.2).
 
-use super::blocks::{fail, greedy, tol_at, Dir, Frame, GreedyEnd, Limits, Nav, PathPos, Step};
+use super::blocks::{fail, greedy, outcome_of, tol_at, Dir, Frame, GreedyEnd, Limits, Nav, PathPos, Step};
 use super::room_find::{Room, RoomStats, Version};
 use super::wall_sweep::{sweep, SweepGoal, SweepStats};
 use crate::geom::{p2, P2};
@@ -60,16 +60,7 @@ pub struct P2pStats {
 pub fn navigate_stats(robot: &mut Robot, version: Version) -> (Outcome, P2pStats) {
     let mut st = P2pStats::default();
     let r = run_p2p(robot, version, &mut st);
-    let out = match r {
-        Ok(()) => {
-            if robot.reached() {
-                Outcome::Reached
-            } else {
-                Outcome::Failed("point-to-point ended away from the target".into())
-            }
-        }
-        Err(e) => e.outcome(),
-    };
+    let out = outcome_of(robot, r, "point-to-point ended away from the target");
     (out, st)
 }
 

@@ -32,7 +32,7 @@
 //!   walk; everything else is greedy paths, which need touch only.
 
 use super::blocks::{
-    brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, path_at_x, path_at_y, tol_at, walk_path, BruteEnd,
+    brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, outcome_of, path_at_x, path_at_y, tol_at, walk_path, BruteEnd,
     Dir, End, Frame, GreedyEnd, Limits, Nav, PathPos, RegionEnd, Step,
 };
 use crate::geom::{p2, Aabb, P2};
@@ -400,16 +400,7 @@ fn clean(v: Vec<P2>) -> Vec<P2> {
 pub fn navigate_stats(robot: &mut Robot, version: Version, n_param: f64) -> (Outcome, RoomStats) {
     let mut room = Room { version, n_override: n_param, stats: RoomStats::default() };
     let r = run_room(robot, &mut room);
-    let out = match r {
-        Ok(_) => {
-            if robot.reached() {
-                Outcome::Reached
-            } else {
-                Outcome::Failed("room-find ended away from the target".into())
-            }
-        }
-        Err(e) => e.outcome(),
-    };
+    let out = outcome_of(robot, r, "room-find ended away from the target");
     (out, room.stats)
 }
 

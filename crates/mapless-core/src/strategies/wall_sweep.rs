@@ -40,7 +40,7 @@
 //!   direction, which is what its proof uses. The Rule 2 test costs at most 2W per sweep, so
 //!   Theorem 2.1 keeps its order.
 
-use super::blocks::{doubling_corner, fail, greedy, side_toward, tol_at, Dir, End, Frame, Limits, Mv, Nav, Step};
+use super::blocks::{doubling_corner, fail, greedy, outcome_of, side_toward, tol_at, Dir, End, Frame, Limits, Mv, Nav, Step};
 use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
@@ -336,16 +336,7 @@ pub fn wall_frame(start: P2, point: P2, normal: P2) -> (Frame, P2, P2) {
 pub fn navigate_stats(robot: &mut Robot, n_param: f64) -> (Outcome, SweepStats) {
     let mut st = SweepStats::default();
     let r = run_wall(robot, n_param, &mut st);
-    let out = match r {
-        Ok(()) => {
-            if robot.reached() {
-                Outcome::Reached
-            } else {
-                Outcome::Failed("wall-sweep stopped before the wall".into())
-            }
-        }
-        Err(e) => e.outcome(),
-    };
+    let out = outcome_of(robot, r, "wall-sweep stopped before the wall");
     (out, st)
 }
 
