@@ -33,6 +33,11 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         ns = experiment.parse_ns(args.n, args.per_octave)
     except ValueError as e:
         raise CliError("--n", str(e)) from None
+    from .api import strategies
+
+    known = [s["name"] for s in strategies()]
+    if args.strategy not in known:
+        raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
     params = parse_params(args.param)
     fparams = parse_params(args.family_param)
     try:

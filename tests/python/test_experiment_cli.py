@@ -31,3 +31,8 @@ def test_growth_bad_input_is_one_line_exit_2():
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
     r = cli("experiment", "growth", "--strategy", "wall-sweep", "--family", "rects-wall", "--n", "64..16")
     assert r.returncode == 2 and "--n" in r.stderr
+
+
+def test_growth_unknown_strategy_names_the_option():
+    r = cli("experiment", "growth", "--strategy", "nope", "--family", "rects-wall", "--n", "16..32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --strategy: unknown strategy")
