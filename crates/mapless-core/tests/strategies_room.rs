@@ -10,26 +10,66 @@ use serde_json::{json, Map};
 
 const SEEDS: u64 = 200;
 
-/// The paper's closed form for the recursive version (§3): T(n) ≤ c·n·2^√(3 log n) with
-/// c = 16(2 + √2).
-fn paper_recursive(n: f64) -> f64 {
-    16.0 * (2.0 + 2f64.sqrt()) * n * 2f64.powf((3.0 * n.log2()).sqrt())
+/// §3's proof, per top-level iteration, in the frame of the call (t = (N, n), r = N/n):
+/// - Step 1 (non-recursive): the walk along the monotone path (its L1 length, ≤ N + n), the
+///   brute-force path of m·r east plus, for each of at most m·r + 1 obstacles (each ≥ 1 wide)
+///   whose lower end is above the path (so within m below the line), a detour of 2m (vision) or
+///   (9m + 2) + (4m + 1) (tactile: the doubling walk and the way back from the corner it found),
+///   and the final obstacle's boundary into the region, 3n (the paper's allowance);
+/// - Steps 2 and 3: n + 2N (two greedy paths, one coordinate non-decreasing over both).
+fn detour(m: f64, tactile: bool) -> f64 {
+    if tactile {
+        13.0 * m + 3.0
+    } else {
+        2.0 * m
+    }
+}
+fn step1_bound(big_n: f64, n: f64, m: f64, tactile: bool) -> f64 {
+    let r = big_n / n;
+    (big_n + n) + m * r + (m * r + 1.0) * detour(m, tactile) + 3.0 * n
+}
+fn steps23_bound(big_n: f64, n: f64) -> f64 {
+    n + 2.0 * big_n
+}
+/// At most 2⌈n/m⌉ iterations advance the path (§3), plus the last, which only walks to t.
+fn iterations_bound(n: f64, m: f64) -> u64 {
+    2 * (n / m).ceil() as u64 + 1
+}
+/// The non-recursive version: iterations × (Step 1 + Steps 2 and 3).
+fn nonrecursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
+    let m = m_of(Version::NonRecursive, n);
+    iterations_bound(n, m) as f64 * (step1_bound(big_n, n, m, tactile) + steps23_bound(big_n, n))
+}
+/// The recursive version: the paper's recurrence T(n, r) ≤ 2⌈n/m⌉ [T(m, r) + 8nr] (§3, with
+/// Step 1's walk, final obstacle and Steps 2-3 as above instead of the rounded 8nr), evaluated
+/// numerically rather than through the closed form c·n·2^√(3 log n) (c = 16(2 + √2)), which is
+/// far looser at these sizes; base case n ≤ 8: the brute-force path, costed like Step 1 with
+/// m = n.
+fn recursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
+    let r = big_n / n;
+    if n <= 8.0 {
+        return step1_bound(big_n, n, n, tactile) + steps23_bound(big_n, n);
+    }
+    let m = m_of(Version::Recursive, n);
+    let per = recursive_bound(m * r, m, tactile) + (big_n + n) + 3.0 * n + steps23_bound(big_n, n);
+    iterations_bound(n, m) as f64 * per
 }
 
-/// The non-recursive version, term by term from §3's analysis (room [0,2n]², t = (n, n)):
-/// at most 2⌈n/m⌉ + 1 iterations, each
-/// - Step 1: the monotone path (L1 length ≤ 2n), a brute-force path of m east plus, for each of
-///   at most m + 1 obstacles (each ≥ 1 wide) whose lower end is above the path (so its nearer
-///   corner is within m), a detour of 2m (vision) or (9m + 2) + (4m + 1) (tactile: the doubling
-///   walk and the way back from the corner it found, which lies within 4d + 1), and the final
-///   obstacle's boundary into the region (at most twice its perimeter, ≤ 16n in this room);
-/// - Steps 2 and 3: ≤ 3n ("in the two paths together at least one coordinate is
-///   non-decreasing").
-fn nonrecursive_bound(n: f64, tactile: bool) -> f64 {
-    let m = m_of(Version::NonRecursive, n);
-    let detour = if tactile { 13.0 * m + 3.0 } else { 2.0 * m };
-    let per = 2.0 * n + m + (m + 1.0) * detour + 16.0 * n + 3.0 * n;
-    (2.0 * (n / m).ceil() + 1.0) * per
+/// The per-iteration and iteration-count claims of the proof, on the statistics of one run.
+/// Returns the fractions used: iterations, Steps 2+3, Step 1 (non-recursive) of their bounds.
+fn check_iterations(name: &str, st: &RoomStats, version: Version, tactile: bool) -> [f64; 3] {
+    let (big_n, n, m) = (st.n_long, st.n_short, st.m);
+    assert!(st.top_iterations <= iterations_bound(n, m), "{name}: {} iterations > 2⌈n/m⌉ + 1 ({st:?})", st.top_iterations);
+    assert!(st.max_steps23 <= steps23_bound(big_n, n) * (1.0 + 1e-9), "{name}: Steps 2+3 walked {} > n + 2N ({st:?})", st.max_steps23);
+    if version == Version::NonRecursive {
+        let b = step1_bound(big_n, n, m, tactile);
+        assert!(st.max_step1 <= b * (1.0 + 1e-9), "{name}: Step 1 walked {} > {b} ({st:?})", st.max_step1);
+    }
+    [
+        st.top_iterations as f64 / iterations_bound(n, m) as f64,
+        st.max_steps23 / steps23_bound(big_n, n),
+        if version == Version::NonRecursive { st.max_step1 / step1_bound(big_n, n, m, tactile) } else { 0.0 },
+    ]
 }
 
 fn run_room(scene: &Scene, sensor: SensorKind, v: Version) -> (bool, String, f64, Vec<(f64, f64)>, RoomStats) {
@@ -51,6 +91,7 @@ fn evidence(start: &str, version: Version) {
 fn evidence_on(family: &str, params: Map<String, serde_json::Value>, start: &str, version: Version) {
     let mut worst = 0.0f64;
     let mut worst_ratio = 0.0f64;
+    let mut worst_parts = [0.0f64; 3];
     for seed in 0..SEEDS {
         let half = 12.0 + (seed % 6) as f64 * 7.0; // room half-side n: 12, 19, 26, ...
         let scene = gen::generate(family, half, seed, &params).unwrap();
@@ -65,10 +106,14 @@ fn evidence_on(family: &str, params: Map<String, serde_json::Value>, start: &str
             // Walking to the corner first (Theorem 3.1's remark) costs at most 6n in [0,2n]².
             let to_corner = if start == "corner" { 0.0 } else { 6.0 * half };
             let tactile = sensor == SensorKind::Tactile;
+            let f = check_iterations(&name, &st, version, tactile);
+            for k in 0..3 {
+                worst_parts[k] = worst_parts[k].max(f[k]);
+            }
+            let (big_n, n) = (st.n_long, st.n_short);
             let bound = match version {
-                Version::NonRecursive => nonrecursive_bound(half, tactile),
-                // §5: the tactile robot pays a constant factor more (the doubling walk, 13 as above).
-                Version::Recursive => paper_recursive(half) * if tactile { 13.0 } else { 1.0 },
+                Version::NonRecursive => nonrecursive_bound(big_n, n, tactile),
+                Version::Recursive => recursive_bound(big_n, n, tactile),
             } + to_corner;
             assert!(walked <= bound, "{name}: walked {walked} > bound {bound} ({st:?})");
             assert!(d >= half * 2f64.sqrt() * (1.0 - 1e-9) || start != "corner", "{name}: d(S) = {d} < n√2");
@@ -76,7 +121,14 @@ fn evidence_on(family: &str, params: Map<String, serde_json::Value>, start: &str
             worst_ratio = worst_ratio.max(walked / d);
         }
     }
-    eprintln!("{family} {start} {version:?}: {} runs; worst walked/bound = {worst:.4}; worst ratio R/d = {worst_ratio:.2}", 2 * SEEDS);
+    eprintln!(
+        "{family} {start} {version:?}: {} runs; worst walked/bound = {worst:.4}; worst ratio R/d = {worst_ratio:.2}; \
+         worst iterations/(2⌈n/m⌉+1) = {:.3}, Steps 2+3/(n+2N) = {:.3}, Step 1/bound = {:.3}",
+        2 * SEEDS,
+        worst_parts[0],
+        worst_parts[1],
+        worst_parts[2]
+    );
 }
 
 #[test]
@@ -163,12 +215,15 @@ fn room_find_rectangular_rooms() {
                 if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
                     panic!("{name}: {p}");
                 }
-                if version == Version::Recursive {
-                    let c = 16.0 * (2.0 + 2f64.sqrt()) * if sensor == SensorKind::Tactile { 13.0 } else { 1.0 };
-                    let b = c * ratio * half * 2f64.powf((3.0 * half.log2()).sqrt());
-                    assert!(walked <= b, "{name}: walked {walked} > {b}");
-                    worst = worst.max(walked / b);
-                }
+                let tactile = sensor == SensorKind::Tactile;
+                let _ = check_iterations(&name, &_st, version, tactile);
+                let (big_n, n) = (_st.n_long, _st.n_short);
+                let b = match version {
+                    Version::NonRecursive => nonrecursive_bound(big_n, n, tactile),
+                    Version::Recursive => recursive_bound(big_n, n, tactile),
+                };
+                assert!(walked <= b, "{name}: walked {walked} > {b}");
+                worst = worst.max(walked / b);
             }
         }
     }

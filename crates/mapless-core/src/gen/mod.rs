@@ -70,8 +70,17 @@ pub fn families() -> Vec<FamilyInfo> {
         } },
         FamilyInfo {
             name: "room-comb",
-            summary: "a room crossed by tall vertical bars 1 apart with random bottoms: each greedy ⟨+x,+y⟩ path of Oriented-Room-Find gains one bar (§3's worst case for the iteration count)",
-            params: vec![ParamSpec::float("height", 1.2, Some(0.1), Some(2.0), "bar height as a multiple of n")],
+            summary: "a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case)",
+            params: vec![
+                ParamSpec::float("height", 1.2, Some(0.1), Some(2.0), "bar height as a multiple of n"),
+                ParamSpec::float(
+                    "spread",
+                    0.0,
+                    Some(0.0),
+                    Some(1.0),
+                    "bar bottoms uniform in [0.5, 1.5 + spread·n] (0: a flat floor line, the worst case; 0.8: random bottoms)",
+                ),
+            ],
         },
                 FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params: point },
         FamilyInfo { name: "bricks", summary: "columns of touching bricks (the robot squeezes through the joints), staggered", params: bricks },
@@ -314,7 +323,10 @@ pub fn generate(family: &str, n: f64, seed: u64, params: &Map<String, Value>) ->
             let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
             let mut x = 1.0;
             while x + 1.0 <= 2.0 * n - 0.5 {
-                let lo = rng.gen_range(0.5..(0.8 * n).max(0.6));
+                // Bottoms near the floor (spread 0): Step 3's greedy ⟨+x,−y⟩ path runs down
+                // the bar at x̂ and under all the others, so y0 stays ≈ 1, each Step 2 climbs
+                // ≈ n and gains only the next bar past t̃, and Step 1 pays ≈ 2m per bar.
+                let lo = rng.gen_range(0.5..1.5 + fget(&m, "spread") * n);
                 let hi = (lo + hgt).min(2.0 * n - 0.5);
                 if hi - lo >= 1.0 {
                     pl.try_push(rect(x, lo, x + 1.0, hi), 0.25);

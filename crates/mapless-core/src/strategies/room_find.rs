@@ -98,6 +98,12 @@ pub struct RoomStats {
     pub calls: u64,
     pub max_depth: u64,
     pub base_cases: u64,
+    /// Iterations of the top-level call (the paper: at most 2⌈n/m⌉).
+    pub top_iterations: u64,
+    /// Largest distance walked in one top-level Step 1, and in one top-level Steps 2 + 3
+    /// (the paper: at most n + 2N).
+    pub max_step1: f64,
+    pub max_steps23: f64,
     /// Top-level N, n and m.
     pub n_long: f64,
     pub n_short: f64,
@@ -169,6 +175,10 @@ impl Room {
         loop {
             iter += 1;
             self.stats.iterations += 1;
+            if depth == 0 {
+                self.stats.top_iterations += 1;
+            }
+            let w_start = nav.walked();
             if iter > max_iter {
                 return fail(format!("room: no progress after {max_iter} iterations (n = {n}, m = {m})"));
             }
@@ -197,6 +207,10 @@ impl Room {
             match self.step1(nav, t, tt, region, &path, at, depth, base)? {
                 Some(e) => return Ok(e),
                 None => {}
+            }
+            let w_step2 = nav.walked();
+            if depth == 0 {
+                self.stats.max_step1 = self.stats.max_step1.max(w_step2 - w_start);
             }
             if nav.pos().dist(t) <= tl {
                 return arrive(nav, t);
@@ -248,6 +262,9 @@ impl Room {
                 };
                 path = clean(newp);
                 at = PathPos { seg: nearest_seg(&path, nav.pos()), pt: nav.pos() };
+            }
+            if depth == 0 {
+                self.stats.max_steps23 = self.stats.max_steps23.max(nav.walked() - w_step2);
             }
         }
     }
