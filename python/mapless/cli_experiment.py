@@ -21,6 +21,10 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--param", action="append", default=[], metavar="K=V", help="a strategy parameter")
     p.add_argument("--family-param", action="append", default=[], metavar="K=V", help="a family parameter")
     p.add_argument("--level", type=float, default=0.95, help="confidence level of the exponent's interval")
+    p.add_argument("--versus", action="append", default=[], metavar="NAME[:K=V,...]",
+                   help="another strategy on the same scenes (d(S) computed once per scene): fits both "
+                        "and reports walked/walked per n; repeatable")
+    p.add_argument("--jobs", type=int, default=1, help="local processes for the scenes (with --versus)")
     p.add_argument("-o", "--out", help="the plot (.png or .svg)")
     p.add_argument("--json", dest="json_out", help="write the fit as JSON")
 
@@ -40,6 +44,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
     params = parse_params(args.param)
     fparams = parse_params(args.family_param)
+    if args.versus:
+        return _compare(args, ns, known, params, fparams)
     try:
         fit = experiment.growth(args.strategy, args.family, ns, seeds=args.seeds, sensor=args.sensor,
                                 params=params, family_params=fparams, level=args.level)
@@ -63,3 +69,69 @@ def cmd_experiment(args: argparse.Namespace) -> int:
             raise CliError(args.out, e.strerror or str(e)) from None
         print(f"plot: {args.out}")
     return 0
+
+
+def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
+    from . import experiment
+
+    entries = [experiment.Entry(args.strategy, params)]
+    for spec in args.versus:
+        try:
+            e = experiment.Entry.parse(spec)
+        except ValueError as err:
+            raise CliError("--versus", str(err)) from None
+        if e.strategy not in known:
+            raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
+        entries.append(e)
+    _check_params(entries, args.sensor)
+    if args.jobs < 1:
+        raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
+
+    def progress(done: int, total: int) -> None:
+        if done == total or done % max(1, total // 10) == 0:
+            print(f"  scenes done: {done}/{total}", flush=True)
+
+    try:
+        cmp = experiment.compare(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
+                                 family_params=fparams, level=args.level, jobs=args.jobs, progress=progress)
+    except MaplessError as e:
+        raise CliError(args.family, str(e)) from None
+    except RuntimeError as e:
+        print(f"mapless: {e}")
+        return EXIT_FAIL
+    print(cmp.summary())
+    head = "n\t" + "\t".join(f"ratio {e.label}" for e in entries) + "".join(
+        f"\twalked {entries[0].label} / {e.label}" for e in entries[1:])
+    print(head)
+    for i, n in enumerate(cmp.ns):
+        cells = [f"{sum(r) / len(r):.4g}" if r else "nan" for r in (f.ratios[i] for f in cmp.fits)]
+        for e in range(1, len(entries)):
+            q = [a / b for a, b in zip(cmp.walked[0][i], cmp.walked[e][i]) if b > 0]
+            cells.append(f"{sum(q) / len(q):.3f}" if q else "nan")
+        print(f"{n:g}\t" + "\t".join(cells))
+    print(f"{cmp.seconds:.0f} s")
+    if args.json_out:
+        _write_text(args.json_out, json.dumps(cmp.to_dict(), indent=2))
+    if args.out:
+        try:
+            experiment.plot_comparison(cmp, args.out)
+        except OSError as e:
+            raise CliError(args.out, e.strerror or str(e)) from None
+        print(f"plot: {args.out}")
+    return 0
+
+
+#: A tiny room: strategy parameters are checked by building the strategy on it, before any run.
+_PROBE = json.dumps({"format": "mapless/scene@1", "start": [0, 0], "target": {"kind": "point", "at": [4, 4]},
+                     "bounds": {"min": [0, 0], "max": [8, 8]}, "obstacles": []})
+
+
+def _check_params(entries, sensor: str) -> None:
+    from . import _core
+    from .errors import ConfigError
+
+    for k, e in enumerate(entries):
+        try:
+            _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
+        except ConfigError as err:
+            raise CliError("--param" if k == 0 else "--versus", str(err)) from None

@@ -30,7 +30,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-__all__ = ["Fit", "growth", "fit_loglog", "theorem_curve", "parse_ns", "plot", "t_quantile"]
+__all__ = ["Fit", "growth", "fit_loglog", "theorem_curve", "parse_ns", "plot", "t_quantile", "Entry", "Comparison", "compare", "plot_comparison"]
 
 #: ``runner(strategy, family, n, seed, sensor, params, family_params) -> (walked, optimum)``
 Runner = Callable[[str, str, float, int, str, Dict[str, Any], Dict[str, Any]], Tuple[float, float]]
@@ -275,17 +275,7 @@ def growth(
             if d > 0:
                 rs.append(walked / d)
         ratios.append(rs)
-    slope, icpt, ci, r2 = fit_loglog(ns, ratios, level)
-    means = [sum(r) / len(r) if r else float("nan") for r in ratios]
-    local = []
-    for i in range(1, len(ns)):
-        a, b = means[i - 1], means[i]
-        local.append(math.log(b / a) / math.log(ns[i] / ns[i - 1]) if a > 0 and b > 0 else float("nan"))
-    name, f = theorem_curve(strategy, params)
-    texp = None
-    if f is not None:
-        texp, _, _, _ = fit_loglog(ns, [[f(n)] for n in ns], level)
-    return Fit(strategy, family, sensor, ns, ratios, slope, icpt, ci, level, r2, local, name, texp)
+    return _fit_of(strategy, family, sensor, ns, ratios, params, level)
 
 
 def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
@@ -328,3 +318,253 @@ def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
         fig.savefig(path, dpi=120)
         plt.close(fig)
     return ax
+
+
+# ---------------------------------------------------------------------------------------------
+# Head-to-head growth: several strategies on the same scenes, d(S) computed once per scene.
+
+
+@dataclass
+class Entry:
+    """One strategy with its parameters, as compared by :func:`compare`."""
+
+    strategy: str
+    params: Dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        if not self.params:
+            return self.strategy
+        return self.strategy + " (" + ", ".join(f"{k}={v}" for k, v in sorted(self.params.items())) + ")"
+
+    @staticmethod
+    def parse(spec: str) -> "Entry":
+        """``NAME`` or ``NAME:K=V,K=V`` (values parsed as JSON when they are JSON)."""
+        name, _, rest = spec.partition(":")
+        name = name.strip()
+        if not name:
+            raise ValueError(f"expected NAME or NAME:K=V,K=V, got {spec!r}")
+        params: Dict[str, Any] = {}
+        for item in filter(None, (s.strip() for s in rest.split(","))):
+            k, sep, v = item.partition("=")
+            if not sep or not k.strip():
+                raise ValueError(f"expected K=V in {spec!r}, got {item!r}")
+            try:
+                params[k.strip()] = json.loads(v)
+            except ValueError:
+                params[k.strip()] = v
+        return Entry(name, params)
+
+
+@dataclass
+class Comparison:
+    """The growth of several strategies on the same scenes, and their head-to-head."""
+
+    family: str
+    sensor: str
+    ns: List[float]
+    seeds: int
+    family_params: Dict[str, Any]
+    entries: List[Entry]
+    fits: List[Fit]
+    #: walked[e][i][k]: distance walked by entry e on scene (ns[i], seed k)
+    walked: List[List[List[float]]]
+    #: optimum[i][k]: d(S) of that scene (for an adversary family, of entry 0's final scene)
+    optimum: List[List[float]]
+    #: seconds of wall-clock time for the whole comparison
+    seconds: float = 0.0
+
+    def head_to_head(self, e: int = 1) -> List[Tuple[float, float, float, float]]:
+        """Per n: (n, mean, min, max) of walked[0] / walked[e] over the seeds (below 1: entry 0
+        walked less on the same scenes)."""
+        out = []
+        for i, n in enumerate(self.ns):
+            q = [a / b for a, b in zip(self.walked[0][i], self.walked[e][i]) if b > 0]
+            if q:
+                out.append((n, sum(q) / len(q), min(q), max(q)))
+        return out
+
+    def summary(self) -> str:
+        lines = [f.summary() for f in self.fits]
+        for e in range(1, len(self.entries)):
+            hh = self.head_to_head(e)
+            wins = [n for n, mean, lo, hi in hh if hi < 1.0]
+            lines.append(
+                f"{self.entries[0].label} / {self.entries[e].label}, walked on the same scenes: "
+                + ", ".join(f"n={n:g}: {mean:.3f} [{lo:.3f}, {hi:.3f}]" for n, mean, lo, hi in hh)
+            )
+            if wins:
+                lines.append(f"  {self.entries[0].label} walks less on every seed for n in {{{', '.join(f'{n:g}' for n in wins)}}}")
+        return "\n".join(lines)
+
+    def to_dict(self) -> Dict[str, Any]:
+        from . import __version__
+
+        return {
+            "format": "mapless/comparison@1",
+            "mapless_version": __version__,
+            "family": self.family,
+            "family_params": self.family_params,
+            "sensor": self.sensor,
+            "ns": self.ns,
+            "seeds": list(range(self.seeds)),
+            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+            "walked": self.walked,
+            "optimum": self.optimum,
+            "fits": [f.to_dict() for f in self.fits],
+            "head_to_head": {self.entries[e].label: self.head_to_head(e) for e in range(1, len(self.entries))},
+            "seconds": self.seconds,
+        }
+
+
+def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: float, seed: int, sensor: str,
+                  family_params: Dict[str, Any]) -> Tuple[List[float], List[float]]:
+    """One scene (family, n, seed): (walked per entry, d(S) per entry). Static families: the
+    scene is generated once and d(S) computed once; adversaries build one scene per entry."""
+    from . import _core
+
+    if family.startswith("adversary:"):
+        ws, ds = [], []
+        for strategy, params in entries:
+            w, d = _core_runner(strategy, family, n, seed, sensor, params, family_params)
+            ws.append(w)
+            ds.append(d)
+        return ws, ds
+    scene = json.dumps(_core.generate(family, float(n), int(seed), json.dumps(family_params)))
+    opt = _core.optimum(scene)
+    if opt.get("optimum") is None:
+        raise RuntimeError(f"{family} n={n:g} seed={seed}: the target is unreachable")
+    d = float(opt["optimum"])
+    ws = []
+    for strategy, params in entries:
+        res = _core.run(scene, strategy, sensor, json.dumps(params), int(seed), None, None, False)
+        if not res.get("reached"):
+            raise RuntimeError(f"{strategy} did not reach the target on {family} n={n:g} seed={seed}: {res.get('reason')}")
+        ws.append(float(res["walked"]))
+    return ws, [d] * len(entries)
+
+
+def compare(
+    entries: Sequence[Entry],
+    family: str,
+    ns: Sequence[float],
+    seeds: int = 5,
+    sensor: str = "tactile",
+    family_params: Optional[Dict[str, Any]] = None,
+    level: float = 0.95,
+    jobs: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+) -> Comparison:
+    """Run every entry on the same seeded scenes of ``family`` for each n (d(S) computed once per
+    scene), fit each one's growth, and keep the walked distances for the head-to-head.
+
+    ``jobs`` > 1 runs scenes in that many local processes (results do not depend on it)."""
+    import time
+
+    if isinstance(ns, str):
+        ns = parse_ns(ns)
+    ns = [float(n) for n in ns]
+    entries = list(entries)
+    if not entries:
+        raise ValueError("compare needs at least one strategy")
+    family_params = dict(family_params or {})
+    k = 1 if family.startswith("adversary:") else max(1, int(seeds))
+    tasks = [(i, s) for i in range(len(ns)) for s in range(k)]
+    plain = [(e.strategy, dict(e.params)) for e in entries]
+    results: Dict[Tuple[int, int], Tuple[List[float], List[float]]] = {}
+    t0 = time.time()
+    if jobs <= 1:
+        for done, (i, s) in enumerate(tasks):
+            results[(i, s)] = _compare_task(plain, family, ns[i], s, sensor, family_params)
+            if progress:
+                progress(done + 1, len(tasks))
+    else:
+        import concurrent.futures as cf
+        import multiprocessing as mp
+
+        # Largest scenes first, so the pool is not left waiting on one long task at the end.
+        order = sorted(tasks, key=lambda t: -ns[t[0]])
+        with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
+            futs = {pool.submit(_compare_task, plain, family, ns[i], s, sensor, family_params): (i, s) for i, s in order}
+            for done, fut in enumerate(cf.as_completed(futs)):
+                results[futs[fut]] = fut.result()
+                if progress:
+                    progress(done + 1, len(tasks))
+    walked = [[[results[(i, s)][0][e] for s in range(k)] for i in range(len(ns))] for e in range(len(entries))]
+    optimum = [[results[(i, s)][1][0] for s in range(k)] for i in range(len(ns))]
+    fits = []
+    for e, entry in enumerate(entries):
+        ratios = [[results[(i, s)][0][e] / results[(i, s)][1][e] for s in range(k) if results[(i, s)][1][e] > 0]
+                  for i in range(len(ns))]
+        fit = _fit_of(entry.strategy, family, sensor, ns, ratios, entry.params, level)
+        fit.strategy = entry.label  # the name with its parameters: entries may share a strategy
+        fits.append(fit)
+    return Comparison(family, sensor, ns, k, family_params, entries, fits, walked, optimum, time.time() - t0)
+
+
+def _fit_of(strategy: str, family: str, sensor: str, ns: List[float], ratios: List[List[float]],
+            params: Dict[str, Any], level: float) -> Fit:
+    slope, icpt, ci, r2 = fit_loglog(ns, ratios, level)
+    means = [sum(r) / len(r) if r else float("nan") for r in ratios]
+    local = []
+    for i in range(1, len(ns)):
+        a, b = means[i - 1], means[i]
+        local.append(math.log(b / a) / math.log(ns[i] / ns[i - 1]) if a > 0 and b > 0 else float("nan"))
+    name, f = theorem_curve(strategy, params)
+    texp = None
+    if f is not None:
+        texp, _, _, _ = fit_loglog(ns, [[f(n)] for n in ns], level)
+    return Fit(strategy, family, sensor, ns, ratios, slope, icpt, ci, level, r2, local, name, texp)
+
+
+def plot_comparison(cmp: Comparison, path: Optional[str] = None):
+    """Two panels: every entry's ratio against n (runs, fitted line, theorem's curve) on log-log
+    axes; and walked[0]/walked[e] on the same scenes against n (below 1: entry 0 walks less)."""
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
+    curves = {
+        "sqrt(n)": lambda n: math.sqrt(n),
+        "2^sqrt(3 log n)": lambda n: 2.0 ** math.sqrt(3.0 * math.log2(max(n, 2.0))),
+    }
+    for e, (entry, fit) in enumerate(zip(cmp.entries, cmp.fits)):
+        col = f"C{e}"
+        xs = [n for n, rs in zip(fit.ns, fit.ratios) for _ in rs]
+        ys = [r for rs in fit.ratios for r in rs]
+        ax.scatter(xs, ys, s=10, alpha=0.5, color=col)
+        lo, hi = fit.ci
+        line = [math.exp(fit.intercept) * n ** fit.exponent for n in fit.ns]
+        ax.plot(fit.ns, line, "-", color=col, label=f"{entry.label}: n^{fit.exponent:.2f} [{lo:.2f}, {hi:.2f}]")
+        f = curves.get(fit.theorem or "")
+        if f is not None:
+            # The theorem's curve through the entry's mean ratio at the largest n.
+            last = [r for r in fit.ratios[-1]]
+            if last:
+                scale = (sum(last) / len(last)) / f(fit.ns[-1])
+                ax.plot(fit.ns, [scale * f(n) for n in fit.ns], ":", color=col, label=f"  theorem {fit.theorem} (through the last mean)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("n")
+    ax.set_ylabel("ratio R(S)/d(S)")
+    ax.set_title(f"{cmp.family} ({cmp.sensor}), {cmp.seeds} seeds per n")
+    ax.legend(fontsize=7)
+    for e in range(1, len(cmp.entries)):
+        hh = cmp.head_to_head(e)
+        ns_ = [h[0] for h in hh]
+        bx.plot(ns_, [h[1] for h in hh], "o-", color=f"C{e}", label=f"{cmp.entries[0].label} / {cmp.entries[e].label}")
+        bx.fill_between(ns_, [h[2] for h in hh], [h[3] for h in hh], color=f"C{e}", alpha=0.2)
+    bx.axhline(1.0, color="k", lw=0.8)
+    bx.set_xscale("log")
+    bx.set_xlabel("n")
+    bx.set_ylabel("walked, same scenes (mean, min-max)")
+    bx.set_title("head to head (below 1: the first walks less)")
+    bx.legend(fontsize=7)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=120)
+        plt.close(fig)
+    return fig

@@ -36,3 +36,50 @@ def test_growth_bad_input_is_one_line_exit_2():
 def test_growth_unknown_strategy_names_the_option():
     r = cli("experiment", "growth", "--strategy", "nope", "--family", "rects-wall", "--n", "16..32")
     assert r.returncode == 2 and r.stderr.startswith("mapless: error: --strategy: unknown strategy")
+
+
+def test_versus_runs_both_on_the_same_scenes_and_reports_the_head_to_head(tmp_path):
+    out, js = tmp_path / "c.png", tmp_path / "c.json"
+    r = cli("experiment", "growth", "--strategy", "room-find", "--param", "version=recursive",
+            "--versus", "room-find:version=nonrecursive", "--versus", "bug2", "--family", "room-comb",
+            "--n", "16..256", "--seeds", "2", "--jobs", "2", "-o", str(out), "--json", str(js))
+    assert r.returncode == 0, r.stderr
+    d = json.loads(js.read_text())
+    assert d["format"] == "mapless/comparison@1" and d["seeds"] == [0, 1] and d["mapless_version"]
+    labels = [e["label"] for e in d["entries"]]
+    assert labels == ["room-find (version=recursive)", "room-find (version=nonrecursive)", "bug2"]
+    # The same scenes: one d(S) per (n, seed), shared by every entry's ratio.
+    for e, fit in enumerate(d["fits"]):
+        for i, n in enumerate(d["ns"]):
+            for k in range(2):
+                assert abs(fit["ratios"][i][k] - d["walked"][e][i][k] / d["optimum"][i][k]) < 1e-9
+    # The head-to-head is walked[0] / walked[e] on the same scene.
+    hh = d["head_to_head"]["bug2"]
+    for (n, mean, lo, hi), i in zip(hh, range(len(d["ns"]))):
+        q = [a / b for a, b in zip(d["walked"][0][i], d["walked"][2][i])]
+        assert abs(mean - sum(q) / len(q)) < 1e-12 and lo == min(q) and hi == max(q)
+    assert "walked room-find (version=recursive) / bug2" in r.stdout
+    assert out.stat().st_size > 1000
+    # jobs do not change results: one process gives the same distances.
+    js1 = tmp_path / "c1.json"
+    r = cli("experiment", "growth", "--strategy", "room-find", "--param", "version=recursive",
+            "--versus", "room-find:version=nonrecursive", "--versus", "bug2", "--family", "room-comb",
+            "--n", "16..256", "--seeds", "2", "--json", str(js1))
+    assert r.returncode == 0, r.stderr
+    assert json.loads(js1.read_text())["walked"] == d["walked"]
+
+
+def test_versus_bad_spec_is_one_line_exit_2():
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "nope:x=1", "--family", "room-comb", "--n", "16..32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --versus: unknown strategy 'nope'")
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "greedy:x", "--family", "room-comb", "--n", "16..32")
+    assert r.returncode == 2 and "--versus" in r.stderr and r.stderr.count("\n") == 1
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "greedy", "--jobs", "0", "--family", "room-comb", "--n", "16..32")
+    assert r.returncode == 2 and "--jobs" in r.stderr
+
+
+def test_versus_bad_parameter_names_the_option():
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "room-find:version=bogus", "--family", "room-comb", "--n", "16..32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --versus: strategy room-find: parameter version")
+    r = cli("experiment", "growth", "--strategy", "room-find", "--param", "m=3", "--versus", "bug2", "--family", "room-comb", "--n", "16..32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --param: strategy room-find: unknown parameter")

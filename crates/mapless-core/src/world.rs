@@ -1318,7 +1318,14 @@ impl World {
                 } else if let Until::FullLoop = u {
                     start
                 } else {
-                    self.nudge_on_piece(x, z, stop_t, side)
+                    match u {
+                        // On an axis-parallel piece the crossing is exact: the piece's own
+                        // coordinate and the condition's (no interpolation, so a later motion
+                        // along that line does not start a hair off it).
+                        Until::Y(v) if x.x == z.x => p2(x.x, v),
+                        Until::X(v) if x.y == z.y => p2(v, x.y),
+                        _ => self.nudge_on_piece(x, z, stop_t, side),
+                    }
                 };
                 if self.budget_cut(x, y, &mut dist, side) {
                     return Stop::Budget;

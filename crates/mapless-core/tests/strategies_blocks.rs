@@ -149,3 +149,29 @@ fn doubling_walk_from_a_corner_in_every_frame() {
         }
     }
 }
+
+/// A greedy path that meets the previous monotone path (room-find's Step 3) stops exactly on
+/// it when the motion is axis-parallel: the meeting point takes the path's own coordinate, so
+/// the walk along the path that follows does not start a rounding error off its line (next to
+/// a bar whose bottom is on that line, that read as entering the bar).
+#[test]
+fn first_hit_of_an_axis_parallel_motion_is_exact() {
+    use mapless_core::strategies::blocks::first_hit;
+    let mut checked = 0;
+    for i in 0..400 {
+        let yb = 0.5 + (i as f64) * 0.0123456789; // the path's horizontal line
+        let xb = 3.0 + (i as f64) * 0.987654321; // its vertical piece
+        let path = [p2(xb, 500.0), p2(xb, yb), p2(5000.0, yb)];
+        let top = 183.95206088822366 + i as f64 * 1.7;
+        // Down a vertical line onto the horizontal piece.
+        let (p, q) = (p2(xb + 7.3, top), p2(xb + 7.3, yb - 3.1));
+        let (_, k, h) = first_hit(p, q, &path, 1e-9).expect("meets the path");
+        assert_eq!((k, h), (1, p2(xb + 7.3, yb)), "vertical motion {i}");
+        // East along a horizontal line onto the vertical piece.
+        let (p, q) = (p2(xb - 11.1, yb + 2.9), p2(xb + 50.0, yb + 2.9));
+        let (_, k, h) = first_hit(p, q, &path, 1e-9).expect("meets the path");
+        assert_eq!((k, h), (0, p2(xb, yb + 2.9)), "horizontal motion {i}");
+        checked += 2;
+    }
+    assert_eq!(checked, 800);
+}

@@ -438,3 +438,43 @@ fn no_penetration_run(s: &Scene, r: &RunResult) {
     let t: Vec<(f64, f64)> = r.trace.iter().map(|p| (p.x, p.y)).collect();
     assert!(common::penetration(s, &t, 1e-9).is_none());
 }
+
+#[test]
+fn follow_until_y_on_a_vertical_edge_stops_exactly_on_the_coordinate() {
+    // Two bars sharing the bottom line y = 1.109375 (a room-comb floor). The robot hits the
+    // first bar's west face at an arbitrary height, follows it down until y = 1.109375, and
+    // then walks east along that line, under the first bar and past the second's corner. An
+    // interpolated stop (1.1093750000000568) would start that walk a hair inside the bar.
+    let b = 1.109375;
+    let obs = format!(
+        r#"{{"kind":"rect","min":[10,{b}],"max":[11,5000]}},{{"kind":"rect","min":[12,{b}],"max":[13,5000]}}"#
+    );
+    let s = scene(&obs, [0., 183.95206088822366], [20., b], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(p2(20., 183.95206088822366)), Stop::Contact(_)));
+    for side in [Side::Left, Side::Right] {
+        let st = w.follow(side, &[Until::Y(b)]);
+        if w.position().y == b {
+            assert!(matches!(st, Stop::Met(..)), "{st:?}");
+            break;
+        }
+    }
+    assert_eq!(w.position(), p2(10., b), "the stop is exact");
+    assert_eq!(w.move_to(p2(20., b)), Stop::Target);
+    no_penetration(&s, &w);
+    // Strictly inside an edge, where interpolation rounds (1.849375 would come out as
+    // 1.849375000000009): back up to the first bar's east face and stop at y = 1.849375 on it.
+    let v = 1.849375;
+    let s = scene(&obs, [11.5, 183.95206088822366], [20., b], "");
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(p2(10.5, 183.95206088822366)), Stop::Contact(_)));
+    for side in [Side::Left, Side::Right] {
+        let st = w.follow(side, &[Until::Y(v)]);
+        if w.position().x == 11.0 {
+            assert!(matches!(st, Stop::Met(..)), "{st:?}");
+            break;
+        }
+    }
+    assert_eq!(w.position(), p2(11., v), "the stop is exact");
+    no_penetration(&s, &w);
+}

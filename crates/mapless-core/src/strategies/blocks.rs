@@ -555,7 +555,44 @@ pub fn first_hit(p: P2, q: P2, path: &[P2], tol: f64) -> Option<(f64, usize, P2)
             take(1.0, k);
         }
     }
-    best.map(|(t, k)| (t, k, p.lerp(q, t)))
+    best.map(|(t, k)| (t, k, exact_on_axis(p, q, t, path, k)))
+}
+
+/// The point at parameter t on p→q; exact when the motion is axis-parallel and the path
+/// segment it meets is perpendicular to it, or when the meeting point is a vertex of the path
+/// (then the point takes the vertex's coordinate across the motion): a later motion along the
+/// path then starts exactly on it, not a rounding error off it (which, next to an obstacle
+/// edge on the same line, would read as entering the obstacle).
+fn exact_on_axis(p: P2, q: P2, t: f64, path: &[P2], k: usize) -> P2 {
+    let y = p.lerp(q, t);
+    let (u, v) = (path[k], path[k + 1]);
+    if t <= 0.0 {
+        return p;
+    }
+    if t >= 1.0 {
+        return q;
+    }
+    if p.x == q.x {
+        // Vertical motion: across it, the path's y at the meeting point.
+        if u.y == v.y {
+            return crate::geom::p2(p.x, u.y);
+        }
+        for c in [u, v] {
+            if (c.y - y.y).abs() <= 1e-9 * c.mag().max(1.0) {
+                return crate::geom::p2(p.x, c.y);
+            }
+        }
+    } else if p.y == q.y {
+        if u.x == v.x {
+            return crate::geom::p2(u.x, p.y);
+        }
+        for c in [u, v] {
+            if (c.x - y.x).abs() <= 1e-9 * c.mag().max(1.0) {
+                return crate::geom::p2(c.x, p.y);
+            }
+        }
+    }
+    y
 }
 
 /// The segment of a polyline nearest to p.
