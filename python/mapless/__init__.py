@@ -8,7 +8,7 @@
 
 from . import errors
 from ._core import __version__
-from .api import families, generate, optimum, run, strategies
+from .api import adversaries, families, generate, optimum, run, run_adversary, strategies
 from .errors import ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
@@ -17,6 +17,8 @@ __all__ = [
     "Scene",
     "RunResult",
     "run",
+    "run_adversary",
+    "adversaries",
     "optimum",
     "strategies",
     "families",

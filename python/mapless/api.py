@@ -11,7 +11,7 @@ from .errors import ConfigError, SceneError
 from .result import RunResult
 from .scene import PathLike, Scene
 
-__all__ = ["run", "optimum", "strategies", "families", "generate", "as_scene"]
+__all__ = ["run", "run_adversary", "adversaries", "optimum", "strategies", "families", "generate", "as_scene"]
 
 SceneLike = Union[Scene, Dict[str, Any], PathLike]
 
@@ -67,6 +67,47 @@ def run(
         raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
     d = _core.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
     return RunResult(d, scene=sc)
+
+
+def run_adversary(
+    adversary: str,
+    n: float,
+    strategy: str = "wall-sweep",
+    sensor: str = "tactile",
+    seed: int = 0,
+    optimum: bool = True,
+    **params: Any,
+) -> RunResult:
+    """Run ``strategy`` against an online adversary that builds the scene as the robot moves
+    (``mapless.adversaries()``, e.g. ``"py-wall"``: Papadimitriou-Yannakakis' Ω(√n) columns).
+
+    The result's ``scene`` is the *final* scene, the obstacles as the adversary committed them
+    (also ``result.get("final_scene")`` as a dict), and d(S) is computed on it. Replaying the
+    strategy on that scene with :func:`run` walks the same path.
+
+    >>> import mapless
+    >>> r = mapless.run_adversary("py-wall", 64, "wall-sweep")
+    >>> r.reached, len(r.scene) > 0, abs(mapless.run(r.scene, "wall-sweep").walked - r.walked) < 1e-6
+    (True, True, True)
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+        raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    try:
+        n = float(n)
+    except (TypeError, ValueError):
+        raise ConfigError(f"n must be a number, got {n!r}") from None
+    try:
+        params_json = json.dumps(params, allow_nan=False)
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+    d = _core.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
+    final = d.get("final_scene")
+    return RunResult(d, scene=Scene.from_dict(final) if final else None)
+
+
+def adversaries() -> List[str]:
+    """The names of the online adversaries."""
+    return list(_core.adversaries())
 
 
 def optimum(scene: SceneLike) -> Dict[str, Any]:
