@@ -144,12 +144,21 @@ pub(crate) struct Search<'a> {
     /// 0 = start; then goal nodes (point target or wall crossings), then bends.
     pub n_goal_nodes: usize,
     pub goal: Goal,
-    grid: CellGrid,
-    bbox: crate::geom::Aabb,
+    /// Bounding-volume trees of the vertices and of the occluding (convex) obstacles.
+    vtree: Bvh,
+    otree: Bvh,
+    /// Bounding box of each obstacle (min, max).
+    ob_box: Vec<(P2, P2)>,
     stats: (std::cell::Cell<usize>, std::cell::Cell<usize>),
 }
 
 const MARGIN: f64 = 1e-9;
+/// Margin for a piece's end at a computed (not input) point.
+const MARGIN_SUB: f64 = 1e-8;
+/// Longest facing chain (edges) that gets radius pieces.
+const CHAIN_MAX: usize = 8;
+/// `Pending::level` of the whole-obstacle piece.
+const WHOLE: u8 = 255;
 
 impl<'a> Search<'a> {
     pub fn new(dom: &'a Domain, start: P2, goal: Goal) -> Search<'a> {
@@ -228,10 +237,24 @@ impl<'a> Search<'a> {
         }
         let n_goal_nodes = nodes.len() - 1;
         nodes.extend(dom.bends.iter().cloned());
-        let pts: Vec<P2> = nodes.iter().map(|n| n.p).collect();
-        let bbox = crate::geom::Aabb::of_points(&pts);
-        let grid = CellGrid::new(dom, &pts, bbox);
-        Search { dom, nodes, n_goal_nodes, goal, grid, bbox, stats: Default::default() }
+        let vboxes: Vec<(P2, P2)> = nodes.iter().map(|n| (n.p, n.p)).collect();
+        let vtree = Bvh::build(vboxes, (0..nodes.len() as u32).collect(), 8);
+        let ob_box: Vec<(P2, P2)> = dom
+            .obs
+            .iter()
+            .map(|ob| {
+                let bb = crate::geom::Aabb::of_points(&ob.pts);
+                (bb.min, bb.max)
+            })
+            .collect();
+        let occluding: Vec<u32> = (0..dom.obs.len() as u32)
+            .filter(|&k| {
+                let ob = &dom.obs[k as usize];
+                ob.kind != super::visibility::ObKind::Frame && ob.convex
+            })
+            .collect();
+        let otree = Bvh::build(occluding.iter().map(|&k| ob_box[k as usize]).collect(), occluding, 4);
+        Search { dom, nodes, n_goal_nodes, goal, vtree, otree, ob_box, stats: Default::default() }
     }
 
     #[inline]
@@ -256,7 +279,9 @@ impl<'a> Search<'a> {
         g[0] = 0.0;
         heap.push(HeapItem { f: weight * self.goal.h(start), g: 0.0, idx: 0 });
         let mut scratch = LegScratch::default();
-        let mut occ: Vec<Occ> = Vec::new();
+        let mut hid = Hidden::default();
+        let mut pending: BinaryHeap<Pending> = BinaryHeap::new();
+        let mut trav: BinaryHeap<Trav> = BinaryHeap::new();
         let mut expanded = 0usize;
         let mut best_cone: Vec<(f64, u32)> = Vec::new();
         let mut ob_stamp = vec![0u32; self.dom.obs.len()];
@@ -327,9 +352,13 @@ impl<'a> Search<'a> {
             }
 
             let (a0, width) = cone.angles();
-            occ.clear();
+            // Pruning may use the cone only where `consider` requires it (wall crossings are
+            // accepted outside it).
+            let prune_width = if matches!(self.goal, Goal::Wall { .. }) { 2.0 * PI } else { width };
+            hid.clear();
+            pending.clear();
+            trav.clear();
             stamp_id += 1;
-            let (ci, cj) = self.grid.cell_of(vp);
             let ncones = match mode {
                 Mode::Cones(k) => k.max(1),
                 Mode::Exact => 0,
@@ -346,43 +375,56 @@ impl<'a> Search<'a> {
                     best_cone[c].0 = -1.0;
                 }
             }
-            let kmax = self.grid.max_ring(ci, cj);
-            'rings: for k in 0..=kmax {
-                // Ring k: cells at Chebyshev distance k from v's cell.
-                let (i0, i1) = (ci as i64 - k as i64, ci as i64 + k as i64);
-                let (j0, j1) = (cj as i64 - k as i64, cj as i64 + k as i64);
-                for gj in j0.max(0)..=j1.min(self.grid.ny as i64 - 1) {
-                    let edge_row = gj == j0 || gj == j1;
-                    let hi = i1.min(self.grid.nx as i64 - 1);
-                    let mut gi = i0.max(0);
-                    if !edge_row && gi != i0 {
-                        gi = i1; // interior rows: only the two ends belong to the ring
-                    }
-                    while gi <= hi {
-                        let c = gj as usize * self.grid.nx + gi as usize;
-                        for &o in self.grid.obs_in(c) {
-                            if ob_stamp[o as usize] != stamp_id {
-                                ob_stamp[o as usize] = stamp_id;
-                                if let Some(iv) = self.occluder(vp, o as usize) {
-                                    occ.push(iv);
-                                }
-                            }
-                        }
-                        for &w in self.grid.nodes_in(c) {
-                            let w = w as usize;
-                            self.stats.0.set(self.stats.0.get() + 1);
-                            self.consider(v, w, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight);
-                        }
-                        gi = if edge_row || gi == i1 { gi + 1 } else { i1 };
-                    }
+            // Best-first walk of both trees by box distance from v: a box whose part inside
+            // the cone is hidden by the occluders already met (those whose pieces lie
+            // nearer than the box) holds no visible vertex (or no useful occluder) and is
+            // skipped; everything else is opened, vertices go through `consider`.
+            for (t, tree) in [(0u8, &self.vtree), (1u8, &self.otree)] {
+                if !tree.nodes.is_empty() {
+                    trav.push(Trav { d2: tree.box_d2(0, vp), tree: t, node: 0 });
                 }
-                if k >= 1 {
-                    let r = k as f64 * self.grid.cs;
-                    if ncones > 0 && best_cone.iter().all(|b| b.0 < r) {
-                        break 'rings;
+            }
+            while let Some(Trav { d2, tree: t, node }) = trav.pop() {
+                if ncones > 0 && best_cone.iter().all(|b| b.0 * b.0 < d2) {
+                    break;
+                }
+                // Activate the occluder pieces that lie nearer than this box.
+                let thr = d2 * (1.0 - 2e-12);
+                while let Some(pp) = pending.peek() {
+                    if pp.far2 >= thr {
+                        break;
                     }
-                    if self.covered(vp, r, a0, width, &occ) {
-                        break 'rings;
+                    let pp = pending.pop().unwrap();
+                    self.activate(vp, pp, thr, a0, &mut hid, &mut pending);
+                }
+                let tree = if t == 0 { &self.vtree } else { &self.otree };
+                let bn = &tree.nodes[node as usize];
+                if d2 > 0.0 && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
+                    continue;
+                }
+                if !bn.leaf {
+                    for ch in [bn.a, bn.b] {
+                        trav.push(Trav { d2: tree.box_d2(ch as usize, vp), tree: t, node: ch });
+                    }
+                    continue;
+                }
+                for &it in &tree.items[bn.a as usize..bn.b as usize] {
+                    let it = tree.ext[it as usize];
+                    if t == 0 {
+                        self.stats.0.set(self.stats.0.get() + 1);
+                        self.consider(v, it as usize, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight, a0, &hid);
+                    } else {
+                        let o = it as usize;
+                        if ob_stamp[o] == stamp_id {
+                            continue;
+                        }
+                        ob_stamp[o] = stamp_id;
+                        let (bmin, bmax) = self.ob_box[o];
+                        let od2 = box_d2(bmin, bmax, vp);
+                        if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, &hid) {
+                            continue;
+                        }
+                        self.push_pieces(vp, o, &mut pending);
                     }
                 }
             }
@@ -423,6 +465,8 @@ impl<'a> Search<'a> {
         heap: &mut BinaryHeap<HeapItem>,
         scratch: &mut LegScratch,
         weight: f64,
+        a0: f64,
+        hid: &Hidden,
     ) {
         if closed[w] || w == v {
             return;
@@ -458,10 +502,13 @@ impl<'a> Search<'a> {
         if ncones > 0 {
             let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
             let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
-            if best_cone[c].0 <= dw || !self.dom.leg_ok(vp, wp, scratch) {
+            if best_cone[c].0 <= dw || hid.hides_dir(vp, wp, a0) || !self.dom.leg_ok(vp, wp, scratch) {
                 return;
             }
             best_cone[c] = (dw, w as u32);
+            return;
+        }
+        if hid.hides_dir(vp, wp, a0) {
             return;
         }
         self.stats.1.set(self.stats.1.get() + 1);
@@ -524,6 +571,147 @@ impl<'a> Search<'a> {
         Some(Occ { far, lo: lo + MARGIN, hi: hi - MARGIN, ob: i as u32, lo_pt, hi_pt })
     }
 
+    /// Queue the occluder pieces of obstacle i seen from x: the whole hidden interval
+    /// (beyond the farthest end of its facing edges), and, nested inside it, the directions
+    /// towards the part of its facing chain within radius R of x (beyond R), for R doubling
+    /// from about twice the obstacle's distance; the latter are made lazily, one radius at a
+    /// time (a long edge facing x hides the directions towards its near part long before
+    /// its far end is reached).
+    fn push_pieces(&self, x: P2, i: usize, pending: &mut BinaryHeap<Pending>) {
+        let Some(occ) = self.occluder(x, i) else { return };
+        let far2 = occ.far * occ.far;
+        pending.push(Pending { far2, ob: i as u32, level: WHOLE, r2: far2, far_max2: far2 });
+        let mut ch = [P2 { x: 0.0, y: 0.0 }; CHAIN_MAX + 1];
+        let m = self.chain(x, i, &mut ch);
+        if m < 2 {
+            return;
+        }
+        let mut dmin2 = f64::INFINITY;
+        for k in 0..m - 1 {
+            dmin2 = dmin2.min(seg_d2(ch[k], ch[k + 1], x));
+        }
+        // Computed points on the chain are off by a few ulps of the coordinates: keep R well
+        // above that so that their directions are good to far better than the margin.
+        let scale = x.x.abs().max(x.y.abs()).max(ch[0].x.abs()).max(ch[0].y.abs()).max(1.0);
+        let r2 = (4.0 * dmin2).max((1e-5 * scale) * (1e-5 * scale));
+        if r2 < 0.25 * far2 {
+            pending.push(Pending { far2: r2, ob: i as u32, level: 0, r2, far_max2: far2 });
+        }
+    }
+
+    /// The facing chain of obstacle i seen from x, counter-clockwise extreme first (so in
+    /// clockwise angular order seen from x); its length, 0 when none or too long.
+    fn chain(&self, x: P2, i: usize, out: &mut [P2; CHAIN_MAX + 1]) -> usize {
+        let ob = &self.dom.obs[i];
+        let n = ob.pts.len();
+        if ob.kind == super::visibility::ObKind::Seg {
+            let (a, b) = (ob.pts[0], ob.pts[1]);
+            match orient(x, a, b) {
+                Ordering::Less => {
+                    out[0] = a;
+                    out[1] = b;
+                }
+                Ordering::Greater => {
+                    out[0] = b;
+                    out[1] = a;
+                }
+                Ordering::Equal => return 0,
+            }
+            return 2;
+        }
+        let facing = |k: usize| orient(ob.pts[k % n], ob.pts[(k + 1) % n], x) == Ordering::Less;
+        let Some(k0) = (0..n).find(|&k| facing(k) && !facing(k + n - 1)) else { return 0 };
+        let mut m = 0;
+        out[0] = ob.pts[k0];
+        while m < n && facing(k0 + m) {
+            if m == CHAIN_MAX {
+                return 0;
+            }
+            m += 1;
+            out[m] = ob.pts[(k0 + m) % n];
+        }
+        m + 1
+    }
+
+    /// Move a pending piece into the hidden set (or back to the queue when, computed, it
+    /// reaches beyond `thr`), and queue the next radius.
+    fn activate(&self, x: P2, pp: Pending, thr: f64, a0: f64, hid: &mut Hidden, pending: &mut BinaryHeap<Pending>) {
+        let i = pp.ob as usize;
+        if pp.level == WHOLE {
+            if let Some(o) = self.occluder(x, i) {
+                self.hide(x, a0, hid, o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)));
+            }
+            return;
+        }
+        let mut ch = [P2 { x: 0.0, y: 0.0 }; CHAIN_MAX + 1];
+        let m = self.chain(x, i, &mut ch);
+        // First and last chain points within radius sqrt(r2): the ccw and cw ends.
+        let mut ends: Option<((P2, bool), (P2, bool))> = None;
+        for k in 0..m.saturating_sub(1) {
+            let (a, b) = (ch[k], ch[k + 1]);
+            let d = b.sub(a);
+            let f = a.sub(x);
+            let aa = d.dot(d);
+            let bb = f.dot(d);
+            let disc = bb * bb - aa * (f.dot(f) - pp.r2);
+            if aa <= 0.0 || disc < 0.0 {
+                continue;
+            }
+            let sq = disc.sqrt();
+            let (t0, t1) = ((-bb - sq) / aa, (-bb + sq) / aa);
+            if t1 < 0.0 || t0 > 1.0 {
+                continue;
+            }
+            let e = if t1 >= 1.0 { (b, true) } else { (a.add(d.scale(t1)), false) };
+            ends = Some(match ends {
+                None => (if t0 <= 0.0 { (a, true) } else { (a.add(d.scale(t0)), false) }, e),
+                Some((s, _)) => (s, e),
+            });
+        }
+        if let Some(((hp, hx), (lp, lx))) = ends {
+            // The chain between the two ends is within the larger of their distances (the
+            // distance along a convex chain seen from outside is unimodal).
+            let far2 = hp.dist_2(x).max(lp.dist_2(x)) * (1.0 + 1e-9);
+            if far2 >= thr {
+                pending.push(Pending { far2, ..pp });
+                return;
+            }
+            let mut hi = (hp.y - x.y).atan2(hp.x - x.x);
+            let lo = (lp.y - x.y).atan2(lp.x - x.x);
+            if hi < lo {
+                hi += 2.0 * PI;
+            }
+            let (lo, hi) = (lo + if lx { MARGIN } else { MARGIN_SUB }, hi - if hx { MARGIN } else { MARGIN_SUB });
+            if hi > lo {
+                let info = |exact: bool, q: P2| if exact { Some((pp.ob, q)) } else { None };
+                self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp));
+            }
+        }
+        let r2 = pp.r2 * 4.0;
+        if r2 < 0.25 * pp.far_max2 && pp.level < WHOLE - 1 {
+            pending.push(Pending { far2: r2, ob: pp.ob, level: pp.level + 1, r2, far_max2: pp.far_max2 });
+        }
+    }
+
+    /// Add the open interval (lo, hi) (radians, lo in (-pi, pi], hi > lo) to the hidden set
+    /// in cone coordinates; a piece that wraps past 2 pi is stored as two pieces that reach
+    /// past [0, 2 pi] (queries stay inside it).
+    #[allow(clippy::too_many_arguments)]
+    fn hide(&self, x: P2, a0: f64, hid: &mut Hidden, lo: f64, hi: f64, le: End, he: End) {
+        let seal = |e1: End, e2: End| match (e1, e2) {
+            (Some((a, pa)), Some((b, pb))) => self.seals(x, a, pa, b, pb),
+            _ => false,
+        };
+        let s = wrap2pi(lo - a0);
+        let len = hi - lo;
+        if s + len > 2.0 * PI {
+            hid.insert(s, 2.0 * PI + 1.0, le, None, &seal);
+            hid.insert(-1.0, s + len - 2.0 * PI, None, he, &seal);
+        } else {
+            hid.insert(s, s + len, le, he, &seal);
+        }
+    }
+
     /// Sealed scenes: do obstacles a and b touch at a point of the ray from x through pa and
     /// pb (their extreme vertices on a common ray)? Then the ray cannot pass between them.
     fn seals(&self, x: P2, a: u32, pa: P2, b: u32, pb: P2) -> bool {
@@ -540,66 +728,6 @@ impl<'a> Search<'a> {
         };
         on(a, pb) || on(b, pa)
     }
-
-    /// Are all directions of the cone [a0, a0+width] hidden beyond radius r (by occluders
-    /// lying within r, or by the bounding box of all vertices)?
-    fn covered(&self, x: P2, r: f64, a0: f64, width: f64, occ: &[Occ]) -> bool {
-        // Pieces of open intervals in cone coordinates: (start, end, start closed, end
-        // closed, obstacle and extreme vertex at the start, at the end). A piece cut at the
-        // cone's start direction is closed there.
-        type End = Option<(u32, P2)>;
-        let mut iv: Vec<(f64, f64, bool, bool, End, End)> = Vec::with_capacity(occ.len() + 8);
-        let push = |lo: f64, hi: f64, le: End, he: End, iv: &mut Vec<(f64, f64, bool, bool, End, End)>| {
-            let len = hi - lo;
-            if len <= 0.0 {
-                return;
-            }
-            let s = wrap2pi(lo - a0);
-            if s + len > 2.0 * PI {
-                iv.push((s, 2.0 * PI, false, true, le, None));
-                iv.push((0.0, s + len - 2.0 * PI, true, false, None, he));
-            } else {
-                iv.push((s, s + len, false, false, le, he));
-            }
-        };
-        let rr = r * (1.0 - 1e-12);
-        for o in occ {
-            if o.far < rr {
-                push(o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)), &mut iv);
-            }
-        }
-        let b = self.bbox;
-        for (dist, centre) in [(b.max.x - x.x, 0.0), (x.x - b.min.x, PI), (b.max.y - x.y, PI / 2.0), (x.y - b.min.y, -PI / 2.0)] {
-            if dist < rr {
-                let half = (dist / rr).clamp(-1.0, 1.0).acos() - MARGIN;
-                if half > 0.0 {
-                    push(centre - half, centre + half, None, None, &mut iv);
-                }
-            }
-        }
-        iv.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.2.cmp(&a.2)));
-        let (mut cur, mut cur_closed, mut cur_end): (f64, bool, End) = (0.0, false, None);
-        for (s, e, sc, ec, se, ee) in iv.iter().copied() {
-            if !(s < cur || (s == cur && (sc || cur_closed))) {
-                // A gap. Sealed scenes: a hair-width gap between two obstacles that touch on
-                // the ray between them is closed.
-                let bridged = s - cur < 3.0 * MARGIN
-                    && matches!((cur_end, se), (Some((a, pa)), Some((b2, pb))) if self.seals(x, a, pa, b2, pb));
-                if !bridged {
-                    return false;
-                }
-            }
-            if e > cur || (e == cur && ec) {
-                cur = e;
-                cur_closed = ec;
-                cur_end = ee;
-            }
-            if cur > width || (cur == width && cur_closed) {
-                return true;
-            }
-        }
-        false
-    }
 }
 
 /// An occluder: beyond distance `far`, directions strictly between `lo` and `hi` (radians,
@@ -613,88 +741,261 @@ pub(crate) struct Occ {
     hi_pt: P2,
 }
 
-/// A uniform grid over the vertices' bounding box: the vertices in each cell, and the
-/// occluding (convex) obstacles whose bounding box meets each cell. Scanning rings of cells
-/// around v visits vertices roughly by distance: after ring k, every unvisited vertex is at
-/// least k·cs away.
-struct CellGrid {
-    x0: f64,
-    y0: f64,
-    cs: f64,
-    nx: usize,
-    ny: usize,
-    node_start: Vec<u32>,
-    node_items: Vec<u32>,
-    ob_start: Vec<u32>,
-    ob_items: Vec<u32>,
+
+type End = Option<(u32, P2)>;
+
+/// Disjoint open intervals of hidden directions in cone coordinates (radians from the
+/// cone's start direction), sorted; an interval may reach past [0, 2 pi].
+#[derive(Default)]
+pub(crate) struct Hidden {
+    iv: Vec<(f64, f64, End, End)>,
 }
 
-impl CellGrid {
-    fn new(dom: &Domain, pts: &[P2], bbox: crate::geom::Aabb) -> CellGrid {
-        let (w, h) = (bbox.width().max(1e-9), bbox.height().max(1e-9));
-        let cs = ((w * h / pts.len().max(1) as f64) * 3.0).sqrt().max(w.max(h) / 4096.0).max(1e-9);
-        let nx = ((w / cs).floor() as usize + 1).min(4096);
-        let ny = ((h / cs).floor() as usize + 1).min(4096);
-        let mut g = CellGrid { x0: bbox.min.x, y0: bbox.min.y, cs, nx, ny, node_start: vec![], node_items: vec![], ob_start: vec![], ob_items: vec![] };
-        let cells: Vec<usize> = pts.iter().map(|&p| {
-            let (i, j) = g.cell_of(p);
-            j * nx + i
-        }).collect();
-        let (s, it) = csr(nx * ny, cells.iter().enumerate().map(|(k, &c)| (c, k as u32)));
-        g.node_start = s;
-        g.node_items = it;
-        let mut pairs = vec![];
-        for (k, ob) in dom.obs.iter().enumerate() {
-            if ob.kind == super::visibility::ObKind::Frame || !ob.convex {
-                continue;
+impl Hidden {
+    fn clear(&mut self) {
+        self.iv.clear();
+    }
+    /// Is the closed interval [a, b] inside one hidden open interval?
+    #[inline]
+    fn covers(&self, a: f64, b: f64) -> bool {
+        let k = self.iv.partition_point(|t| t.0 < a);
+        k > 0 && self.iv[k - 1].1 > b
+    }
+    /// Is the direction x→w hidden?
+    #[inline]
+    fn hides_dir(&self, x: P2, w: P2, a0: f64) -> bool {
+        if self.iv.is_empty() {
+            return false;
+        }
+        let r = wrap2pi((w.y - x.y).atan2(w.x - x.x) - a0);
+        self.covers(r, r)
+    }
+    /// Union with the open interval (lo, hi); sealed scenes: a hair-width gap between two
+    /// obstacles that touch on the ray between them is closed (see `Search::seals`).
+    fn insert(&mut self, lo: f64, hi: f64, le: End, he: End, seal: &dyn Fn(End, End) -> bool) {
+        if !(hi > lo) {
+            return;
+        }
+        let iv = &mut self.iv;
+        let i = iv.partition_point(|t| t.1 <= lo);
+        let j = iv.partition_point(|t| t.0 < hi);
+        let (mut nlo, mut nle, mut nhi, mut nhe) = (lo, le, hi, he);
+        if i < j {
+            if iv[i].0 < nlo {
+                nlo = iv[i].0;
+                nle = iv[i].2;
             }
-            let bb = crate::geom::Aabb::of_points(&ob.pts);
-            let (i0, j0) = g.cell_of(bb.min);
-            let (i1, j1) = g.cell_of(bb.max);
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    pairs.push((j * nx + i, k as u32));
-                }
+            if iv[j - 1].1 > nhi {
+                nhi = iv[j - 1].1;
+                nhe = iv[j - 1].3;
             }
         }
-        let (s, it) = csr(nx * ny, pairs.into_iter());
-        g.ob_start = s;
-        g.ob_items = it;
-        g
-    }
-    #[inline]
-    fn cell_of(&self, p: P2) -> (usize, usize) {
-        let i = ((p.x - self.x0) / self.cs).floor().clamp(0.0, (self.nx - 1) as f64) as usize;
-        let j = ((p.y - self.y0) / self.cs).floor().clamp(0.0, (self.ny - 1) as f64) as usize;
-        (i, j)
-    }
-    fn max_ring(&self, i: usize, j: usize) -> usize {
-        i.max(self.nx - 1 - i).max(j).max(self.ny - 1 - j)
-    }
-    #[inline]
-    fn nodes_in(&self, c: usize) -> &[u32] {
-        &self.node_items[self.node_start[c] as usize..self.node_start[c + 1] as usize]
-    }
-    #[inline]
-    fn obs_in(&self, c: usize) -> &[u32] {
-        &self.ob_items[self.ob_start[c] as usize..self.ob_start[c + 1] as usize]
+        iv.splice(i..j, std::iter::once((nlo, nhi, nle, nhe)));
+        let mut i = i;
+        if i > 0 && nlo - iv[i - 1].1 < 3.0 * MARGIN && seal(iv[i - 1].3, nle) {
+            iv[i - 1].1 = nhi;
+            iv[i - 1].3 = nhe;
+            iv.remove(i);
+            i -= 1;
+        }
+        if i + 1 < iv.len() && iv[i + 1].0 - iv[i].1 < 3.0 * MARGIN && seal(iv[i].3, iv[i + 1].2) {
+            iv[i].1 = iv[i + 1].1;
+            iv[i].3 = iv[i + 1].3;
+            iv.remove(i + 1);
+        }
     }
 }
 
-fn csr(n: usize, pairs: impl Iterator<Item = (usize, u32)>) -> (Vec<u32>, Vec<u32>) {
-    let pairs: Vec<(usize, u32)> = pairs.collect();
-    let mut start = vec![0u32; n + 1];
-    for &(c, _) in &pairs {
-        start[c + 1] += 1;
+/// Squared distance from x to the box [bmin, bmax] (0 inside).
+#[inline]
+fn box_d2(bmin: P2, bmax: P2, x: P2) -> f64 {
+    let dx = (bmin.x - x.x).max(x.x - bmax.x).max(0.0);
+    let dy = (bmin.y - x.y).max(x.y - bmax.y).max(0.0);
+    dx * dx + dy * dy
+}
+
+#[inline]
+fn seg_d2(a: P2, b: P2, x: P2) -> f64 {
+    let d = b.sub(a);
+    let l = d.dot(d);
+    let t = if l > 0.0 { (x.sub(a).dot(d) / l).clamp(0.0, 1.0) } else { 0.0 };
+    a.add(d.scale(t)).dist_2(x)
+}
+
+/// May the box [bmin, bmax] (x outside it) be skipped: is the part of its angular extent
+/// seen from x that lies in the cone [a0, a0 + width] (widened by the margin) hidden, or
+/// empty? Conservative: the extent is widened by the margin too.
+fn box_pruned(x: P2, bmin: P2, bmax: P2, a0: f64, width: f64, hid: &Hidden) -> bool {
+    let full = width + 2.0 * MARGIN >= 2.0 * PI;
+    if full && hid.iv.is_empty() {
+        return false;
     }
-    for c in 0..n {
-        start[c + 1] += start[c];
+    let (left, right, below, above) = (x.x < bmin.x, x.x > bmax.x, x.y < bmin.y, x.y > bmax.y);
+    // The clockwise-most and counter-clockwise-most corners seen from x.
+    let (cw, ccw) = if below {
+        if left {
+            (p2(bmax.x, bmin.y), p2(bmin.x, bmax.y))
+        } else if right {
+            (p2(bmax.x, bmax.y), p2(bmin.x, bmin.y))
+        } else {
+            (p2(bmax.x, bmin.y), p2(bmin.x, bmin.y))
+        }
+    } else if above {
+        if left {
+            (p2(bmin.x, bmin.y), p2(bmax.x, bmax.y))
+        } else if right {
+            (p2(bmin.x, bmax.y), p2(bmax.x, bmin.y))
+        } else {
+            (p2(bmin.x, bmax.y), p2(bmax.x, bmax.y))
+        }
+    } else if left {
+        (p2(bmin.x, bmin.y), p2(bmin.x, bmax.y))
+    } else if right {
+        (p2(bmax.x, bmax.y), p2(bmax.x, bmin.y))
+    } else {
+        return false; // x in the closed box
+    };
+    let t1 = (cw.y - x.y).atan2(cw.x - x.x);
+    let t2 = (ccw.y - x.y).atan2(ccw.x - x.x);
+    let mut len = t2 - t1;
+    if len < 0.0 {
+        len += 2.0 * PI;
     }
-    let mut fill = start.clone();
-    let mut items = vec![0u32; pairs.len()];
-    for &(c, x) in &pairs {
-        items[fill[c] as usize] = x;
-        fill[c] += 1;
+    if len > 1.5 * PI {
+        len = 0.0; // a rounding-negative extent (the span is below pi)
     }
-    (start, items)
+    let mut s = wrap2pi(t1 - a0) - MARGIN;
+    if s < 0.0 {
+        s += 2.0 * PI;
+    }
+    let e = s + len + 2.0 * MARGIN;
+    let tau = 2.0 * PI;
+    let cend = if full { tau } else { width + MARGIN };
+    // [s, min(e, tau)] inside the cone [0, cend] and its start margin [tau - M, tau].
+    let e1 = e.min(tau);
+    if s <= cend {
+        if !hid.covers(s, e1.min(cend)) {
+            return false;
+        }
+    }
+    if !full && e1 >= tau - MARGIN {
+        if !hid.covers(s.max(tau - MARGIN), e1) {
+            return false;
+        }
+    }
+    if e > tau {
+        if !hid.covers(0.0, (e - tau).min(cend)) {
+            return false;
+        }
+    }
+    true
+}
+
+#[derive(PartialEq)]
+struct Trav {
+    d2: f64,
+    tree: u8,
+    node: u32,
+}
+impl Eq for Trav {}
+impl PartialOrd for Trav {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Trav {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.d2.total_cmp(&self.d2).then(o.tree.cmp(&self.tree)).then(o.node.cmp(&self.node))
+    }
+}
+
+/// An occluder piece waiting for the scan to pass its distance (squared, `far2`): the
+/// whole obstacle (`level` WHOLE), or its facing chain within radius sqrt(r2).
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) struct Pending {
+    far2: f64,
+    ob: u32,
+    level: u8,
+    r2: f64,
+    far_max2: f64,
+}
+impl Eq for Pending {}
+impl PartialOrd for Pending {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Pending {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.far2.total_cmp(&self.far2).then(o.ob.cmp(&self.ob)).then(o.level.cmp(&self.level))
+    }
+}
+
+struct BNode {
+    min: P2,
+    max: P2,
+    /// Leaf: items[a..b]; else the two children.
+    a: u32,
+    b: u32,
+    leaf: bool,
+}
+
+/// A bounding-volume tree (median split on the wider axis of the box centres): visited
+/// best-first by distance, it reads items roughly by distance however they are
+/// distributed, and a box whose directions are hidden is skipped whole.
+struct Bvh {
+    nodes: Vec<BNode>,
+    /// Item numbers (into `boxes` and `ext`), leaves' runs contiguous.
+    items: Vec<u32>,
+    /// Item number → node or obstacle index.
+    ext: Vec<u32>,
+}
+
+impl Bvh {
+    fn build(boxes: Vec<(P2, P2)>, ext: Vec<u32>, leaf: usize) -> Bvh {
+        let mut items: Vec<u32> = (0..boxes.len() as u32).collect();
+        let mut nodes = Vec::new();
+        if !boxes.is_empty() {
+            bvh_rec(&boxes, &mut items, &mut nodes, 0, boxes.len(), leaf.max(1));
+        }
+        Bvh { nodes, items, ext }
+    }
+    #[inline]
+    fn box_d2(&self, node: usize, x: P2) -> f64 {
+        let n = &self.nodes[node];
+        box_d2(n.min, n.max, x)
+    }
+}
+
+fn bvh_rec(boxes: &[(P2, P2)], items: &mut [u32], nodes: &mut Vec<BNode>, lo: usize, hi: usize, leaf: usize) -> u32 {
+    let (mut mn, mut mx) = (p2(f64::INFINITY, f64::INFINITY), p2(f64::NEG_INFINITY, f64::NEG_INFINITY));
+    let (mut cmn, mut cmx) = (mn, mx);
+    for &it in &items[lo..hi] {
+        let (a, b) = boxes[it as usize];
+        mn = p2(mn.x.min(a.x), mn.y.min(a.y));
+        mx = p2(mx.x.max(b.x), mx.y.max(b.y));
+        let c = p2(0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+        cmn = p2(cmn.x.min(c.x), cmn.y.min(c.y));
+        cmx = p2(cmx.x.max(c.x), cmx.y.max(c.y));
+    }
+    let id = nodes.len();
+    nodes.push(BNode { min: mn, max: mx, a: lo as u32, b: hi as u32, leaf: true });
+    if hi - lo <= leaf {
+        return id as u32;
+    }
+    let xaxis = cmx.x - cmn.x >= cmx.y - cmn.y;
+    let key = |it: u32| {
+        let (a, b) = boxes[it as usize];
+        if xaxis {
+            a.x + b.x
+        } else {
+            a.y + b.y
+        }
+    };
+    let mid = (lo + hi) / 2;
+    items[lo..hi].select_nth_unstable_by(mid - lo, |&p, &q| key(p).total_cmp(&key(q)));
+    let l = bvh_rec(boxes, items, nodes, lo, mid, leaf);
+    let r = bvh_rec(boxes, items, nodes, mid, hi, leaf);
+    nodes[id] = BNode { min: mn, max: mx, a: l, b: r, leaf: false };
+    id as u32
 }
