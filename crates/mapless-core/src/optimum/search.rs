@@ -687,7 +687,7 @@ impl<'a> Search<'a> {
                 self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp));
             }
         }
-        let r2 = pp.r2 * 4.0;
+        let r2 = pp.r2 * 16.0;
         if r2 < 0.25 * pp.far_max2 && pp.level < WHOLE - 1 {
             pending.push(Pending { far2: r2, ob: pp.ob, level: pp.level + 1, r2, far_max2: pp.far_max2 });
         }
@@ -776,6 +776,9 @@ impl Hidden {
         if !(hi > lo) {
             return;
         }
+        if self.covers(lo, hi) {
+            return; // nothing new (and no end to bridge: both lie inside one interval)
+        }
         let iv = &mut self.iv;
         let i = iv.partition_point(|t| t.1 <= lo);
         let j = iv.partition_point(|t| t.0 < hi);
@@ -790,7 +793,11 @@ impl Hidden {
                 nhe = iv[j - 1].3;
             }
         }
-        iv.splice(i..j, std::iter::once((nlo, nhi, nle, nhe)));
+        if j == i + 1 {
+            iv[i] = (nlo, nhi, nle, nhe);
+        } else {
+            iv.splice(i..j, std::iter::once((nlo, nhi, nle, nhe)));
+        }
         let mut i = i;
         if i > 0 && nlo - iv[i - 1].1 < 3.0 * MARGIN && seal(iv[i - 1].3, nle) {
             iv[i - 1].1 = nhi;
