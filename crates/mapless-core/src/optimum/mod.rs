@@ -14,29 +14,38 @@
 //! once with its exact distance.
 //!
 //! Edges are never built in advance. When a vertex v is expanded, the candidate vertices
-//! are read from a uniform grid of cells (about three vertices per cell) in rings of growing
-//! Chebyshev radius around v's cell, so after ring k every unread vertex is at least k cell
-//! sides away; each one is filtered by the taut cone at v and the tangency at w (two exact
-//! orientation tests) before any visibility test, and the visibility of a surviving leg is
-//! decided by an R-tree query of the edges whose boxes the leg meets (a slab test, early
-//! exit at the first crossing) followed by exact predicates. The scan around v stops as
-//! soon as the obstacles already met, together with the bounding box of all vertices, hide
-//! the whole cone: every vertex farther away is then invisible from v. A convex obstacle
-//! hides the open angular interval between its extreme vertices (found by exact orientation)
-//! beyond the farthest end of its edges facing v; in sealed scenes a hair-width gap between
-//! two such intervals is closed when the two obstacles touch on the ray between them (the
-//! ray cannot pass a touching point). The angles are floating point, shrunk by a margin, so
-//! the hiding test can only stop late, never early: it is a pruning rule, not a decision.
+//! are read from a bounding-volume tree of all vertices, best-first by box distance from v
+//! (a second tree of the occluding, convex obstacles is read in the same order, so after a
+//! box at distance d is taken every unread vertex and obstacle is at least d away); each
+//! vertex is filtered by the taut cone at v and the tangency at w (two exact orientation
+//! tests) before any visibility test, and the visibility of a surviving leg is decided by
+//! an R-tree query of the edges whose boxes the leg meets (a slab test, early exit at the
+//! first crossing) followed by exact predicates. Occlusion prunes the reading: a convex
+//! obstacle hides the open angular interval between its extreme vertices (found by exact
+//! orientation) beyond the farthest end of its edges facing v, and, nested inside it, the
+//! directions towards the part of its facing chain within radius R of v, beyond R (R grows
+//! by a factor 4 from about twice the obstacle's distance; a long edge facing v thus hides
+//! its near part early; the distance along a convex chain seen from outside is unimodal, so
+//! that part is one interval). The pieces whose radius is below the current box distance
+//! are merged into sorted disjoint hidden intervals; a box whose angular extent inside the
+//! cone is hidden, or which lies outside the cone, is skipped whole (it holds no visible
+//! vertex, or no occluder that adds anything), and a vertex whose direction is hidden is
+//! dropped before its leg test. In sealed scenes a hair-width gap between two intervals is
+//! closed when the two obstacles touch on the ray between them (the ray cannot pass a
+//! touching point). The angles are floating point, intervals shrunk and boxes widened by a
+//! margin, so the pruning can only keep too much, never drop a visible vertex: it is a
+//! pruning rule, not a decision. (Wall targets: the crossings accepted outside the cone
+//! keep the cone out of the pruning.)
 //!
 //! Why this rather than the peers' full visibility graph (O(N²) edges, O(N² log N) or more
 //! to build): the work is proportional to the vertices A* actually expands (those with
 //! g + h below d(S)) times the vertices visible from each of them inside its taut cone, which
-//! in cluttered scenes is a small constant. Cost per expansion: O(k) for the ring scan, k the
-//! number of vertices met before the cone is hidden, plus O(log N + m) per leg test, m the
+//! in cluttered scenes is a small constant. Cost per expansion: O(k log N) for the tree walk, k
+//! the boxes and vertices met that are not hidden, plus O(log N + m) per leg test, m the
 //! edges whose boxes the leg meets. Worst case (an empty plane with obstacles far apart)
 //! is O(N) candidates per expansion, i.e. O(N²) leg tests overall, like the peers. On the
 //! benchmark's random rectangles (25% coverage, start and target at opposite corners) k is
-//! a few hundred and does not grow with N, and A* expands E = 499, 3 597 and 47 345
+//! about fifty and does not grow with N, and A* expands E = 499, 3 597 and 47 345
 //! vertices for N = 10³, 10⁴, 10⁵ (about a tenth of the 4N corners), so the total is
 //! about O(N·k·log N), with no N² term. A triangulation with a funnel (Polyanya) would be
 //! faster still on huge maps but needs a constrained triangulation of the free space with
