@@ -2,9 +2,10 @@
 
     .venv/bin/python bench/experiments/figures.py [--quick]
 
-Runs every experiment below with `mapless.experiment.growth`, writes a plot and the fit as JSON
-per experiment into docs/figures/, and the table docs/figures/results.md (which the README
-embeds between its RESULTS markers). Every number in that table comes from this script's run.
+Runs every experiment below with `mapless.experiment.growth` (and the head-to-head comparisons
+with `mapless.experiment.compare`), writes a plot and the fit as JSON per experiment into
+docs/figures/, and the tables docs/figures/results.md and docs/figures/head-to-head.md (which the
+README embeds between its RESULTS and HEAD-TO-HEAD markers). Every number in that table comes from this script's run.
 """
 
 from __future__ import annotations
@@ -37,10 +38,7 @@ EXPERIMENTS = [
     ("bug2", {}, "staircase", "tactile", "16..1024", 3),
     ("wall-sweep", {}, "lopsided", "tactile", "16..1024", 3),
     ("bug2", {}, "lopsided", "tactile", "16..1024", 3),
-    # §3, the room problem.
-    ("room-find", {"version": "recursive"}, "room-comb", "tactile", "16..2048", 3),
-    ("room-find", {"version": "nonrecursive"}, "room-comb", "tactile", "16..2048", 3),
-    ("bug2", {}, "room-comb", "tactile", "16..2048", 3),
+    # §3, the room problem (room-comb: see COMPARISONS).
     ("room-find", {"version": "recursive"}, "rects-room", "tactile", "16..1024", 5),
     ("room-find", {"version": "nonrecursive"}, "rects-room", "tactile", "16..1024", 5),
     ("bug2", {}, "rects-room", "tactile", "16..1024", 5),
@@ -50,6 +48,61 @@ EXPERIMENTS = [
     ("bug2", {}, "rects-point", "tactile", "16..1024", 5),
     ("greedy", {}, "rects-point", "tactile", "16..1024", 5),
 ]
+
+
+# Head to head on the same scenes (mapless.experiment.compare; d(S) once per scene):
+# (entries as "NAME[:K=V,...]", family, sensor, n range, seeds). The first entry is compared
+# with each of the others.
+COMPARISONS = [
+    # §3: Theorem 3.1's recursive version against the m = √n version and Bug2, on the room comb
+    # (every iteration gains only m + O(1) and costs Θ(n)).
+    (["room-find:version=recursive", "room-find:version=nonrecursive", "bug2"], "room-comb", "tactile", "16..65536", 3),
+]
+
+
+def cmp_slug(entries, family, sensor):
+    return "compare-" + "-vs-".join(e.replace(":version=", "-").replace(":", "-").replace("=", "-").replace(",", "-")
+                                    for e in entries) + f"-{family}-{sensor}"
+
+
+def run_comparisons(args, experiment):
+    """The COMPARISONS: plots and JSON in docs/figures/, rows for the main table, and the
+    head-to-head table (docs/figures/head-to-head.md)."""
+    rows, lines = [], [
+        "| first | versus | family | sensor | seeds | " + "walked first / versus, same scenes, at n = … (mean [min, max]) |",
+        "|---|---|---|---|---:|---|",
+    ]
+    for entries, family, sensor, ns, seeds in COMPARISONS:
+        name = cmp_slug(entries, family, sensor)
+        if args.only and args.only not in name:
+            continue
+        if args.quick:
+            ns = ns.split("..")[0] + "..256"
+            seeds = min(seeds, 2)
+        ents = [experiment.Entry.parse(e) for e in entries]
+        cached = os.path.join(FIG, name + ".json")
+        cmp = None
+        if args.reuse and os.path.exists(cached):
+            with open(cached) as f:
+                d = json.load(f)
+            if str(d["ns"][-1]).rstrip("0").rstrip(".") == ns.split("..")[-1] and len(d["seeds"]) == seeds:
+                keys = experiment.Fit.__dataclass_fields__.keys()
+                fits = [experiment.Fit(**{k: (tuple(v) if k == "ci" else v) for k, v in fd.items() if k in keys}) for fd in d["fits"]]
+                cmp = experiment.Comparison(d["family"], d["sensor"], d["ns"], len(d["seeds"]), d["family_params"], ents,
+                                            fits, d["walked"], d["optimum"], d.get("seconds", 0.0))
+                print(f"{name}: reused", flush=True)
+        if cmp is None:
+            cmp = experiment.compare(ents, family, ns, seeds=seeds, sensor=sensor, jobs=args.jobs)
+            with open(cached, "w") as f:
+                json.dump(cmp.to_dict(), f, indent=1)
+        experiment.plot_comparison(cmp, os.path.join(FIG, name + ".png"))
+        print(cmp.summary(), flush=True)
+        for e, fit in enumerate(cmp.fits):
+            rows.append((fit.strategy, {}, family, sensor, ns, cmp.seeds, fit, None, cmp.seconds, name))
+        for e in range(1, len(ents)):
+            cells = ", ".join(f"{n:g}: {m:.3f} [{lo:.3f}, {hi:.3f}]" for n, m, lo, hi in cmp.head_to_head(e))
+            lines.append(f"| {ents[0].label} | {ents[e].label} | {family} | {sensor} | {cmp.seeds} | {cells} |")
+    return rows, lines
 
 
 def slug(strategy, params, family, sensor):
@@ -62,6 +115,7 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="n up to 256 and 2 seeds (a smoke run)")
     ap.add_argument("--only", help="run only experiments whose slug contains this")
     ap.add_argument("--reuse", action="store_true", help="reuse docs/figures/SLUG.json from an earlier run of this script")
+    ap.add_argument("--jobs", type=int, default=2, help="local processes for the comparisons")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(ROOT, "python"))
     from mapless import experiment
@@ -98,13 +152,15 @@ def main() -> int:
             json.dump({**fit.to_dict(), "params": params, "seconds": dt}, f, indent=1)
         rows.append((strategy, params, family, sensor, ns, seeds, fit, None, dt))
         print(f"{fit.summary()}  ({dt:.0f} s)", flush=True)
+    crow, hlines = run_comparisons(args, experiment)
+    rows = [r + (None,) for r in rows] + crow
     lines = [
         "| strategy | family | sensor | n | seeds | fitted exponent [95% CI] | theorem (exponent on this range) | local exponent, last doubling | mean ratio at largest n | plot |",
         "|---|---|---|---|---:|---|---|---:|---:|---|",
     ]
-    for strategy, params, family, sensor, ns, seeds, fit, err, dt in rows:
+    for strategy, params, family, sensor, ns, seeds, fit, err, dt, png in rows:
         label = strategy + (f" ({', '.join(f'{k}={v}' for k, v in params.items())})" if params else "")
-        name = slug(strategy, params, family, sensor)
+        name = png or slug(strategy, params, family, sensor)
         if fit is None:
             lines.append(f"| {label} | {family} | {sensor} | {ns} | {seeds} | failed: {err[:80]} | | | | |")
             continue
@@ -118,12 +174,16 @@ def main() -> int:
             f"{last:.3f} | {mean:.2f} | [png](docs/figures/{name}.png) |"
         )
     out = os.path.join(FIG, "results.md")
+    hout = os.path.join(FIG, "head-to-head.md")
     if not args.only:
         with open(out, "w") as f:
             f.write("\n".join(lines) + "\n")
-        print(f"wrote {out}")
+        with open(hout, "w") as f:
+            f.write("\n".join(hlines) + "\n")
+        print(f"wrote {out} and {hout}")
     else:
         print("\n".join(lines))
+        print("\n".join(hlines))
     return 0
 
 
