@@ -68,6 +68,7 @@ def cmp_slug(entries, family, sensor):
 def run_comparisons(args, experiment):
     """The COMPARISONS: plots and JSON in docs/figures/, rows for the main table, and the
     head-to-head table (docs/figures/head-to-head.md)."""
+    wins = []
     rows, lines = [], [
         "| first | versus | family | sensor | seeds | " + "walked first / versus, same scenes, at n = … (mean [min, max]) |",
         "|---|---|---|---|---:|---|",
@@ -102,6 +103,15 @@ def run_comparisons(args, experiment):
         for e in range(1, len(ents)):
             cells = ", ".join(f"{n:g}: {m:.3f} [{lo:.3f}, {hi:.3f}]" for n, m, lo, hi in cmp.head_to_head(e))
             lines.append(f"| {ents[0].label} | {ents[e].label} | {family} | {sensor} | {cmp.seeds} | {cells} |")
+        wins.append((family, sensor, cmp))
+    # How each one's exponent changes with n: fitted on three consecutive ranges.
+    lines += ["", "| strategy | family | " + " | ".join(["exponent on range [95% CI] (theorem's)"] * 3) + " |",
+              "|---|---|---|---|---|"]
+    for family, sensor, cmp in wins:
+        for fit in cmp.fits:
+            cells = [f"n = {w['n_lo']:g}..{w['n_hi']:g}: {w['exponent']:.3f} [{w['ci'][0]:.3f}, {w['ci'][1]:.3f}]"
+                     + (f" ({w['theorem_exponent']:.3f})" if w["theorem_exponent"] is not None else "") for w in fit.windows()]
+            lines.append(f"| {fit.strategy} | {family} | " + " | ".join(cells + [""] * (3 - len(cells))) + " |")
     return rows, lines
 
 

@@ -55,6 +55,9 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         print(f"mapless: {e}")
         return EXIT_FAIL
     print(fit.summary())
+    for w in fit.windows():
+        th = f" (theorem {w['theorem_exponent']:.3f})" if w["theorem_exponent"] is not None else ""
+        print(f"  exponent on n = {w['n_lo']:g}..{w['n_hi']:g}: {w['exponent']:.3f} [{w['ci'][0]:.3f}, {w['ci'][1]:.3f}]{th}")
     print("n, mean ratio, local exponent to the next n:")
     means = [sum(r) / len(r) if r else float("nan") for r in fit.ratios]
     for i, n in enumerate(fit.ns):

@@ -84,10 +84,43 @@ class Fit:
             "local_exponents": self.local_exponents,
             "theorem": self.theorem,
             "theorem_exponent": self.theorem_exponent,
+            "windows": self.windows(),
         }
+
+    def windows(self, parts: int = 3) -> List[Dict[str, Any]]:
+        """The exponent fitted separately on ``parts`` consecutive ranges of n (sharing their end
+        points), with its confidence interval and the theorem's exponent on the same range: how
+        the growth rate changes with n (Theorem 3.1's 2^√(3 log n) has a falling exponent)."""
+        k = len(self.ns)
+        if k < 3 or parts < 1:
+            return []
+        parts = min(parts, k - 1)
+        cuts = [round(i * (k - 1) / parts) for i in range(parts + 1)]
+        _, f = theorem_curve(self.strategy.split(" (")[0], _params_of_label(self.strategy))
+        out = []
+        for a, b in zip(cuts, cuts[1:]):
+            ns, rs = self.ns[a:b + 1], self.ratios[a:b + 1]
+            try:
+                slope, _, ci, _ = fit_loglog(ns, rs, self.level)
+            except ValueError:
+                continue
+            th = fit_loglog(ns, [[f(n)] for n in ns], self.level)[0] if f is not None else None
+            out.append({"n_lo": ns[0], "n_hi": ns[-1], "exponent": slope, "ci": list(ci), "theorem_exponent": th})
+        return out
 
     def __repr__(self) -> str:
         return f"<Fit {self.strategy}/{self.family} exponent={self.exponent:.3f}>"
+
+
+def _params_of_label(label: str) -> Dict[str, Any]:
+    """The parameters of an Entry label "name (k=v, k=v)" (or of a plain name: none)."""
+    if " (" not in label or not label.endswith(")"):
+        return {}
+    out: Dict[str, Any] = {}
+    for item in label.split(" (", 1)[1][:-1].split(", "):
+        k, _, v = item.partition("=")
+        out[k] = v
+    return out
 
 
 def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
@@ -385,7 +418,14 @@ class Comparison:
         return out
 
     def summary(self) -> str:
-        lines = [f.summary() for f in self.fits]
+        lines = []
+        for f in self.fits:
+            lines.append(f.summary())
+            w = f.windows()
+            if w:
+                lines.append("  exponent by range of n: " + ", ".join(
+                    f"{x['n_lo']:g}..{x['n_hi']:g}: {x['exponent']:.3f} [{x['ci'][0]:.3f}, {x['ci'][1]:.3f}]"
+                    + (f" (theorem {x['theorem_exponent']:.3f})" if x["theorem_exponent"] is not None else "") for x in w))
         for e in range(1, len(self.entries)):
             hh = self.head_to_head(e)
             wins = [n for n, mean, lo, hi in hh if hi < 1.0]
