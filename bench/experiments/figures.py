@@ -83,7 +83,7 @@ def run_comparisons(args, experiment):
         ents = [experiment.Entry.parse(e) for e in entries]
         cached = os.path.join(FIG, name + ".json")
         cmp = None
-        if args.reuse and os.path.exists(cached):
+        if args.reuse and (not args.reuse_only or args.reuse_only in name) and os.path.exists(cached):
             with open(cached) as f:
                 d = json.load(f)
             if str(d["ns"][-1]).rstrip("0").rstrip(".") == ns.split("..")[-1] and len(d["seeds"]) == seeds:
@@ -115,6 +115,13 @@ def run_comparisons(args, experiment):
     return rows, lines
 
 
+def splice(text, marker, table):
+    """Replace what is between <!-- MARKER --> and <!-- /MARKER --> by the table."""
+    a, b = f"<!-- {marker} -->", f"<!-- /{marker} -->"
+    i, j = text.index(a) + len(a), text.index(b)
+    return text[:i] + "\n" + table.strip() + "\n" + text[j:]
+
+
 def slug(strategy, params, family, sensor):
     p = "-".join(f"{v}" for _, v in sorted(params.items()))
     return "-".join(x for x in ["growth", strategy, p, family.replace("adversary:", ""), sensor] if x)
@@ -126,6 +133,7 @@ def main() -> int:
     ap.add_argument("--only", help="run only experiments whose slug contains this")
     ap.add_argument("--reuse", action="store_true", help="reuse docs/figures/SLUG.json from an earlier run of this script")
     ap.add_argument("--jobs", type=int, default=2, help="local processes for the comparisons")
+    ap.add_argument("--reuse-only", metavar="SUBSTR", help="with --reuse: reuse only experiments whose slug contains this")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(ROOT, "python"))
     from mapless import experiment
@@ -141,7 +149,7 @@ def main() -> int:
             seeds = min(seeds, 2)
         t0 = time.time()
         cached = os.path.join(FIG, name + ".json")
-        if args.reuse and os.path.exists(cached):
+        if args.reuse and (not args.reuse_only or args.reuse_only in name) and os.path.exists(cached):
             with open(cached) as f:
                 d = json.load(f)
             if d.get("ns") and str(d["ns"][-1]).rstrip("0").rstrip(".") == ns.split("..")[-1]:
@@ -190,7 +198,14 @@ def main() -> int:
             f.write("\n".join(lines) + "\n")
         with open(hout, "w") as f:
             f.write("\n".join(hlines) + "\n")
-        print(f"wrote {out} and {hout}")
+        readme = os.path.join(ROOT, "README.md")
+        with open(readme) as f:
+            text = f.read()
+        text = splice(text, "RESULTS", "\n".join(lines))
+        text = splice(text, "HEAD-TO-HEAD", "\n".join(hlines))
+        with open(readme, "w") as f:
+            f.write(text)
+        print(f"wrote {out} and {hout}, and both into README.md")
     else:
         print("\n".join(lines))
         print("\n".join(hlines))
