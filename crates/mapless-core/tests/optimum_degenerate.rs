@@ -245,3 +245,17 @@ fn to_value_has_the_documented_fields() {
     assert_eq!(v["optimum_upper"], json!(5.0));
     assert_eq!(v["path"], json!([[0.0, 0.0], [3.0, 4.0]]));
 }
+
+/// Found by the differential test of the tree scan (old grid scan vs new, 41 533 random
+/// scenes): a grid at scale 1e-6 with a diagonal wall target, where the path ends at a wall
+/// crossing computed in floating point. The exact answer is (3 + 4√2 + √5)·1e-6; the old scan
+/// returned 7e-14 less (its end point, a nudged crossing, stopped a hair short of the wall).
+/// Computed crossings are never pruned by the float-angle tests.
+#[test]
+fn wall_crossing_at_tiny_scale() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/wall-crossing-tiny-scale.json")).unwrap();
+    let s = Scene::from_json(&text).unwrap();
+    let o = mapless_core::optimum::optimum(&s).unwrap();
+    let exact = (3.0 + 4.0 * 2f64.sqrt() + 5f64.sqrt()) * 1e-6;
+    assert!((o.length - exact).abs() <= 1e-12 * exact, "{} vs {exact}", o.length);
+}

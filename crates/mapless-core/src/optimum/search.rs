@@ -146,6 +146,10 @@ pub(crate) struct Search<'a> {
     pub goal: Goal,
     /// Bounding-volume trees of the vertices and of the occluding (convex) obstacles.
     vtree: Bvh,
+    /// Per node of `vtree`: does its box hold a computed wall crossing? Those nodes are points
+    /// computed in floating point (a hair off the input), so the float-angle pruning, whose
+    /// margins are sized for input points, never drops them or the boxes that hold them.
+    vtree_computed: Vec<bool>,
     otree: Bvh,
     /// Bounding box of each obstacle (min, max).
     ob_box: Vec<(P2, P2)>,
@@ -254,7 +258,21 @@ impl<'a> Search<'a> {
             })
             .collect();
         let otree = Bvh::build(occluding.iter().map(|&k| ob_box[k as usize]).collect(), occluding, 4);
-        Search { dom, nodes, n_goal_nodes, goal, vtree, otree, ob_box, stats: Default::default() }
+        let is_wall = matches!(goal, Goal::Wall { .. });
+        let mut vtree_computed = vec![false; vtree.nodes.len()];
+        // Children come after their parent in `nodes`: fill bottom-up.
+        for i in (0..vtree.nodes.len()).rev() {
+            let bn = &vtree.nodes[i];
+            vtree_computed[i] = if bn.leaf {
+                is_wall && vtree.items[bn.a as usize..bn.b as usize].iter().any(|&it| {
+                    let w = vtree.ext[it as usize] as usize;
+                    w >= 1 && w <= n_goal_nodes
+                })
+            } else {
+                vtree_computed[bn.a as usize] || vtree_computed[bn.b as usize]
+            };
+        }
+        Search { dom, nodes, n_goal_nodes, goal, vtree, vtree_computed, otree, ob_box, stats: Default::default() }
     }
 
     #[inline]
@@ -399,7 +417,8 @@ impl<'a> Search<'a> {
                 }
                 let tree = if t == 0 { &self.vtree } else { &self.otree };
                 let bn = &tree.nodes[node as usize];
-                if d2 > 0.0 && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
+                let keep = t == 0 && self.vtree_computed[node as usize];
+                if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
                     continue;
                 }
                 if !bn.leaf {
@@ -502,13 +521,13 @@ impl<'a> Search<'a> {
         if ncones > 0 {
             let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
             let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
-            if best_cone[c].0 <= dw || hid.hides_dir(vp, wp, a0) || !self.dom.leg_ok(vp, wp, scratch) {
+            if best_cone[c].0 <= dw || (!computed && hid.hides_dir(vp, wp, a0)) || !self.dom.leg_ok(vp, wp, scratch) {
                 return;
             }
             best_cone[c] = (dw, w as u32);
             return;
         }
-        if hid.hides_dir(vp, wp, a0) {
+        if !computed && hid.hides_dir(vp, wp, a0) {
             return;
         }
         self.stats.1.set(self.stats.1.get() + 1);
