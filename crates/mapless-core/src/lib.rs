@@ -10,6 +10,7 @@ pub mod error;
 pub mod gen;
 pub mod geom;
 pub mod movingai;
+mod occlude;
 pub mod optimum;
 pub mod robot;
 pub mod run;
