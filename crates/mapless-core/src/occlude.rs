@@ -84,7 +84,8 @@ impl Occlusion {
             self.pts.truncate(start);
             return;
         }
-        let far = ch.iter().map(|p| p.dist(x)).fold(0.0, f64::max);
+        // (Rounding here is far below the slack.)
+        let far = ch.iter().map(|p| p.dist_2(x)).fold(0.0, f64::max).sqrt();
         let mut dmin2 = f64::INFINITY;
         for k in 0..m - 1 {
             dmin2 = dmin2.min(seg_d2(ch[k], ch[k + 1], x));
@@ -218,7 +219,7 @@ impl Occlusion {
             let a = s.verts[k];
             let b = s.verts[(k + 1) % n];
             for y in [a, a.lerp(b, 0.5)] {
-                if y.dist(x) > r {
+                if r.is_finite() && y.dist(x) > r {
                     continue;
                 }
                 if y == x || !self.hides_dir(y) {
