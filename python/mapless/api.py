@@ -27,6 +27,18 @@ def as_scene(scene: SceneLike) -> Scene:
     raise SceneError(f"expected a Scene, a dict or a path, got {type(scene).__name__}", kind="parse")
 
 
+def _check_seed(seed: Any) -> None:
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+        raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+
+
+def _params_json(strategy: str, params: Dict[str, Any]) -> str:
+    try:
+        return json.dumps(params, allow_nan=False)
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+
+
 def run(
     scene: SceneLike,
     strategy: str = "bug2",
@@ -52,8 +64,7 @@ def run(
     (True, 2, [0.0, 0.0])
     """
     sc = as_scene(scene)
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
-        raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    _check_seed(seed)
     if max_motions is not None and (isinstance(max_motions, bool) or not isinstance(max_motions, int) or max_motions < 0):
         raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
     if max_distance is not None:
@@ -61,10 +72,7 @@ def run(
             max_distance = float(max_distance)
         except (TypeError, ValueError):
             raise ConfigError(f"max_distance must be a number, got {max_distance!r}") from None
-    try:
-        params_json = json.dumps(params, allow_nan=False)
-    except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+    params_json = _params_json(strategy, params)
     d = _core.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
     return RunResult(d, scene=sc)
 
@@ -90,16 +98,12 @@ def run_adversary(
     >>> r.reached, len(r.scene) > 0, abs(mapless.run(r.scene, "wall-sweep").walked - r.walked) < 1e-6
     (True, True, True)
     """
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
-        raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    _check_seed(seed)
     try:
         n = float(n)
     except (TypeError, ValueError):
         raise ConfigError(f"n must be a number, got {n!r}") from None
-    try:
-        params_json = json.dumps(params, allow_nan=False)
-    except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+    params_json = _params_json(strategy, params)
     d = _core.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
     final = d.get("final_scene")
     return RunResult(d, scene=Scene.from_dict(final) if final else None)

@@ -63,15 +63,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     for i, n in enumerate(fit.ns):
         loc = f"{fit.local_exponents[i]:.3f}" if i < len(fit.local_exponents) else ""
         print(f"  {n:g}\t{means[i]:.4g}\t{loc}")
-    if args.json_out:
-        _write_text(args.json_out, json.dumps(fit.to_dict(), indent=2))
-    if args.out:
-        try:
-            experiment.plot(fit, args.out)
-        except OSError as e:
-            raise CliError(args.out, e.strerror or str(e)) from None
-        print(f"plot: {args.out}")
-    return 0
+    return _save(args, fit.to_dict(), lambda path: experiment.plot(fit, path))
 
 
 def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
@@ -113,15 +105,7 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
             cells.append(f"{sum(q) / len(q):.3f}" if q else "nan")
         print(f"{n:g}\t" + "\t".join(cells))
     print(f"{cmp.seconds:.0f} s")
-    if args.json_out:
-        _write_text(args.json_out, json.dumps(cmp.to_dict(), indent=2))
-    if args.out:
-        try:
-            experiment.plot_comparison(cmp, args.out)
-        except OSError as e:
-            raise CliError(args.out, e.strerror or str(e)) from None
-        print(f"plot: {args.out}")
-    return 0
+    return _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path))
 
 
 #: A tiny room: strategy parameters are checked by building the strategy on it, before any run.
@@ -138,3 +122,16 @@ def _check_params(entries, sensor: str) -> None:
             _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
         except ConfigError as err:
             raise CliError("--param" if k == 0 else "--versus", str(err)) from None
+
+
+def _save(args: argparse.Namespace, data, draw) -> int:
+    """--json and -o of both modes."""
+    if args.json_out:
+        _write_text(args.json_out, json.dumps(data, indent=2))
+    if args.out:
+        try:
+            draw(args.out)
+        except OSError as e:
+            raise CliError(args.out, e.strerror or str(e)) from None
+        print(f"plot: {args.out}")
+    return 0

@@ -410,3 +410,35 @@ mod tests {
         assert!(segments_cross_properly(a, b, p2(0., 1.), p2(1., 0.)));
     }
 }
+
+
+/// The part of the polyline `chain` within distance √r2 of x, as its first and last points:
+/// `((first, exact), (last, exact))`, `exact` when the point is a vertex of the chain rather
+/// than a computed crossing of the circle (floating point). None when no point of the chain is
+/// within √r2. Used by the occlusion bookkeeping of the optimum and of vision (the distance
+/// along a convex chain seen from outside is unimodal, so the part within √r2 is one piece).
+pub fn chain_within(x: P2, chain: &[P2], r2: f64) -> Option<((P2, bool), (P2, bool))> {
+    let mut ends: Option<((P2, bool), (P2, bool))> = None;
+    for k in 0..chain.len().saturating_sub(1) {
+        let (a, b) = (chain[k], chain[k + 1]);
+        let d = b.sub(a);
+        let f = a.sub(x);
+        let aa = d.dot(d);
+        let bb = f.dot(d);
+        let disc = bb * bb - aa * (f.dot(f) - r2);
+        if aa <= 0.0 || disc < 0.0 {
+            continue;
+        }
+        let sq = disc.sqrt();
+        let (t0, t1) = ((-bb - sq) / aa, (-bb + sq) / aa);
+        if t1 < 0.0 || t0 > 1.0 {
+            continue;
+        }
+        let e = if t1 >= 1.0 { (b, true) } else { (a.add(d.scale(t1)), false) };
+        ends = Some(match ends {
+            None => (if t0 <= 0.0 { (a, true) } else { (a.add(d.scale(t0)), false) }, e),
+            Some((s, _)) => (s, e),
+        });
+    }
+    ends
+}

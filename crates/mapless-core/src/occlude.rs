@@ -124,28 +124,7 @@ impl Occlusion {
         }
         // First and last chain points within radius r: the ccw and cw ends.
         let r2 = pp.r * pp.r;
-        let mut ends: Option<((P2, bool), (P2, bool))> = None;
-        for k in 0..m - 1 {
-            let (a, b) = (self.pts[start + k], self.pts[start + k + 1]);
-            let d = b.sub(a);
-            let f = a.sub(x);
-            let aa = d.dot(d);
-            let bb = f.dot(d);
-            let disc = bb * bb - aa * (f.dot(f) - r2);
-            if aa <= 0.0 || disc < 0.0 {
-                continue;
-            }
-            let sq = disc.sqrt();
-            let (t0, t1) = ((-bb - sq) / aa, (-bb + sq) / aa);
-            if t1 < 0.0 || t0 > 1.0 {
-                continue;
-            }
-            let e = if t1 >= 1.0 { (b, true) } else { (a.add(d.scale(t1)), false) };
-            ends = Some(match ends {
-                None => (if t0 <= 0.0 { (a, true) } else { (a.add(d.scale(t0)), false) }, e),
-                Some((s, _)) => (s, e),
-            });
-        }
+        let ends = crate::geom::chain_within(x, &self.pts[start..start + m], r2);
         if let Some(((hp, hx), (lp, lx))) = ends {
             // Computed ends lie on the circle up to rounding, far below the slack.
             let m_of = |exact: bool| if exact { MARGIN } else { MARGIN_SUB };

@@ -665,28 +665,7 @@ impl<'a> Search<'a> {
         let mut ch = [P2 { x: 0.0, y: 0.0 }; CHAIN_MAX + 1];
         let m = self.chain(x, i, &mut ch);
         // First and last chain points within radius sqrt(r2): the ccw and cw ends.
-        let mut ends: Option<((P2, bool), (P2, bool))> = None;
-        for k in 0..m.saturating_sub(1) {
-            let (a, b) = (ch[k], ch[k + 1]);
-            let d = b.sub(a);
-            let f = a.sub(x);
-            let aa = d.dot(d);
-            let bb = f.dot(d);
-            let disc = bb * bb - aa * (f.dot(f) - pp.r2);
-            if aa <= 0.0 || disc < 0.0 {
-                continue;
-            }
-            let sq = disc.sqrt();
-            let (t0, t1) = ((-bb - sq) / aa, (-bb + sq) / aa);
-            if t1 < 0.0 || t0 > 1.0 {
-                continue;
-            }
-            let e = if t1 >= 1.0 { (b, true) } else { (a.add(d.scale(t1)), false) };
-            ends = Some(match ends {
-                None => (if t0 <= 0.0 { (a, true) } else { (a.add(d.scale(t0)), false) }, e),
-                Some((s, _)) => (s, e),
-            });
-        }
+        let ends = crate::geom::chain_within(x, &ch[..m], pp.r2);
         if let Some(((hp, hx), (lp, lx))) = ends {
             // The chain between the two ends is within the larger of their distances (the
             // distance along a convex chain seen from outside is unimodal).

@@ -6,6 +6,8 @@
 //! world's event-by-predicate method.
 #![allow(dead_code)]
 
+pub mod scenes;
+
 use mapless_core::{Obstacle, Scene, Shape};
 
 type V = (f64, f64);
