@@ -148,6 +148,32 @@ fn room_find_comb() {
     evidence_on("room-comb", Map::new(), "corner", Version::NonRecursive);
 }
 
+/// The comb at the sizes of the README's head-to-head, where the exactness bugs of session 2
+/// showed (a greedy path meeting the old monotone path a rounding error off its line): both
+/// versions reach t, never penetrate, and keep the proof's per-iteration bounds.
+#[test]
+fn room_find_comb_large_n() {
+    for n in [4096.0, 16384.0] {
+        for seed in 0..2 {
+            let scene = gen::generate("room-comb", n, seed, &Map::new()).unwrap();
+            for version in [Version::Recursive, Version::NonRecursive] {
+                let name = format!("room-comb n={n} seed={seed} {version:?}");
+                let (reached, reason, walked, trace, st) = run_room(&scene, SensorKind::Tactile, version);
+                assert!(reached, "{name}: {reason}");
+                if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
+                    panic!("{name}: {p}");
+                }
+                let _ = check_iterations(&name, &st, version, true);
+                let b = match version {
+                    Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, true),
+                    Version::Recursive => recursive_bound(st.n_long, st.n_short, true),
+                };
+                assert!(walked <= b, "{name}: walked {walked} > {b}");
+            }
+        }
+    }
+}
+
 #[test]
 fn room_find_start_on_boundary() {
     evidence("boundary", Version::Recursive);
