@@ -78,7 +78,7 @@ pub fn families() -> Vec<FamilyInfo> {
                     0.0,
                     Some(0.0),
                     Some(1.0),
-                    "bar bottoms uniform in [0.5, 1.5 + spread·n] (0: a flat floor line, the worst case; 0.8: random bottoms)",
+                    "bar bottoms uniform in [0.5, 1.5 + spread·n] (0: all within 1 of the floor, the worst case; 0.8: bottoms spread over the room)",
                 ),
             ],
         },
