@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 
 from .cli import EXIT_FAIL, CliError, _write_text, command, parse_params
 from .errors import MaplessError
@@ -51,7 +52,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
                                 params=params, family_params=fparams, level=args.level)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
-    except RuntimeError as e:  # a run that did not reach its target: the fit would be meaningless
+    except RuntimeError as e:  # the native module lacks a runner (runs that fail are kept in fit.failures)
         print(f"mapless: {e}")
         return EXIT_FAIL
     print(fit.summary())
@@ -63,7 +64,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     for i, n in enumerate(fit.ns):
         loc = f"{fit.local_exponents[i]:.3f}" if i < len(fit.local_exponents) else ""
         print(f"  {n:g}\t{means[i]:.4g}\t{loc}")
-    return _save(args, fit.to_dict(), lambda path: experiment.plot(fit, path))
+    code = _save(args, fit.to_dict(), lambda path: experiment.plot(fit, path), math.isfinite(fit.exponent))
+    return _report_failures(fit.failures, code)
 
 
 def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
@@ -101,11 +103,13 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
     for i, n in enumerate(cmp.ns):
         cells = [f"{sum(r) / len(r):.4g}" if r else "nan" for r in (f.ratios[i] for f in cmp.fits)]
         for e in range(1, len(entries)):
-            q = [a / b for a, b in zip(cmp.walked[0][i], cmp.walked[e][i]) if b > 0]
+            q = [a / b for a, b in zip(cmp.walked[0][i], cmp.walked[e][i]) if a is not None and b]
             cells.append(f"{sum(q) / len(q):.3f}" if q else "nan")
         print(f"{n:g}\t" + "\t".join(cells))
     print(f"{cmp.seconds:.0f} s")
-    return _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path))
+    code = _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path),
+                 any(math.isfinite(f.exponent) for f in cmp.fits))
+    return _report_failures(cmp.failures, code)
 
 
 #: A tiny room: strategy parameters are checked by building the strategy on it, before any run.
@@ -124,14 +128,26 @@ def _check_params(entries, sensor: str) -> None:
             raise CliError("--param" if k == 0 else "--versus", str(err)) from None
 
 
-def _save(args: argparse.Namespace, data, draw) -> int:
-    """--json and -o of both modes."""
+def _save(args: argparse.Namespace, data, draw, drawable: bool = True) -> int:
+    """--json and -o of both modes (no plot when too few runs reached to fit anything)."""
     if args.json_out:
         _write_text(args.json_out, json.dumps(data, indent=2))
-    if args.out:
+    if args.out and not drawable:
+        print(f"no plot ({args.out}): too few runs reached the target to fit")
+    elif args.out:
         try:
             draw(args.out)
         except OSError as e:
             raise CliError(args.out, e.strerror or str(e)) from None
         print(f"plot: {args.out}")
     return 0
+
+
+def _report_failures(failures, code: int) -> int:
+    """Runs that did not reach the target were left out of the fits: list them, exit 1."""
+    for f in failures:
+        print(f"failed: {f}")
+    if failures:
+        print(f"mapless: {len(failures)} run(s) did not reach the target; the fits use the others")
+        return EXIT_FAIL
+    return code

@@ -58,6 +58,8 @@ class Fit:
     theorem: Optional[str] = None
     #: the exponent the theorem predicts on this range (slope of its curve fitted the same way)
     theorem_exponent: Optional[float] = None
+    #: runs that did not reach the target (left out of the fit), with the reason
+    failures: List[str] = field(default_factory=list)
 
     def summary(self) -> str:
         lo, hi = self.ci
@@ -70,7 +72,7 @@ class Fit:
         return s
 
     def to_dict(self) -> Dict[str, Any]:
-        return {
+        return _no_nan({
             "strategy": self.strategy,
             "family": self.family,
             "sensor": self.sensor,
@@ -85,7 +87,8 @@ class Fit:
             "theorem": self.theorem,
             "theorem_exponent": self.theorem_exponent,
             "windows": self.windows(),
-        }
+            "failures": self.failures,
+        })
 
     def windows(self, parts: int = 3) -> List[Dict[str, Any]]:
         """The exponent fitted separately on ``parts`` consecutive ranges of n (sharing their end
@@ -301,14 +304,21 @@ def growth(
     runner = runner or _core_runner
     k = 1 if family.startswith("adversary:") else max(1, int(seeds))
     ratios: List[List[float]] = []
+    failures: List[str] = []
     for n in ns:
         rs = []
         for seed in range(k):
-            walked, d = runner(strategy, family, n, seed, sensor, params, family_params)
+            try:
+                walked, d = runner(strategy, family, n, seed, sensor, params, family_params)
+            except RuntimeError as e:  # did not reach: left out of the fit, reported
+                failures.append(str(e))
+                continue
             if d > 0:
                 rs.append(walked / d)
         ratios.append(rs)
-    return _fit_of(strategy, family, sensor, ns, ratios, params, level)
+    fit = _fit_of(strategy, family, sensor, ns, ratios, params, level)
+    fit.failures = failures
+    return fit
 
 
 def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
@@ -406,13 +416,15 @@ class Comparison:
     optimum: List[List[float]]
     #: seconds of wall-clock time for the whole comparison
     seconds: float = 0.0
+    #: runs that did not reach the target (their walked entry is None), with the reason
+    failures: List[str] = field(default_factory=list)
 
     def head_to_head(self, e: int = 1) -> List[Tuple[float, float, float, float]]:
         """Per n: (n, mean, min, max) of walked[0] / walked[e] over the seeds (below 1: entry 0
         walked less on the same scenes)."""
         out = []
         for i, n in enumerate(self.ns):
-            q = [a / b for a, b in zip(self.walked[0][i], self.walked[e][i]) if b > 0]
+            q = [a / b for a, b in zip(self.walked[0][i], self.walked[e][i]) if a is not None and b]
             if q:
                 out.append((n, sum(q) / len(q), min(q), max(q)))
         return out
@@ -440,7 +452,7 @@ class Comparison:
     def to_dict(self) -> Dict[str, Any]:
         from . import __version__
 
-        return {
+        return _no_nan({
             "format": "mapless/comparison@1",
             "mapless_version": __version__,
             "family": self.family,
@@ -454,34 +466,56 @@ class Comparison:
             "fits": [f.to_dict() for f in self.fits],
             "head_to_head": {self.entries[e].label: self.head_to_head(e) for e in range(1, len(self.entries))},
             "seconds": self.seconds,
-        }
+            "failures": self.failures,
+        })
+
+
+def _no_nan(v: Any) -> Any:
+    """NaN (a fit without enough runs) as null, so the JSON is standard."""
+    if isinstance(v, float) and v != v:
+        return None
+    if isinstance(v, dict):
+        return {k: _no_nan(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_no_nan(x) for x in v]
+    return v
 
 
 def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: float, seed: int, sensor: str,
-                  family_params: Dict[str, Any]) -> Tuple[List[float], List[float]]:
-    """One scene (family, n, seed): (walked per entry, d(S) per entry). Static families: the
-    scene is generated once and d(S) computed once; adversaries build one scene per entry."""
+                  family_params: Dict[str, Any]) -> Tuple[List[Optional[float]], List[Optional[float]], List[str]]:
+    """One scene (family, n, seed): (walked per entry, d(S) per entry, what failed). Static
+    families: the scene is generated once and d(S) computed once; adversaries build one scene
+    per entry. A run that does not reach the target (or an unreachable target) is recorded as
+    None with its reason, and the other runs go on; a bad family or parameter raises."""
     from . import _core
 
+    where = f"{family} n={n:g} seed={seed}"
+    ws: List[Optional[float]] = []
+    ds: List[Optional[float]] = []
+    fails: List[str] = []
     if family.startswith("adversary:"):
-        ws, ds = [], []
         for strategy, params in entries:
-            w, d = _core_runner(strategy, family, n, seed, sensor, params, family_params)
+            try:
+                w, d = _core_runner(strategy, family, n, seed, sensor, params, family_params)
+            except RuntimeError as e:
+                w, d = None, None
+                fails.append(str(e))
             ws.append(w)
             ds.append(d)
-        return ws, ds
+        return ws, ds, fails
     scene = json.dumps(_core.generate(family, float(n), int(seed), json.dumps(family_params)))
     opt = _core.optimum(scene)
     if opt.get("optimum") is None:
-        raise RuntimeError(f"{family} n={n:g} seed={seed}: the target is unreachable")
+        return [None] * len(entries), [None] * len(entries), [f"{where}: the target is unreachable"]
     d = float(opt["optimum"])
-    ws = []
     for strategy, params in entries:
         res = _core.run(scene, strategy, sensor, json.dumps(params), int(seed), None, None, False)
-        if not res.get("reached"):
-            raise RuntimeError(f"{strategy} did not reach the target on {family} n={n:g} seed={seed}: {res.get('reason')}")
-        ws.append(float(res["walked"]))
-    return ws, [d] * len(entries)
+        if res.get("reached"):
+            ws.append(float(res["walked"]))
+        else:
+            ws.append(None)
+            fails.append(f"{strategy} {json.dumps(params)} did not reach the target on {where}: {res.get('reason')}")
+    return ws, [d] * len(entries), fails
 
 
 def compare(
@@ -511,7 +545,7 @@ def compare(
     k = 1 if family.startswith("adversary:") else max(1, int(seeds))
     tasks = [(i, s) for i in range(len(ns)) for s in range(k)]
     plain = [(e.strategy, dict(e.params)) for e in entries]
-    results: Dict[Tuple[int, int], Tuple[List[float], List[float]]] = {}
+    results: Dict[Tuple[int, int], Tuple[List[Optional[float]], List[Optional[float]], List[str]]] = {}
     t0 = time.time()
     if jobs <= 1:
         for done, (i, s) in enumerate(tasks):
@@ -532,19 +566,25 @@ def compare(
                     progress(done + 1, len(tasks))
     walked = [[[results[(i, s)][0][e] for s in range(k)] for i in range(len(ns))] for e in range(len(entries))]
     optimum = [[results[(i, s)][1][0] for s in range(k)] for i in range(len(ns))]
+    failures = [f for t in tasks for f in results[t][2]]
     fits = []
     for e, entry in enumerate(entries):
-        ratios = [[results[(i, s)][0][e] / results[(i, s)][1][e] for s in range(k) if results[(i, s)][1][e] > 0]
+        ratios = [[w / d for w, d in ((results[(i, s)][0][e], results[(i, s)][1][e]) for s in range(k))
+                   if w is not None and d is not None and d > 0]
                   for i in range(len(ns))]
         fit = _fit_of(entry.strategy, family, sensor, ns, ratios, entry.params, level)
         fit.strategy = entry.label  # the name with its parameters: entries may share a strategy
         fits.append(fit)
-    return Comparison(family, sensor, ns, k, family_params, entries, fits, walked, optimum, time.time() - t0)
+    return Comparison(family, sensor, ns, k, family_params, entries, fits, walked, optimum, time.time() - t0, failures)
 
 
 def _fit_of(strategy: str, family: str, sensor: str, ns: List[float], ratios: List[List[float]],
             params: Dict[str, Any], level: float) -> Fit:
-    slope, icpt, ci, r2 = fit_loglog(ns, ratios, level)
+    try:
+        slope, icpt, ci, r2 = fit_loglog(ns, ratios, level)
+    except ValueError:  # too few runs reached to fit (compare keeps the runs and says why)
+        nan = float("nan")
+        slope, icpt, ci, r2 = nan, nan, (nan, nan), nan
     means = [sum(r) / len(r) if r else float("nan") for r in ratios]
     local = []
     for i in range(1, len(ns)):
@@ -576,6 +616,9 @@ def plot_comparison(cmp: Comparison, path: Optional[str] = None):
         xs = [n for n, rs in zip(fit.ns, fit.ratios) for _ in rs]
         ys = [r for rs in fit.ratios for r in rs]
         ax.scatter(xs, ys, s=10, alpha=0.5, color=col)
+        if not math.isfinite(fit.exponent):  # too few runs reached to fit a line
+            ax.plot([], [], "-", color=col, label=f"{entry.label}: no fit (runs failed)")
+            continue
         lo, hi = fit.ci
         line = [math.exp(fit.intercept) * n ** fit.exponent for n in fit.ns]
         ax.plot(fit.ns, line, "-", color=col, label=f"{entry.label}: n^{fit.exponent:.2f} [{lo:.2f}, {hi:.2f}]")
@@ -592,17 +635,23 @@ def plot_comparison(cmp: Comparison, path: Optional[str] = None):
     ax.set_ylabel("ratio R(S)/d(S)")
     ax.set_title(f"{cmp.family} ({cmp.sensor}), {cmp.seeds} seeds per n")
     ax.legend(fontsize=7)
+    drawn = 0
     for e in range(1, len(cmp.entries)):
         hh = cmp.head_to_head(e)
+        if not hh:
+            continue
+        drawn += 1
         ns_ = [h[0] for h in hh]
         bx.plot(ns_, [h[1] for h in hh], "o-", color=f"C{e}", label=f"{cmp.entries[0].label} / {cmp.entries[e].label}")
         bx.fill_between(ns_, [h[2] for h in hh], [h[3] for h in hh], color=f"C{e}", alpha=0.2)
     bx.axhline(1.0, color="k", lw=0.8)
-    bx.set_xscale("log")
+    if drawn:
+        bx.set_xscale("log")
     bx.set_xlabel("n")
     bx.set_ylabel("walked, same scenes (mean, min-max)")
     bx.set_title("head to head (below 1: the first walks less)")
-    bx.legend(fontsize=7)
+    if drawn:
+        bx.legend(fontsize=7)
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)

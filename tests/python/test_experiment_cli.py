@@ -83,3 +83,28 @@ def test_versus_bad_parameter_names_the_option():
     assert r.returncode == 2 and r.stderr.startswith("mapless: error: --versus: strategy room-find: parameter version")
     r = cli("experiment", "growth", "--strategy", "room-find", "--param", "m=3", "--versus", "bug2", "--family", "room-comb", "--n", "16..32")
     assert r.returncode == 2 and r.stderr.startswith("mapless: error: --param: strategy room-find: unknown parameter")
+
+
+def test_versus_keeps_going_when_runs_fail_and_says_so(tmp_path):
+    # wall-sweep refuses a point target: its runs fail, bug2's are kept and fitted; exit code 1,
+    # the JSON and the plot are written with the failures listed (nothing computed is lost).
+    js, png = tmp_path / "f.json", tmp_path / "f.png"
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "wall-sweep", "--family", "rects-room",
+            "--n", "16..64", "--seeds", "2", "--json", str(js), "-o", str(png))
+    assert r.returncode == 1, r.stderr
+    assert "Traceback" not in r.stderr and "6 run(s) did not reach the target" in r.stdout
+    d = json.loads(js.read_text())
+    assert len(d["failures"]) == 6 and all("needs a wall target" in f for f in d["failures"])
+    assert d["walked"][1] == [[None, None]] * 3 and all(w is not None for ws in d["walked"][0] for w in ws)
+    assert d["fits"][0]["exponent"] is not None and d["fits"][1]["exponent"] is None
+    assert png.stat().st_size > 1000
+
+
+def test_growth_keeps_the_runs_that_reached_and_lists_the_others(tmp_path):
+    js, png = tmp_path / "g.json", tmp_path / "g.png"
+    r = cli("experiment", "growth", "--strategy", "wall-sweep", "--family", "rects-room", "--n", "16..64",
+            "--seeds", "2", "--json", str(js), "-o", str(png))
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    assert "no plot" in r.stdout and not png.exists()
+    d = json.loads(js.read_text())
+    assert len(d["failures"]) == 6 and d["exponent"] is None and d["ratios"] == [[], [], []]
