@@ -39,8 +39,8 @@ class FamilyError(ValueError):
 class Family:
     """``params``: name -> (type, default, min, max, help)."""
 
-    def __init__(self, name: str, summary: str, params: Dict[str, tuple], gen: Callable[[int, int, Dict[str, Any]], Dict[str, Any]],
-                 problem: str, source: str = "builtin", check: bool = True) -> None:
+    def __init__(self, name: str, summary: str, params: Dict[str, tuple], gen: Optional[Callable[[int, int, Dict[str, Any]], Dict[str, Any]]],
+                 problem: str, source: str = "builtin", check: bool = True, sensors: Optional[List[str]] = None) -> None:
         self.name = name
         self.summary = summary
         self.params = params
@@ -48,6 +48,14 @@ class Family:
         self.problem = problem
         self.source = source
         self._check = check
+        #: the sensors its scenes can be run with (None: any)
+        self.sensors = sensors
+
+    @property
+    def adversary(self) -> bool:
+        """An online adversary: the scene is built during the run (``_core.run_adversary``), so
+        there is nothing to generate beforehand; the stored scene is the committed one."""
+        return self.source == "adversary"
 
     def check_params(self, given: Dict[str, Any]) -> Dict[str, Any]:
         if not self._check:
@@ -68,6 +76,8 @@ class Family:
 
     def generate(self, n: int, seed: int, params: Dict[str, Any]) -> Dict[str, Any]:
         """A mapless/scene@1 dict (the core's normalised form)."""
+        if self._gen is None:
+            raise FamilyError(None, f"{self.name} builds its scene while the robot moves: there is no scene before the run")
         return self._gen(n, seed, self.check_params(params))
 
     def info(self) -> Dict[str, Any]:
@@ -170,6 +180,32 @@ def _core_families() -> Dict[str, Family]:
     return out
 
 
+#: The paper's problem each adversary poses (for the report's theorem curve).
+_ADVERSARY_PROBLEM = {"py-wall": "wall"}
+
+
+def _adversary_families() -> Dict[str, Family]:
+    """``adversary:NAME`` for each of the core's online adversaries; the sensors each accepts are
+    found by asking it once on a small n (py-wall refuses vision, with the reason)."""
+    if not (hasattr(_core, "adversaries") and hasattr(_core, "run_adversary")):
+        return {}
+    from ..errors import UnsupportedError
+
+    out: Dict[str, Family] = {}
+    for name in _core.adversaries():  # type: ignore[attr-defined]
+        sensors = []
+        for sensor in ("tactile", "vision"):
+            try:
+                _core.run_adversary(name, 16.0, "greedy", sensor, "{}", 0, False)  # type: ignore[attr-defined]
+                sensors.append(sensor)
+            except UnsupportedError:
+                pass
+        key = f"adversary:{name}"
+        out[key] = Family(key, f"online adversary {name}: places obstacles as the robot moves", {}, None,
+                          _ADVERSARY_PROBLEM.get(name, ""), source="adversary", sensors=sensors)
+    return out
+
+
 _CACHE: Optional[Dict[str, Family]] = None
 
 
@@ -179,6 +215,8 @@ def families() -> Dict[str, Family]:
     if _CACHE is None:
         out = _core_families()
         for k, f in BUILTIN.items():
+            out.setdefault(k, f)
+        for k, f in _adversary_families().items():
             out.setdefault(k, f)
         _CACHE = out
     return _CACHE

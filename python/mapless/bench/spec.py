@@ -20,6 +20,7 @@ parameter grid and n values) and scene files or folders, seeds and budgets::
     n = [16, 64, 256]
     params = { coverage = 0.25 }     # a grid too
     # seeds = 5                      # override the top-level seeds
+    # sensors = ["tactile"]          # run this family's scenes with these sensors only
 
     [[scenes]]
     path = "examples/scenes"         # a file or a folder of *.json, relative to the spec file
@@ -52,7 +53,7 @@ SENSORS = ("vision", "tactile")
 TOP_KEYS = {"format", "name", "description", "sensors", "seeds", "budget", "budgets", "strategies", "families",
             "scenes"}
 STRATEGY_KEYS = {"name", "params", "sensors", "families", "optional", "label"}
-FAMILY_KEYS = {"name", "n", "params", "seeds", "optional", "budget", "budgets"}
+FAMILY_KEYS = {"name", "n", "params", "seeds", "sensors", "optional", "budget", "budgets"}
 SCENE_KEYS = {"path", "seeds", "budget", "budgets", "optional"}
 BUDGET_KEYS = {"max_distance", "max_motions"}
 
@@ -326,7 +327,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
         strats.append((sname, grid, sens, only))
 
     # families
-    fam_entries: List[Tuple[str, Dict[str, Any], int, int, List[Optional[Dict[str, Any]]], str]] = []
+    fam_entries: List[Tuple[str, Dict[str, Any], int, int, List[Optional[Dict[str, Any]]], str, Optional[List[str]]]] = []
     raw_fams = d.get("families", [])
     if not isinstance(raw_fams, list):
         raise SpecError("families", f"expected an array of tables ([[families]]), got {_j(raw_fams)}")
@@ -349,8 +350,15 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
             except fam.FamilyError as e:
                 raise SpecError(f"{at}.params" + (f".{e.key}" if e.key else ""), e.message) from None
         seeds = _seeds(f["seeds"], f"{at}.seeds") if "seeds" in f else top_seeds
+        fsens = None
+        if "sensors" in f:  # run this family's scenes with these sensors only
+            fsens = _sensors(f["sensors"], f"{at}.sensors")
+            for x in fsens:
+                if family.sensors is not None and x not in family.sensors:
+                    raise SpecError(f"{at}.sensors", f"{fname} does not take the {x} sensor "
+                                                     f"(it takes: {', '.join(family.sensors) or 'none'})")
         budgets = _budgets(f, f"{at}.", top_budgets)
-        if check_families:  # generate the smallest scene once, so a bad parameter fails here
+        if check_families and not family.adversary:  # generate the smallest scene once, so a bad parameter fails here
             for combo in grid:
                 try:
                     family.generate(min(ns), seeds[0], combo)
@@ -361,7 +369,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
         for combo in grid:
             for n in ns:
                 for seed in seeds:
-                    fam_entries.append((fname, combo, n, seed, budgets, at))
+                    fam_entries.append((fname, combo, n, seed, budgets, at, fsens))
 
     # scene files
     scene_entries: List[Tuple[str, str, int, int, List[Optional[Dict[str, Any]]]]] = []
@@ -418,7 +426,11 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     # expand: scene-major order, so that the runs of one scene are neighbours (optimum cache)
     tasks: List[Dict[str, Any]] = []
 
-    def add(base_task: Dict[str, Any], budgets: List[Optional[Dict[str, Any]]], family: Optional[str]) -> None:
+    refused = set()
+
+    def add(base_task: Dict[str, Any], budgets: List[Optional[Dict[str, Any]]], family: Optional[str],
+            declared: Optional[List[str]] = None) -> None:
+        fam_sensors = known_families[family].sensors if family is not None else None
         for budget in budgets:
             for sname, grid, sens, only in strats:
                 if family is not None and only is not None and family not in only:
@@ -427,13 +439,22 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
                     continue  # restricted to families: no scene files
                 for params in grid:
                     for sensor in sens:
+                        if declared is not None and sensor not in declared:
+                            continue  # the family entry's own `sensors`
+                        if fam_sensors is not None and sensor not in fam_sensors:
+                            if (family, sensor) not in refused:
+                                refused.add((family, sensor))
+                                msg = (f"{family} does not take the {sensor} sensor "
+                                       f"(it takes: {', '.join(fam_sensors) or 'none'}): those runs are skipped")
+                                warn(msg)
+                            continue
                         t = dict(base_task, strategy=sname, params=params, sensor=sensor, budget=budget)
                         t["key"] = run_key(t)
                         tasks.append(t)
 
-    for fname, combo, n, seed, budgets, _at in fam_entries:
+    for fname, combo, n, seed, budgets, _at, fsens in fam_entries:
         add({"family": fname, "family_params": combo, "scene": None, "scene_id": None, "scene_json": None,
-             "n": n, "seed": seed}, budgets, fname)
+             "n": n, "seed": seed}, budgets, fname, fsens)
     for rel, sjson, n, seed, budgets in scene_entries:
         sid = "sha256:" + hashlib.sha256(sjson.encode()).hexdigest()[:16]
         add({"family": None, "family_params": None, "scene": rel, "scene_id": sid, "scene_json": sjson,

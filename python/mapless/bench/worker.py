@@ -56,6 +56,13 @@ def scene_for(task: Dict[str, Any]) -> Dict[str, Any]:
     return _core.load_scene(task["scene_json"])
 
 
+def _adversary_of(task: Dict[str, Any]) -> Optional[str]:
+    """The adversary's name for an ``adversary:NAME`` family task (its budget is the core's
+    default: run_adversary takes none), else None."""
+    fam = task.get("family") or ""
+    return fam[len("adversary:"):] if fam.startswith("adversary:") else None
+
+
 def _optimum(scene_json: str, key: str) -> Tuple[Dict[str, Any], float]:
     from .. import _core
 
@@ -91,7 +98,17 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         "worker": f"{socket.gethostname()}:{os.getpid()}", "scene_hash": None, "scene_blob": None, "run_blob": None,
     }
     try:
-        scene = scene_for(task)
+        adv = _adversary_of(task)
+        r = None
+        if adv is not None:
+            # The adversary builds the scene during the run: run first, store the committed scene.
+            t0 = time.process_time()
+            r = _core.run_adversary(adv, float(task["n"]), task["strategy"], task["sensor"],
+                                    json.dumps(task.get("params") or {}), int(task["seed"]), False)
+            row["cpu_seconds"] = time.process_time() - t0
+            scene = r["final_scene"]
+        else:
+            scene = scene_for(task)
         scene_json = json.dumps(scene, separators=(",", ":"))
         shash = hashlib.sha256(scene_json.encode()).hexdigest()[:24]
         row["scene_hash"] = shash
@@ -99,11 +116,12 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         row["n_obstacles"] = len(scene.get("obstacles", []))
         if row["scene"] is None:
             row["scene"] = scene.get("name") or f"{task['family']}-{task['n']}-{task['seed']}"
-        budget = task.get("budget") or {}
-        t0 = time.process_time()
-        r = _core.run(scene_json, task["strategy"], task["sensor"], json.dumps(task.get("params") or {}),
-                      int(task["seed"]), budget.get("max_distance"), budget.get("max_motions"), False)
-        row["cpu_seconds"] = time.process_time() - t0
+        if r is None:
+            budget = task.get("budget") or {}
+            t0 = time.process_time()
+            r = _core.run(scene_json, task["strategy"], task["sensor"], json.dumps(task.get("params") or {}),
+                          int(task["seed"]), budget.get("max_distance"), budget.get("max_motions"), False)
+            row["cpu_seconds"] = time.process_time() - t0
         trace = r.pop("trace")
         r["trace"] = trace.tolist()
         final = r.get("final_scene")  # an adversary's committed scene: d(S) is measured on it
