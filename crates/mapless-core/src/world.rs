@@ -32,7 +32,7 @@ use std::cmp::Ordering;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering as AtomicOrdering};
 
 /// Testing only: when set, every look also runs the former implementation
-/// (`visible_solids_reference`) and compares the visible sets; each comparison increments
+/// (`visible_solids` without pruning) and compares the visible sets; each comparison increments
 /// [`LOOK_CHECKS`], each difference [`LOOK_MISMATCHES`] (and is printed to stderr).
 #[doc(hidden)]
 pub static LOOK_CHECK: AtomicBool = AtomicBool::new(false);
@@ -1527,10 +1527,10 @@ impl World {
         if self.sensor != SensorKind::Vision {
             return vec![];
         }
-        let visible = self.visible_solids(all);
+        let visible = self.visible_solids(all, true);
         if LOOK_CHECK.load(AtomicOrdering::Relaxed) {
             let mut a = visible.clone();
-            let mut b = self.visible_solids_reference(all);
+            let mut b = self.visible_solids(all, false);
             a.sort_unstable();
             b.sort_unstable();
             LOOK_CHECKS.fetch_add(1, AtomicOrdering::Relaxed);
@@ -1551,11 +1551,13 @@ impl World {
     }
 
     /// The solids visible from the robot (unknown ones only unless `all`), without revealing.
-    /// Same horizon as [`World::visible_solids_reference`]; in addition a candidate is skipped
+    /// Candidates nearest first up to the horizon; with `prune`, a candidate is skipped
     /// without ray casts when every probe point of it lies in a direction hidden by occluder
     /// pieces nearer than the candidate (see [`crate::occlude`]): a tall obstacle hides the
     /// directions towards its near part long before its far end is reached.
-    fn visible_solids(&mut self, all: bool) -> Vec<usize> {
+    /// `prune = false` is the former implementation (horizon only, ray casts for every candidate
+    /// before it), kept as the reference of the differential test (see [`LOOK_CHECK`]).
+    fn visible_solids(&mut self, all: bool, prune: bool) -> Vec<usize> {
         let x = self.pos;
         let r = self.vision_range;
         let order: Vec<(usize, f64)> = self
@@ -1587,67 +1589,8 @@ impl World {
                 }
                 next_check = (covering.len() + cover.len()) * 2;
             }
-            occ.advance(dmin);
-            let s = self.set.get(i);
-            let convex = match s.kind {
-                SolidKind::Segment => true,
-                SolidKind::Polygon => is_convex(&s.verts),
-                SolidKind::Outside => false,
-            };
-            if convex {
-                if let Some((lo, hi)) = angular_extent(x, &s.verts) {
-                    let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
-                    covering.push((dmax, lo, hi));
-                }
-                occ.add(s);
-            }
-            let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
-            if known && !all {
-                continue;
-            }
-            if occ.hides(s, r) {
-                continue;
-            }
-            if self.sees(x, i, r) {
-                visible.push(i);
-            }
-        }
-        visible
-    }
-
-    /// The former implementation of [`World::visible_solids`] (horizon only, a ray-cast test
-    /// for every candidate before it): kept for the differential test (see [`LOOK_CHECK`]).
-    fn visible_solids_reference(&mut self, all: bool) -> Vec<usize> {
-        let x = self.pos;
-        let r = self.vision_range;
-        // Nearest first (the outside of the bounds is never a candidate).
-        let order: Vec<(usize, f64)> = self
-            .set
-            .tree
-            .nearest_neighbor_iter_with_distance_2(&x.to_array())
-            .map(|(e, d2)| (e.idx, d2.sqrt()))
-            .take_while(|&(_, d)| d <= r)
-            .collect();
-        let mut covering: Vec<(f64, f64, f64)> = vec![]; // (max distance, lo, hi) pending
-        let mut cover: Vec<(f64, f64)> = vec![];
-        let mut next_check = 8usize;
-        let mut visible = vec![];
-        for (i, dmin) in order {
-            // Move covering obstacles whose far side is nearer than this candidate.
-            if covering.len() + cover.len() >= next_check {
-                covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
-                while let Some(&(dmax, lo, hi)) = covering.last() {
-                    if dmax < dmin {
-                        cover.push((lo, hi));
-                        covering.pop();
-                    } else {
-                        break;
-                    }
-                }
-                if covers_circle(&mut cover) {
-                    break;
-                }
-                next_check = (covering.len() + cover.len()) * 2;
+            if prune {
+                occ.advance(dmin);
             }
             let s = self.set.get(i);
             let convex = match s.kind {
@@ -1660,9 +1603,15 @@ impl World {
                     let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
                     covering.push((dmax, lo, hi));
                 }
+                if prune {
+                    occ.add(s);
+                }
             }
             let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
             if known && !all {
+                continue;
+            }
+            if prune && occ.hides(s, r) {
                 continue;
             }
             if self.sees(x, i, r) {
