@@ -429,6 +429,12 @@ class Comparison:
                 out.append((n, sum(q) / len(q), min(q), max(q)))
         return out
 
+    def _where(self) -> str:
+        # An adversary builds a scene per run, in reaction to the strategy: same adversary and n,
+        # not the same scene.
+        return "against the same adversary (each run commits its own scene)" if self.family.startswith("adversary:") \
+            else "on the same scenes"
+
     def summary(self) -> str:
         lines = []
         for f in self.fits:
@@ -442,7 +448,7 @@ class Comparison:
             hh = self.head_to_head(e)
             wins = [n for n, mean, lo, hi in hh if hi < 1.0]
             lines.append(
-                f"{self.entries[0].label} / {self.entries[e].label}, walked on the same scenes: "
+                f"{self.entries[0].label} / {self.entries[e].label}, walked {self._where()}: "
                 + ", ".join(f"n={n:g}: {mean:.3f} [{lo:.3f}, {hi:.3f}]" for n, mean, lo, hi in hh)
             )
             if wins:
@@ -648,7 +654,8 @@ def plot_comparison(cmp: Comparison, path: Optional[str] = None):
     if drawn:
         bx.set_xscale("log")
     bx.set_xlabel("n")
-    bx.set_ylabel("walked, same scenes (mean, min-max)")
+    bx.set_ylabel("walked, same adversary (mean, min-max)" if cmp.family.startswith("adversary:")
+                  else "walked, same scenes (mean, min-max)")
     bx.set_title("head to head (below 1: the first walks less)")
     if drawn:
         bx.legend(fontsize=7)
