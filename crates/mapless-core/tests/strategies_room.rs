@@ -14,8 +14,11 @@ const SEEDS: u64 = 200;
 /// - Step 1 (non-recursive): the walk along the monotone path (its L1 length, ≤ N + n), the
 ///   brute-force path of m·r east plus, for each of at most m·r + 1 obstacles (each ≥ 1 wide)
 ///   whose lower end is above the path (so within m below the line), a detour of 2m (vision) or
-///   (9m + 2) + (4m + 1) (tactile: the doubling walk and the way back from the corner it found),
-///   and the final obstacle's boundary into the region, 3n (the paper's allowance);
+///   (9m + 2) + (4m + 1) (tactile: the doubling walk and the way back from the corner it found;
+///   the paper's §5 only says "a constant factor", so 13m + 3 is this implementation's
+///   constant, from the walk's 9d + 2 bound), and the final obstacle's boundary into the
+///   region, 3n (the paper's allowance for the square room; in a rectangular room the paper
+///   allows 5nr for the path and the final obstacle together, and the 3n used here is stricter);
 /// - Steps 2 and 3: n + 2N (two greedy paths, one coordinate non-decreasing over both).
 fn detour(m: f64, tactile: bool) -> f64 {
     if tactile {
@@ -31,7 +34,8 @@ fn step1_bound(big_n: f64, n: f64, m: f64, tactile: bool) -> f64 {
 fn steps23_bound(big_n: f64, n: f64) -> f64 {
     n + 2.0 * big_n
 }
-/// At most 2⌈n/m⌉ iterations advance the path (§3), plus the last, which only walks to t.
+/// At most 2⌈n/m⌉ iterations advance the path (§3); the implementation's loop counts one more
+/// pass, the last, which finds t on the path (or reached) and only walks there.
 fn iterations_bound(n: f64, m: f64) -> u64 {
     2 * (n / m).ceil() as u64 + 1
 }
@@ -56,19 +60,22 @@ fn recursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
 }
 
 /// The per-iteration and iteration-count claims of the proof, on the statistics of one run.
-/// Returns the fractions used: iterations, Steps 2+3, Step 1 (non-recursive) of their bounds.
+/// Returns the fractions used: iterations, Steps 2+3, Step 1 of their bounds.
 fn check_iterations(name: &str, st: &RoomStats, version: Version, tactile: bool) -> [f64; 3] {
     let (big_n, n, m) = (st.n_long, st.n_short, st.m);
     assert!(st.top_iterations <= iterations_bound(n, m), "{name}: {} iterations > 2⌈n/m⌉ + 1 ({st:?})", st.top_iterations);
     assert!(st.max_steps23 <= steps23_bound(big_n, n) * (1.0 + 1e-9), "{name}: Steps 2+3 walked {} > n + 2N ({st:?})", st.max_steps23);
-    if version == Version::NonRecursive {
-        let b = step1_bound(big_n, n, m, tactile);
-        assert!(st.max_step1 <= b * (1.0 + 1e-9), "{name}: Step 1 walked {} > {b} ({st:?})", st.max_step1);
-    }
+    // Step 1: non-recursive as above; recursive: the walk along the path, the recursive call
+    // T(m, r) (the recurrence below), and the final obstacle (§3: "2n ... T(m) ... 3n").
+    let b = match version {
+        Version::NonRecursive => step1_bound(big_n, n, m, tactile),
+        Version::Recursive => (big_n + n) + recursive_bound(m * big_n / n, m, tactile) + 3.0 * n,
+    };
+    assert!(st.max_step1 <= b * (1.0 + 1e-9), "{name}: Step 1 walked {} > {b} ({st:?})", st.max_step1);
     [
         st.top_iterations as f64 / iterations_bound(n, m) as f64,
         st.max_steps23 / steps23_bound(big_n, n),
-        if version == Version::NonRecursive { st.max_step1 / step1_bound(big_n, n, m, tactile) } else { 0.0 },
+        st.max_step1 / b,
     ]
 }
 

@@ -584,7 +584,9 @@ impl<'a> Search<'a> {
         if hi < lo {
             hi += 2.0 * PI;
         }
-        if hi - lo <= 4.0 * MARGIN {
+        // A convex obstacle seen from outside spans less than π: a wider interval means the two
+        // angles came out of atan2 in the wrong order (nearly equal directions); hide nothing.
+        if hi - lo <= 4.0 * MARGIN || hi - lo >= PI {
             return None;
         }
         Some(Occ { far, lo: lo + MARGIN, hi: hi - MARGIN, ob: i as u32, lo_pt, hi_pt })
@@ -592,7 +594,7 @@ impl<'a> Search<'a> {
 
     /// Queue the occluder pieces of obstacle i seen from x: the whole hidden interval
     /// (beyond the farthest end of its facing edges), and, nested inside it, the directions
-    /// towards the part of its facing chain within radius R of x (beyond R), for R doubling
+    /// towards the part of its facing chain within radius R of x (beyond R), for R growing 4×
     /// from about twice the obstacle's distance; the latter are made lazily, one radius at a
     /// time (a long edge facing x hides the directions towards its near part long before
     /// its far end is reached).
@@ -680,7 +682,8 @@ impl<'a> Search<'a> {
                 hi += 2.0 * PI;
             }
             let (lo, hi) = (lo + if lx { MARGIN } else { MARGIN_SUB }, hi - if hx { MARGIN } else { MARGIN_SUB });
-            if hi > lo {
+            if hi > lo && hi - lo < PI {
+                // (a span of π or more: the ends' angles were reversed by rounding; skip it)
                 let info = |exact: bool, q: P2| if exact { Some((pp.ob, q)) } else { None };
                 self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp));
             }

@@ -559,40 +559,44 @@ pub fn first_hit(p: P2, q: P2, path: &[P2], tol: f64) -> Option<(f64, usize, P2)
 }
 
 /// The point at parameter t on p→q; exact when the motion is axis-parallel and the path
-/// segment it meets is perpendicular to it, or when the meeting point is a vertex of the path
-/// (then the point takes the vertex's coordinate across the motion): a later motion along the
-/// path then starts exactly on it, not a rounding error off it (which, next to an obstacle
-/// edge on the same line, would read as entering the obstacle).
+/// segment it meets is perpendicular to it and spans the motion's line, or when the meeting
+/// point is a vertex of the path (then the point takes the vertex's coordinate along the
+/// motion): a later motion along the path then starts exactly on it, not a rounding error off
+/// it (which, next to an obstacle edge on the same line, would read as entering the obstacle).
+/// The snapped coordinate is kept within the motion (never behind p or beyond q).
 fn exact_on_axis(p: P2, q: P2, t: f64, path: &[P2], k: usize) -> P2 {
-    let y = p.lerp(q, t);
-    let (u, v) = (path[k], path[k + 1]);
     if t <= 0.0 {
         return p;
     }
     if t >= 1.0 {
         return q;
     }
-    if p.x == q.x {
-        // Vertical motion: across it, the path's y at the meeting point.
-        if u.y == v.y {
-            return crate::geom::p2(p.x, u.y);
-        }
-        for c in [u, v] {
-            if (c.y - y.y).abs() <= 1e-9 * c.mag().max(1.0) {
-                return crate::geom::p2(p.x, c.y);
-            }
-        }
-    } else if p.y == q.y {
-        if u.x == v.x {
-            return crate::geom::p2(u.x, p.y);
-        }
-        for c in [u, v] {
-            if (c.x - y.x).abs() <= 1e-9 * c.mag().max(1.0) {
-                return crate::geom::p2(c.x, p.y);
-            }
-        }
+    let y = p.lerp(q, t);
+    let vertical = p.x == q.x;
+    if !vertical && p.y != q.y {
+        return y;
     }
-    y
+    // Coordinates along the motion and across it.
+    let along = |a: P2| if vertical { a.y } else { a.x };
+    let across = |a: P2| if vertical { a.x } else { a.y };
+    let (u, v) = (path[k], path[k + 1]);
+    let line = across(p);
+    let snap = if along(u) == along(v) && across(u).min(across(v)) <= line && line <= across(u).max(across(v)) {
+        Some(along(u)) // perpendicular piece crossing the motion's line
+    } else {
+        [u, v].into_iter().map(along).find(|&c| (c - along(y)).abs() <= 1e-9 * c.abs().max(1.0))
+    };
+    match snap {
+        Some(c) => {
+            let c = c.clamp(along(p).min(along(q)), along(p).max(along(q)));
+            if vertical {
+                crate::geom::p2(p.x, c)
+            } else {
+                crate::geom::p2(c, p.y)
+            }
+        }
+        None => y,
+    }
 }
 
 /// The segment of a polyline nearest to p.

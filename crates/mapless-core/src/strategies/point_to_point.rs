@@ -116,7 +116,7 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
     let path = dedup(path);
     let first = path[0];
     st.room_size = (t4.x - first.x, t4.y - path.last().unwrap().y);
-    let mut room = Room { version, n_override: 0.0, stats: RoomStats::default() };
+    let mut room = Room::new(version, 0.0);
     let w3 = nav4.walked();
     let at = PathPos { seg: 0, pt: nav4.pos() };
     let r = room.from_path(&mut nav4, t4, path, at, 0);

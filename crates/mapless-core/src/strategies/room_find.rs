@@ -122,6 +122,9 @@ pub fn m_of(version: Version, n: f64) -> f64 {
 }
 
 pub struct Room {
+    /// The open top-level iteration: walked at its start, and at the start of its Step 2 (for
+    /// the statistics of an iteration that ends the call by a return).
+    mark: Option<(f64, Option<f64>)>,
     pub version: Version,
     /// Override of n for the top-level m (0: from the room).
     pub n_override: f64,
@@ -129,6 +132,10 @@ pub struct Room {
 }
 
 impl Room {
+    pub fn new(version: Version, n_override: f64) -> Room {
+        Room { mark: None, version, n_override, stats: RoomStats::default() }
+    }
+
     /// Theorem 3.2: from a known monotone obstacle-free path `path` from (x0, T.y) to (T.x, y0)
     /// (local frame, x never decreasing, y never increasing), the robot standing on it at
     /// `at`, reach `t` (or the obstacle containing it).
@@ -156,7 +163,26 @@ impl Room {
         self.solve(nav, t, path, at, depth)
     }
 
-    fn solve(&mut self, nav: &mut Nav, t: P2, mut path: Vec<P2>, mut at: PathPos, depth: u64) -> Step<RoomEnd> {
+    fn solve(&mut self, nav: &mut Nav, t: P2, path: Vec<P2>, at: PathPos, depth: u64) -> Step<RoomEnd> {
+        let r = self.solve_iterations(nav, t, path, at, depth);
+        if depth == 0 {
+            // The iteration that ended the call (at t, on the obstacle containing it, or by a
+            // failure) counts in the statistics like the others.
+            self.close_iteration(nav.walked());
+        }
+        r
+    }
+
+    /// Record the open top-level iteration's Step 1 (or Steps 2 + 3) up to `now`.
+    fn close_iteration(&mut self, now: f64) {
+        match self.mark.take() {
+            Some((w_start, None)) => self.stats.max_step1 = self.stats.max_step1.max(now - w_start),
+            Some((_, Some(w_step2))) => self.stats.max_steps23 = self.stats.max_steps23.max(now - w_step2),
+            None => {}
+        }
+    }
+
+    fn solve_iterations(&mut self, nav: &mut Nav, t: P2, mut path: Vec<P2>, mut at: PathPos, depth: u64) -> Step<RoomEnd> {
         let x_min = path[0].x;
         let y_min = path.last().unwrap().y;
         let big_n = (t.x - x_min).max(0.0);
@@ -178,7 +204,9 @@ impl Room {
             if depth == 0 {
                 self.stats.top_iterations += 1;
             }
-            let w_start = nav.walked();
+            if depth == 0 {
+                self.mark = Some((nav.walked(), None));
+            }
             if iter > max_iter {
                 return fail(format!("room: no progress after {max_iter} iterations (n = {n}, m = {m})"));
             }
@@ -208,9 +236,9 @@ impl Room {
                 Some(e) => return Ok(e),
                 None => {}
             }
-            let w_step2 = nav.walked();
             if depth == 0 {
-                self.stats.max_step1 = self.stats.max_step1.max(w_step2 - w_start);
+                self.close_iteration(nav.walked());
+                self.mark = Some((0.0, Some(nav.walked())));
             }
             if nav.pos().dist(t) <= tl {
                 return arrive(nav, t);
@@ -264,7 +292,7 @@ impl Room {
                 at = PathPos { seg: nearest_seg(&path, nav.pos()), pt: nav.pos() };
             }
             if depth == 0 {
-                self.stats.max_steps23 = self.stats.max_steps23.max(nav.walked() - w_step2);
+                self.close_iteration(nav.walked());
             }
         }
     }
@@ -415,7 +443,7 @@ fn clean(v: Vec<P2>) -> Vec<P2> {
 
 /// The room strategy with statistics (for tests and experiments).
 pub fn navigate_stats(robot: &mut Robot, version: Version, n_param: f64) -> (Outcome, RoomStats) {
-    let mut room = Room { version, n_override: n_param, stats: RoomStats::default() };
+    let mut room = Room::new(version, n_param);
     let r = run_room(robot, &mut room);
     let out = outcome_of(robot, r, "room-find ended away from the target");
     (out, room.stats)
