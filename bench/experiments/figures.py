@@ -89,6 +89,8 @@ def run_comparisons(args, experiment):
             if str(d["ns"][-1]).rstrip("0").rstrip(".") == ns.split("..")[-1] and len(d["seeds"]) == seeds:
                 keys = experiment.Fit.__dataclass_fields__.keys()
                 fits = [experiment.Fit(**{k: (tuple(v) if k == "ci" else v) for k, v in fd.items() if k in keys}) for fd in d["fits"]]
+                for fit, ent in zip(fits, ents):  # the registered name and parameters pick the theorem
+                    fit.name, fit.params = ent.strategy, dict(ent.params)
                 cmp = experiment.Comparison(d["family"], d["sensor"], d["ns"], len(d["seeds"]), d["family_params"], ents,
                                             fits, d["walked"], d["optimum"], d.get("seconds", 0.0))
                 print(f"{name}: reused", flush=True)

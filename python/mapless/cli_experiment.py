@@ -26,6 +26,8 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
                    help="another strategy on the same scenes (d(S) computed once per scene): fits both "
                         "and reports walked/walked per n; repeatable")
     p.add_argument("--jobs", type=int, default=1, help="local processes for the scenes (with --versus)")
+    p.add_argument("--max-distance", type=float, help="budget per run: distance (default: the core's for the scene)")
+    p.add_argument("--max-motions", type=int, help="budget per run: motions")
     p.add_argument("-o", "--out", help="the plot (.png or .svg)")
     p.add_argument("--json", dest="json_out", help="write the fit as JSON")
 
@@ -38,6 +40,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         ns = experiment.parse_ns(args.n, args.per_octave)
     except ValueError as e:
         raise CliError("--n", str(e)) from None
+    if len(set(ns)) < 2:
+        raise CliError("--n", f"an exponent needs at least two values of n, got {args.n}")
     from .api import strategies
 
     known = [s["name"] for s in strategies()]
@@ -45,11 +49,19 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
     params = parse_params(args.param)
     fparams = parse_params(args.family_param)
+    if args.family.startswith("adversary:") and fparams:
+        raise CliError("--family-param", f"{args.family} takes no parameters (got {', '.join(sorted(fparams))})")
+    _check_family(args.family, ns, fparams)
+    budget = {k: v for k, v in (("max_distance", args.max_distance), ("max_motions", args.max_motions)) if v is not None}
+    for k, v in budget.items():
+        if not v > 0:
+            raise CliError("--" + k.replace("_", "-"), f"expected a positive number, got {v:g}")
     if args.versus:
-        return _compare(args, ns, known, params, fparams)
+        return _compare(args, ns, known, params, fparams, budget)
+    _check_params([experiment.Entry(args.strategy, params)], args.sensor, args.family, ns, fparams)
     try:
         fit = experiment.growth(args.strategy, args.family, ns, seeds=args.seeds, sensor=args.sensor,
-                                params=params, family_params=fparams, level=args.level)
+                                params=params, family_params=fparams, level=args.level, budget=budget or None)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
     except RuntimeError as e:  # the native module lacks a runner (runs that fail are kept in fit.failures)
@@ -68,7 +80,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     return _report_failures(fit.failures, code)
 
 
-def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
+def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> int:
     from . import experiment
 
     entries = [experiment.Entry(args.strategy, params)]
@@ -80,7 +92,7 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
         if e.strategy not in known:
             raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
         entries.append(e)
-    _check_params(entries, args.sensor)
+    _check_params(entries, args.sensor, args.family, ns, fparams)
     if args.jobs < 1:
         raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
 
@@ -90,7 +102,8 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams) -> int:
 
     try:
         cmp = experiment.compare(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
-                                 family_params=fparams, level=args.level, jobs=args.jobs, progress=progress)
+                                 family_params=fparams, level=args.level, jobs=args.jobs, progress=progress,
+                                 budget=budget or None)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
     except RuntimeError as e:
@@ -117,15 +130,40 @@ _PROBE = json.dumps({"format": "mapless/scene@1", "start": [0, 0], "target": {"k
                      "bounds": {"min": [0, 0], "max": [8, 8]}, "obstacles": []})
 
 
-def _check_params(entries, sensor: str) -> None:
+def _check_family(family: str, ns, fparams) -> None:
+    """A bad family or family parameter fails here, before any run (the smallest scene)."""
+    from . import _core
+
+    if family.startswith("adversary:"):
+        if family[len("adversary:"):] not in _core.adversaries():
+            raise CliError(family, f"unknown adversary (known: {', '.join(_core.adversaries())})")
+        return
+    try:
+        _core.generate(family, float(min(ns)), 0, json.dumps(fparams))
+    except MaplessError as e:
+        raise CliError(family, str(e)) from None
+
+
+def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
+    """Every entry's parameters (built on a tiny room), and that it can run on the family at all:
+    a strategy that refuses the smallest scene without moving (e.g. wall-sweep on a point
+    target) is bad input, not a run that failed."""
     from . import _core
     from .errors import ConfigError
 
+    small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
     for k, e in enumerate(entries):
+        opt = "--param" if k == 0 else "--versus"
         try:
             _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
+            if small is not None:
+                r = _core.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
+                if not r.get("reached") and r.get("motions", 0) == 0:
+                    raise CliError(opt if k else "--strategy", f"{e.label} cannot run on {family}: {r.get('reason')}")
         except ConfigError as err:
-            raise CliError("--param" if k == 0 else "--versus", str(err)) from None
+            raise CliError(opt, str(err)) from None
+        except MaplessError as err:  # e.g. unsupported sensor
+            raise CliError(opt if k else "--strategy", str(err)) from None
 
 
 def _save(args: argparse.Namespace, data, draw, drawable: bool = True) -> int:

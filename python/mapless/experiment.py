@@ -60,6 +60,10 @@ class Fit:
     theorem_exponent: Optional[float] = None
     #: runs that did not reach the target (left out of the fit), with the reason
     failures: List[str] = field(default_factory=list)
+    #: the strategy's parameters (they pick the theorem's curve: room-find's version)
+    params: Dict[str, Any] = field(default_factory=dict)
+    #: the strategy's registered name (``strategy`` may be a label with parameters)
+    name: str = ""
 
     def summary(self) -> str:
         lo, hi = self.ci
@@ -88,6 +92,7 @@ class Fit:
             "theorem_exponent": self.theorem_exponent,
             "windows": self.windows(),
             "failures": self.failures,
+            "params": self.params,
         })
 
     def windows(self, parts: int = 3) -> List[Dict[str, Any]]:
@@ -99,7 +104,7 @@ class Fit:
             return []
         parts = min(parts, k - 1)
         cuts = [round(i * (k - 1) / parts) for i in range(parts + 1)]
-        _, f = theorem_curve(self.strategy.split(" (")[0], _params_of_label(self.strategy))
+        _, f = theorem_curve(self.name or self.strategy, self.params)
         out = []
         for a, b in zip(cuts, cuts[1:]):
             ns, rs = self.ns[a:b + 1], self.ratios[a:b + 1]
@@ -113,17 +118,6 @@ class Fit:
 
     def __repr__(self) -> str:
         return f"<Fit {self.strategy}/{self.family} exponent={self.exponent:.3f}>"
-
-
-def _params_of_label(label: str) -> Dict[str, Any]:
-    """The parameters of an Entry label "name (k=v, k=v)" (or of a plain name: none)."""
-    if " (" not in label or not label.endswith(")"):
-        return {}
-    out: Dict[str, Any] = {}
-    for item in label.split(" (", 1)[1][:-1].split(", "):
-        k, _, v = item.partition("=")
-        out[k] = v
-    return out
 
 
 def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
@@ -255,8 +249,11 @@ def theorem_curve(strategy: str, params: Optional[Dict[str, Any]] = None):
     return None, None
 
 
-def _core_runner(strategy, family, n, seed, sensor, params, family_params):
+def _core_runner(strategy, family, n, seed, sensor, params, family_params, budget=None):
     from . import _core
+
+    budget = budget or {}
+    md, mm = budget.get("max_distance"), budget.get("max_motions")
 
     if family.startswith("adversary:"):
         fn = getattr(_core, "run_adversary", None)
@@ -265,7 +262,7 @@ def _core_runner(strategy, family, n, seed, sensor, params, family_params):
                 "the native module has no run_adversary(name, n, strategy, sensor, params_json, seed); "
                 "it should wrap mapless_core::adversary::run and attach d(S) of the final scene"
             )
-        res = fn(family, float(n), strategy, sensor, json.dumps(params), int(seed))
+        res = fn(family, float(n), strategy, sensor, json.dumps(params), int(seed), True, md, mm)
     else:
         gen = getattr(_core, "generate", None)
         if gen is None:
@@ -274,7 +271,7 @@ def _core_runner(strategy, family, n, seed, sensor, params, family_params):
                 "mapless_core::gen::generate (or pass runner= to growth)"
             )
         scene = gen(family, float(n), int(seed), json.dumps(family_params))
-        res = _core.run(json.dumps(scene), strategy, sensor, json.dumps(params), int(seed), None, None, True)
+        res = _core.run(json.dumps(scene), strategy, sensor, json.dumps(params), int(seed), md, mm, True)
     if not res.get("reached"):
         raise RuntimeError(f"{strategy} did not reach the target on {family} n={n} seed={seed}: {res.get('reason')}")
     return float(res["walked"]), float(res["optimum"])
@@ -290,6 +287,7 @@ def growth(
     family_params: Optional[Dict[str, Any]] = None,
     level: float = 0.95,
     runner: Optional[Runner] = None,
+    budget: Optional[Dict[str, Any]] = None,
 ) -> Fit:
     """Fit the exponent of ratio = R(S)/d(S) against n on log-log axes.
 
@@ -301,7 +299,10 @@ def growth(
     ns = [float(n) for n in ns]
     params = dict(params or {})
     family_params = dict(family_params or {})
-    runner = runner or _core_runner
+    if runner is None:
+        import functools
+
+        runner = functools.partial(_core_runner, budget=budget)
     k = 1 if family.startswith("adversary:") else max(1, int(seeds))
     ratios: List[List[float]] = []
     failures: List[str] = []
@@ -310,6 +311,8 @@ def growth(
         for seed in range(k):
             try:
                 walked, d = runner(strategy, family, n, seed, sensor, params, family_params)
+            except NotImplementedError:
+                raise  # the native module lacks a runner: nothing to fit
             except RuntimeError as e:  # did not reach: left out of the fit, reported
                 failures.append(str(e))
                 continue
@@ -488,7 +491,8 @@ def _no_nan(v: Any) -> Any:
 
 
 def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: float, seed: int, sensor: str,
-                  family_params: Dict[str, Any]) -> Tuple[List[Optional[float]], List[Optional[float]], List[str]]:
+                  family_params: Dict[str, Any], budget: Optional[Dict[str, Any]] = None,
+                  ) -> Tuple[List[Optional[float]], List[Optional[float]], List[str]]:
     """One scene (family, n, seed): (walked per entry, d(S) per entry, what failed). Static
     families: the scene is generated once and d(S) computed once; adversaries build one scene
     per entry. A run that does not reach the target (or an unreachable target) is recorded as
@@ -502,7 +506,7 @@ def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: flo
     if family.startswith("adversary:"):
         for strategy, params in entries:
             try:
-                w, d = _core_runner(strategy, family, n, seed, sensor, params, family_params)
+                w, d = _core_runner(strategy, family, n, seed, sensor, params, family_params, budget)
             except RuntimeError as e:
                 w, d = None, None
                 fails.append(str(e))
@@ -514,8 +518,17 @@ def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: flo
     if opt.get("optimum") is None:
         return [None] * len(entries), [None] * len(entries), [f"{where}: the target is unreachable"]
     d = float(opt["optimum"])
+    from .errors import MaplessError
+
     for strategy, params in entries:
-        res = _core.run(scene, strategy, sensor, json.dumps(params), int(seed), None, None, False)
+        try:
+            b = budget or {}
+            res = _core.run(scene, strategy, sensor, json.dumps(params), int(seed), b.get("max_distance"),
+                            b.get("max_motions"), False)
+        except MaplessError as e:  # checked up front by the CLI; here it costs this run only
+            ws.append(None)
+            fails.append(f"{strategy} {json.dumps(params)} on {where}: {e}")
+            continue
         if res.get("reached"):
             ws.append(float(res["walked"]))
         else:
@@ -534,11 +547,14 @@ def compare(
     level: float = 0.95,
     jobs: int = 1,
     progress: Optional[Callable[[int, int], None]] = None,
+    budget: Optional[Dict[str, Any]] = None,
 ) -> Comparison:
     """Run every entry on the same seeded scenes of ``family`` for each n (d(S) computed once per
     scene), fit each one's growth, and keep the walked distances for the head-to-head.
 
-    ``jobs`` > 1 runs scenes in that many local processes (results do not depend on it)."""
+    ``jobs`` > 1 runs scenes in that many local processes (results do not depend on it).
+    ``budget`` (``max_distance``, ``max_motions``) overrides the core's default per run; a run
+    that exhausts it is a failure, listed in ``failures``."""
     import time
 
     if isinstance(ns, str):
@@ -555,7 +571,7 @@ def compare(
     t0 = time.time()
     if jobs <= 1:
         for done, (i, s) in enumerate(tasks):
-            results[(i, s)] = _compare_task(plain, family, ns[i], s, sensor, family_params)
+            results[(i, s)] = _compare_task(plain, family, ns[i], s, sensor, family_params, budget)
             if progress:
                 progress(done + 1, len(tasks))
     else:
@@ -565,7 +581,8 @@ def compare(
         # Largest scenes first, so the pool is not left waiting on one long task at the end.
         order = sorted(tasks, key=lambda t: -ns[t[0]])
         with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn")) as pool:
-            futs = {pool.submit(_compare_task, plain, family, ns[i], s, sensor, family_params): (i, s) for i, s in order}
+            futs = {pool.submit(_compare_task, plain, family, ns[i], s, sensor, family_params, budget): (i, s)
+                    for i, s in order}
             for done, fut in enumerate(cf.as_completed(futs)):
                 results[futs[fut]] = fut.result()
                 if progress:
@@ -596,11 +613,12 @@ def _fit_of(strategy: str, family: str, sensor: str, ns: List[float], ratios: Li
     for i in range(1, len(ns)):
         a, b = means[i - 1], means[i]
         local.append(math.log(b / a) / math.log(ns[i] / ns[i - 1]) if a > 0 and b > 0 else float("nan"))
-    name, f = theorem_curve(strategy, params)
+    thm, f = theorem_curve(strategy, params)
     texp = None
-    if f is not None:
+    if f is not None and len(set(ns)) >= 2:
         texp, _, _, _ = fit_loglog(ns, [[f(n)] for n in ns], level)
-    return Fit(strategy, family, sensor, ns, ratios, slope, icpt, ci, level, r2, local, name, texp)
+    return Fit(strategy, family, sensor, ns, ratios, slope, icpt, ci, level, r2, local, thm, texp,
+               params=dict(params or {}), name=strategy)
 
 
 def plot_comparison(cmp: Comparison, path: Optional[str] = None):

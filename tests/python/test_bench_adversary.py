@@ -74,3 +74,13 @@ def test_family_sensors_restrict_quietly_and_are_checked(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert code == 2 and len(err.splitlines()) == 1, err
     assert "families[0].sensors" in err and "does not take the vision sensor" in err
+
+
+def test_a_spec_budget_applies_to_adversary_runs(tmp_path):
+    spec = parse_spec(SPEC.replace('seeds = 1', 'seeds = 1\nbudget = { max_motions = 5 }').replace(
+        'n = [16, 64, 256]', 'n = [64]\nsensors = ["tactile"]'), path=str(tmp_path / "b.toml"))
+    db = str(tmp_path / "b.sqlite")
+    run_bench(spec, db, jobs=1, progress=False, out=open(os.devnull, "w"))
+    with Store(db, readonly=True) as st:
+        rows = list(st.rows(["strategy", "reached", "reason", "motions"]))
+    assert len(rows) == 2 and all(not r["reached"] and "budget" in r["reason"] and r["motions"] <= 5 for r in rows), rows

@@ -85,26 +85,48 @@ def test_versus_bad_parameter_names_the_option():
     assert r.returncode == 2 and r.stderr.startswith("mapless: error: --param: strategy room-find: unknown parameter")
 
 
-def test_versus_keeps_going_when_runs_fail_and_says_so(tmp_path):
-    # wall-sweep refuses a point target: its runs fail, bug2's are kept and fitted; exit code 1,
-    # the JSON and the plot are written with the failures listed (nothing computed is lost).
+
+def test_runs_that_fail_are_listed_and_the_rest_kept(tmp_path):
+    # A budget of 20 motions stops some runs before the target: they are listed and left out of
+    # the fits, the others are fitted, the JSON and the plot are written, exit code 1.
     js, png = tmp_path / "f.json", tmp_path / "f.png"
-    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "wall-sweep", "--family", "rects-room",
-            "--n", "16..64", "--seeds", "2", "--json", str(js), "-o", str(png))
+    r = cli("experiment", "growth", "--strategy", "bug2", "--versus", "greedy", "--family", "rects-room",
+            "--n", "16..64", "--seeds", "3", "--max-motions", "20", "--json", str(js), "-o", str(png))
     assert r.returncode == 1, r.stderr
-    assert "Traceback" not in r.stderr and "6 run(s) did not reach the target" in r.stdout
+    assert "Traceback" not in r.stderr and "did not reach the target; the fits use the others" in r.stdout
     d = json.loads(js.read_text())
-    assert len(d["failures"]) == 6 and all("needs a wall target" in f for f in d["failures"])
-    assert d["walked"][1] == [[None, None]] * 3 and all(w is not None for ws in d["walked"][0] for w in ws)
-    assert d["fits"][0]["exponent"] is not None and d["fits"][1]["exponent"] is None
+    assert d["failures"] and all("budget" in f for f in d["failures"])
+    failed = sum(w is None for e in d["walked"] for ws in e for w in ws)
+    assert failed == len(d["failures"]) and failed < 2 * 3 * 3
+    for e, fit in enumerate(d["fits"]):
+        kept = [[w / o for w, o in zip(ws, os_) if w is not None] for ws, os_ in zip(d["walked"][e], d["optimum"])]
+        assert [len(x) for x in fit["ratios"]] == [len(x) for x in kept]
     assert png.stat().st_size > 1000
-
-
-def test_growth_keeps_the_runs_that_reached_and_lists_the_others(tmp_path):
-    js, png = tmp_path / "g.json", tmp_path / "g.png"
-    r = cli("experiment", "growth", "--strategy", "wall-sweep", "--family", "rects-room", "--n", "16..64",
-            "--seeds", "2", "--json", str(js), "-o", str(png))
+    # The same in the single-strategy mode.
+    js1 = tmp_path / "g.json"
+    r = cli("experiment", "growth", "--strategy", "greedy", "--family", "rects-room", "--n", "16..64",
+            "--seeds", "3", "--max-motions", "20", "--json", str(js1))
     assert r.returncode == 1 and "Traceback" not in r.stderr
-    assert "no plot" in r.stdout and not png.exists()
+    g = json.loads(js1.read_text())
+    assert g["failures"] and sum(len(x) for x in g["ratios"]) + len(g["failures"]) == 9
+
+
+def test_strategy_that_cannot_run_on_the_family_is_bad_input():
+    for args in (["--strategy", "wall-sweep"], ["--strategy", "bug2", "--versus", "wall-sweep"]):
+        r = cli("experiment", "growth", *args, "--family", "rects-room", "--n", "16..64")
+        assert r.returncode == 2 and r.stderr.count("\n") == 1 and "needs a wall target" in r.stderr, r.stderr
+    r = cli("experiment", "growth", "--strategy", "bug2", "--family", "rects-room", "--n", "16")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --n: an exponent needs at least two values")
+    r = cli("experiment", "growth", "--strategy", "wall-sweep", "--family", "adversary:py-wall", "--family-param", "zz=3", "--n", "16,32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --family-param: adversary:py-wall takes no parameters")
+    r = cli("experiment", "growth", "--strategy", "bug2", "--family", "rects-room", "--family-param", "ratio=0", "--n", "16,32")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: rects-room: ") and "ratio" in r.stderr
+
+
+def test_windows_use_the_theorem_of_the_strategy_parameters(tmp_path):
+    js = tmp_path / "w.json"
+    r = cli("experiment", "growth", "--strategy", "room-find", "--param", "version=nonrecursive", "--family", "room-comb",
+            "--n", "16,32,64,128", "--seeds", "1", "--json", str(js))
+    assert r.returncode == 0, r.stderr
     d = json.loads(js.read_text())
-    assert len(d["failures"]) == 6 and d["exponent"] is None and d["ratios"] == [[], [], []]
+    assert d["theorem"] == "sqrt(n)" and d["windows"] and all(abs(w["theorem_exponent"] - 0.5) < 1e-9 for w in d["windows"])

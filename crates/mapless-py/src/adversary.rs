@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 /// paper's n. The result carries `final_scene`, the scene as the adversary committed it, and
 /// (with `optimum`) d(S) of that scene, computed offline like any other.
 #[pyfunction]
-#[pyo3(signature = (name, n, strategy, sensor="tactile", params_json="{}", seed=0, optimum=true))]
+#[pyo3(signature = (name, n, strategy, sensor="tactile", params_json="{}", seed=0, optimum=true, max_distance=None, max_motions=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn run_adversary(
     py: Python<'_>,
@@ -20,6 +20,8 @@ pub fn run_adversary(
     params_json: &str,
     seed: u64,
     optimum: bool,
+    max_distance: Option<f64>,
+    max_motions: Option<u64>,
 ) -> PyResult<PyObject> {
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
     let params: std::collections::BTreeMap<String, serde_json::Value> = match serde_json::from_str(params_json) {
@@ -27,7 +29,15 @@ pub fn run_adversary(
         _ if params_json.trim().is_empty() => Default::default(),
         _ => return Err(errors::to_py(py, Error::Config("parameters must be a JSON object".into()))),
     };
-    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget: None };
+    // A budget given in part: the adversary's default for the rest (see adversary::run).
+    let budget = match (max_distance, max_motions) {
+        (None, None) => None,
+        (d, m) => {
+            let def = mapless_core::adversary::default_budget(n);
+            Some(mapless_core::world::Budget { max_distance: d.unwrap_or(def.max_distance), max_motions: m.unwrap_or(def.max_motions) })
+        }
+    };
+    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget };
     let mut result = py
         .allow_threads(|| mapless_core::adversary::run(name, n, &serde_json::Map::new(), &cfg))
         .map_err(errors::err(py))?;
@@ -46,8 +56,16 @@ pub fn adversaries() -> Vec<&'static str> {
     mapless_core::adversary::names()
 }
 
+/// The sensors an adversary can be run with ("tactile", "vision").
+#[pyfunction]
+pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static str>> {
+    let s = mapless_core::adversary::sensors(name).map_err(errors::err(py))?;
+    Ok(s.into_iter().map(|k| k.name()).collect())
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_adversary, m)?)?;
     m.add_function(wrap_pyfunction!(adversaries, m)?)?;
+    m.add_function(wrap_pyfunction!(adversary_sensors, m)?)?;
     Ok(())
 }

@@ -185,21 +185,13 @@ _ADVERSARY_PROBLEM = {"py-wall": "wall"}
 
 
 def _adversary_families() -> Dict[str, Family]:
-    """``adversary:NAME`` for each of the core's online adversaries; the sensors each accepts are
-    found by asking it once on a small n (py-wall refuses vision, with the reason)."""
-    if not (hasattr(_core, "adversaries") and hasattr(_core, "run_adversary")):
+    """``adversary:NAME`` for each of the core's online adversaries, with the sensors the core
+    says each accepts (py-wall: tactile only)."""
+    if not all(hasattr(_core, f) for f in ("adversaries", "run_adversary", "adversary_sensors")):
         return {}
-    from ..errors import UnsupportedError
-
     out: Dict[str, Family] = {}
     for name in _core.adversaries():  # type: ignore[attr-defined]
-        sensors = []
-        for sensor in ("tactile", "vision"):
-            try:
-                _core.run_adversary(name, 16.0, "greedy", sensor, "{}", 0, False)  # type: ignore[attr-defined]
-                sensors.append(sensor)
-            except UnsupportedError:
-                pass
+        sensors = list(_core.adversary_sensors(name))  # type: ignore[attr-defined]
         key = f"adversary:{name}"
         out[key] = Family(key, f"online adversary {name}: places obstacles as the robot moves", {}, None,
                           _ADVERSARY_PROBLEM.get(name, ""), source="adversary", sensors=sensors)

@@ -57,8 +57,7 @@ def scene_for(task: Dict[str, Any]) -> Dict[str, Any]:
 
 
 def _adversary_of(task: Dict[str, Any]) -> Optional[str]:
-    """The adversary's name for an ``adversary:NAME`` family task (its budget is the core's
-    default: run_adversary takes none), else None."""
+    """The adversary's name for an ``adversary:NAME`` family task, else None."""
     fam = task.get("family") or ""
     return fam[len("adversary:"):] if fam.startswith("adversary:") else None
 
@@ -102,9 +101,11 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         r = None
         if adv is not None:
             # The adversary builds the scene during the run: run first, store the committed scene.
+            budget = task.get("budget") or {}
             t0 = time.process_time()
             r = _core.run_adversary(adv, float(task["n"]), task["strategy"], task["sensor"],
-                                    json.dumps(task.get("params") or {}), int(task["seed"]), False)
+                                    json.dumps(task.get("params") or {}), int(task["seed"]), False,
+                                    budget.get("max_distance"), budget.get("max_motions"))
             row["cpu_seconds"] = time.process_time() - t0
             scene = r["final_scene"]
         else:

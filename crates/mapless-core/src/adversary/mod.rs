@@ -108,6 +108,14 @@ impl Adversary for PyWall {
     }
 }
 
+/// The sensors adversary `name` can be run with (py-wall: tactile only, see [`PyWall`]).
+pub fn sensors(name: &str) -> Result<Vec<SensorKind>> {
+    match name.strip_prefix("adversary:").unwrap_or(name) {
+        "py-wall" => Ok(vec![SensorKind::Tactile]),
+        other => Err(Error::Config(format!("unknown adversary {other:?} (known: {})", names().join(", ")))),
+    }
+}
+
 /// Adversary names, as used with the `adversary:` prefix.
 pub fn names() -> Vec<&'static str> {
     vec!["py-wall"]
@@ -115,18 +123,28 @@ pub fn names() -> Vec<&'static str> {
 
 /// Run `cfg` against the adversary `name` (e.g. "py-wall") with the paper's n. The default
 /// budget allows the O(n^{3/2}) a sweep pays here.
-pub fn run(name: &str, n: f64, _params: &Map<String, Value>, cfg: &RunConfig) -> Result<RunResult> {
+pub fn run(name: &str, n: f64, params: &Map<String, Value>, cfg: &RunConfig) -> Result<RunResult> {
     let name = name.strip_prefix("adversary:").unwrap_or(name);
+    if let Some(k) = params.keys().next() {
+        return Err(Error::Config(format!("adversary {name} takes no parameters (got {k:?})")));
+    }
     match name {
         "py-wall" => {
             let a = PyWall::new(p2(0.0, 0.0), n, cfg.sensor)?;
             let scene = a.scene();
             let mut cfg = cfg.clone();
             if cfg.budget.is_none() {
-                cfg.budget = Some(Budget { max_distance: 1000.0 + 100.0 * n + 100.0 * n.powf(1.5), max_motions: 5_000_000 });
+                cfg.budget = Some(default_budget(n));
             }
             run_adversary(&scene, &cfg, Box::new(a))
         }
         _ => Err(Error::Config(format!("unknown adversary {name:?} (known: {})", names().join(", ")))),
     }
+}
+
+
+/// The budget of a run against an adversary when none is given: enough for the O(n^{3/2}) a
+/// sweep pays against the PY wall.
+pub fn default_budget(n: f64) -> Budget {
+    Budget { max_distance: 1000.0 + 100.0 * n + 100.0 * n.powf(1.5), max_motions: 5_000_000 }
 }
