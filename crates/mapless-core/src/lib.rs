@@ -6,6 +6,7 @@
 //! strategy gets) → [`strategy::Strategy`] → [`run::RunResult`].
 
 pub mod adversary;
+mod bvh;
 pub mod error;
 pub mod gen;
 pub mod geom;

@@ -185,6 +185,41 @@ impl Occlusion {
         k > 0 && self.hid[k - 1].1 > a
     }
 
+    /// Is the closed interval [lo, hi] of directions (lo in [-pi, pi], hi - lo < 2 pi) inside
+    /// one hidden interval?
+    fn covers(&self, lo: f64, hi: f64) -> bool {
+        if hi > PI {
+            return self.covers(lo, PI) && self.covers(-PI, hi - 2.0 * PI);
+        }
+        let k = self.hid.partition_point(|t| t.0 < lo);
+        k > 0 && self.hid[k - 1].1 > hi
+    }
+
+    /// May every solid inside the box [bmin, bmax] (all its points at distance at least the
+    /// `d` last passed to [`Occlusion::advance`]) be skipped: is every direction from x towards
+    /// the closed box, widened by the margin, hidden? False when x is in the closed box.
+    pub(crate) fn hides_box(&self, bmin: P2, bmax: P2) -> bool {
+        if self.hid.is_empty() {
+            return false;
+        }
+        let x = self.x;
+        let Some((cw, ccw)) = crate::bvh::box_silhouette(x, bmin, bmax) else { return false };
+        let t1 = (cw.y - x.y).atan2(cw.x - x.x);
+        let t2 = (ccw.y - x.y).atan2(ccw.x - x.x);
+        let mut len = t2 - t1;
+        if len < 0.0 {
+            len += 2.0 * PI;
+        }
+        if len > 1.5 * PI {
+            len = 0.0; // a rounding-negative extent (the span is below pi)
+        }
+        let mut lo = t1 - MARGIN;
+        if lo < -PI {
+            lo += 2.0 * PI;
+        }
+        self.covers(lo, lo + len + 2.0 * MARGIN)
+    }
+
     /// May candidate `s` (all its points at distance at least the `d` last passed to
     /// [`Occlusion::advance`]) be skipped: is every probe point of it within range `r` (its
     /// vertices and edge midpoints, as in `World::sees`) in a hidden direction?

@@ -126,6 +126,10 @@ pub struct SolidSet {
     outside: Option<usize>,
     /// Median obstacle diameter: the first chunk length of incremental segment queries.
     chunk: f64,
+    /// Bounding-volume tree over the solids `0..bvh_len` except the outside, for the pruned
+    /// vision look (built at the first one; rebuilt when many solids were pushed since).
+    bvh: Option<crate::bvh::Bvh>,
+    bvh_len: usize,
 }
 
 impl SolidSet {
@@ -146,7 +150,7 @@ impl SolidSet {
             solids.push(Solid::outside(b));
             solids.len() - 1
         });
-        SolidSet { solids, tree, outside, chunk }
+        SolidSet { solids, tree, outside, chunk, bvh: None, bvh_len: 0 }
     }
 
     /// Commit a new obstacle (adversaries). Returns its solid index.
@@ -160,6 +164,19 @@ impl SolidSet {
 
     pub fn len(&self) -> usize {
         self.solids.len()
+    }
+
+    /// Build the look's tree if there is none or if the solids pushed since it was built
+    /// (visited one by one) have become many.
+    fn ensure_bvh(&mut self) {
+        let n = self.solids.len();
+        if self.bvh.is_some() && n - self.bvh_len <= 32 + self.bvh_len / 4 {
+            return;
+        }
+        let ext: Vec<u32> = (0..n).filter(|&i| Some(i) != self.outside).map(|i| i as u32).collect();
+        let boxes = ext.iter().map(|&i| (self.solids[i as usize].aabb.min, self.solids[i as usize].aabb.max)).collect();
+        self.bvh = Some(crate::bvh::Bvh::build(boxes, ext, 4));
+        self.bvh_len = n;
     }
     pub fn is_empty(&self) -> bool {
         self.solids.is_empty()
@@ -1555,9 +1572,14 @@ impl World {
     /// without ray casts when every probe point of it lies in a direction hidden by occluder
     /// pieces nearer than the candidate (see [`crate::occlude`]): a tall obstacle hides the
     /// directions towards its near part long before its far end is reached.
-    /// `prune = false` is the former implementation (horizon only, ray casts for every candidate
-    /// before it), kept as the reference of the differential test (see [`LOOK_CHECK`]).
+    /// With `prune` the walk is best-first over the solids' tree and skips hidden subtrees whole
+    /// (`visible_solids_pruned`). `prune = false` is the former implementation (R-tree order,
+    /// horizon only, ray casts for every candidate before it), kept as the reference of the
+    /// differential test (see [`LOOK_CHECK`]).
     fn visible_solids(&mut self, all: bool, prune: bool) -> Vec<usize> {
+        if prune {
+            return self.visible_solids_pruned(all);
+        }
         let x = self.pos;
         let r = self.vision_range;
         let order: Vec<(usize, f64)> = self
@@ -1571,7 +1593,6 @@ impl World {
         let mut cover: Vec<(f64, f64)> = vec![];
         let mut next_check = 8usize;
         let mut visible = vec![];
-        let mut occ = crate::occlude::Occlusion::new(x);
         for (i, dmin) in order {
             // Move covering obstacles whose far side is nearer than this candidate.
             if covering.len() + cover.len() >= next_check {
@@ -1589,9 +1610,6 @@ impl World {
                 }
                 next_check = (covering.len() + cover.len()) * 2;
             }
-            if prune {
-                occ.advance(dmin);
-            }
             let s = self.set.get(i);
             let convex = match s.kind {
                 SolidKind::Segment => true,
@@ -1603,21 +1621,115 @@ impl World {
                     let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
                     covering.push((dmax, lo, hi));
                 }
-                if prune {
-                    occ.add(s);
-                }
             }
             let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
             if known && !all {
-                continue;
-            }
-            if prune && occ.hides(s, r) {
                 continue;
             }
             if self.sees(x, i, r) {
                 visible.push(i);
             }
         }
+        visible
+    }
+
+    /// The pruned [`World::visible_solids`]: a best-first walk of the solids' tree by box
+    /// distance (a node's box is never farther than what it holds, so solids come nearest
+    /// first as from the R-tree), with the same horizon, occluders and per-candidate test, and
+    /// a whole subtree skipped when every direction towards its box is hidden by the occluder
+    /// pieces activated so far (all nearer than the box). A skipped solid never becomes an
+    /// occluder or part of the horizon: that only prunes less.
+    fn visible_solids_pruned(&mut self, all: bool) -> Vec<usize> {
+        use crate::bvh::box_d2;
+        use std::collections::BinaryHeap;
+        self.set.ensure_bvh();
+        let x = self.pos;
+        let r = self.vision_range;
+        let mut covering: Vec<(f64, f64, f64)> = vec![]; // (max distance, lo, hi) pending
+        let mut cover: Vec<(f64, f64)> = vec![];
+        let mut next_check = 8usize;
+        let mut visible = vec![];
+        let mut occ = crate::occlude::Occlusion::new(x);
+        let mut heap: BinaryHeap<LookItem> = BinaryHeap::new();
+        let bvh = self.set.bvh.take().expect("built");
+        if !bvh.nodes.is_empty() {
+            heap.push(LookItem { d2: bvh.box_d2(0, x), node: true, id: 0 });
+        }
+        // Solids pushed since the tree was built.
+        for i in self.set.bvh_len..self.set.len() {
+            if Some(i) != self.set.outside {
+                let b = &self.set.get(i).aabb;
+                heap.push(LookItem { d2: box_d2(b.min, b.max, x), node: false, id: i as u32 });
+            }
+        }
+        while let Some(LookItem { d2, node, id }) = heap.pop() {
+            let dmin = d2.sqrt();
+            if !(dmin <= r) {
+                break;
+            }
+            if node {
+                // Everything in the box is at least dmin away: activate the pieces nearer.
+                occ.advance(dmin);
+                let bn = &bvh.nodes[id as usize];
+                if d2 > 0.0 && occ.hides_box(bn.min, bn.max) {
+                    continue;
+                }
+                if bn.leaf {
+                    for &it in &bvh.items[bn.a as usize..bn.b as usize] {
+                        let i = bvh.ext[it as usize];
+                        let b = &self.set.get(i as usize).aabb;
+                        heap.push(LookItem { d2: box_d2(b.min, b.max, x), node: false, id: i });
+                    }
+                } else {
+                    for ch in [bn.a, bn.b] {
+                        heap.push(LookItem { d2: bvh.box_d2(ch as usize, x), node: true, id: ch });
+                    }
+                }
+                continue;
+            }
+            let i = id as usize;
+            // Move covering obstacles whose far side is nearer than this candidate.
+            if covering.len() + cover.len() >= next_check {
+                covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
+                while let Some(&(dmax, lo, hi)) = covering.last() {
+                    if dmax < dmin {
+                        cover.push((lo, hi));
+                        covering.pop();
+                    } else {
+                        break;
+                    }
+                }
+                if covers_circle(&mut cover) {
+                    break;
+                }
+                next_check = (covering.len() + cover.len()) * 2;
+            }
+            occ.advance(dmin);
+            let s = self.set.get(i);
+            let convex = match s.kind {
+                SolidKind::Segment => true,
+                SolidKind::Polygon => is_convex(&s.verts),
+                SolidKind::Outside => false,
+            };
+            if convex {
+                if let Some((lo, hi)) = angular_extent(x, &s.verts) {
+                    let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
+                    covering.push((dmax, lo, hi));
+                }
+                occ.add(s);
+            }
+            let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
+            if known && !all {
+                continue;
+            }
+            if occ.hides(s, r) {
+                continue;
+            }
+            if self.sees(x, i, r) {
+                visible.push(i);
+            }
+        }
+        self.set.bvh = Some(bvh);
         visible
     }
 
@@ -1655,6 +1767,26 @@ impl World {
         if self.sensor == SensorKind::Vision {
             self.look_impl(false);
         }
+    }
+}
+
+/// An entry of the pruned look's walk: a tree node (by box distance) or a solid (by the
+/// distance of its box, as in the R-tree). Nearest first; ties by kind and id.
+#[derive(PartialEq)]
+struct LookItem {
+    d2: f64,
+    node: bool,
+    id: u32,
+}
+impl Eq for LookItem {}
+impl PartialOrd for LookItem {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for LookItem {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.d2.total_cmp(&self.d2).then(o.node.cmp(&self.node)).then(o.id.cmp(&self.id))
     }
 }
 

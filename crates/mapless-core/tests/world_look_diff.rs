@@ -2,7 +2,7 @@
 //! explicit ones), the occluder-pruned `look` must reveal exactly the obstacles the former
 //! implementation (horizon only, ray casts for every candidate) reveals. The world compares the
 //! two itself when `world::LOOK_CHECK` is set; this test drives vision robots over many
-//! seeded scenes (the generator families, comb scenes at several n, random polygons, segments
+//! seeded scenes (the generator families, comb scenes at several n up to 512, random polygons, segments
 //! and touching rects, bounded and sealed) and asserts that no look differed.
 mod common;
 use mapless_core::world::{LOOK_CHECK, LOOK_CHECKS, LOOK_MISMATCHES};
@@ -61,6 +61,11 @@ fn pruned_look_reveals_exactly_what_the_reference_look_reveals() {
             }
         }
     }
+    // A larger comb scene, where the pruned look skips whole subtrees of the solids' tree (the
+    // reference look is quadratic there: n = 512 would add over a minute, bug2 alone ~20 s).
+    let comb = [("room-find", Some("recursive")), ("room-find", Some("nonrecursive")), ("bug2", None)];
+    let scene = gen::generate("room-comb", 256.0, 1, &Map::new()).unwrap();
+    runs += run_all(&scene, &comb, 1);
     for seed in 0..500u64 {
         let scene = random_scene(seed);
         runs += run_all(&scene, &all[..4], seed);
@@ -71,4 +76,59 @@ fn pruned_look_reveals_exactly_what_the_reference_look_reveals() {
     assert!(runs > 300, "too few runs: {runs}");
     assert!(checks > 10_000, "too few looks compared: {checks}");
     assert_eq!(bad, 0, "{bad} of {checks} looks differed from the reference");
+}
+
+/// Commits unit squares on a grid east of the scene, 8 per motion (away from the robot), so
+/// that the look's tree gets solids pushed after it was built (visited one by one, then the
+/// tree rebuilt). Not a sound adversary: it only exercises the look.
+struct Sprinkle {
+    x0: f64,
+    y0: f64,
+    k: usize,
+}
+
+impl mapless_core::world::Adversary for Sprinkle {
+    fn before_motion(&mut self, from: P2, _to: P2, set: &mut mapless_core::world::SolidSet, committed: &mut Vec<Obstacle>) {
+        for _ in 0..8 {
+            if self.k >= 400 {
+                return;
+            }
+            let (i, j) = (self.k % 20, self.k / 20);
+            let min = p2(self.x0 + 3.0 * i as f64, self.y0 + 3.0 * j as f64);
+            let max = p2(min.x + 1.0, min.y + 1.0);
+            if from.x > min.x - 2.0 && from.x < max.x + 2.0 && from.y > min.y - 2.0 && from.y < max.y + 2.0 {
+                return;
+            }
+            self.k += 1;
+            let ob = Obstacle::new(Shape::Rect { min, max });
+            let idx = committed.len();
+            committed.push(ob.clone());
+            set.push(&ob, idx);
+        }
+    }
+}
+
+#[test]
+fn pruned_look_with_solids_committed_during_the_run() {
+    LOOK_CHECK.store(true, Ordering::SeqCst);
+    let (mut runs, mut motions) = (0, 0);
+    for seed in 0..6u64 {
+        let scene = optimum::random_rects(200, 0.25, seed);
+        let xmax = scene.obstacles.iter().flat_map(|o| o.outline()).map(|v| v.x).fold(0.0, f64::max);
+        let ymin = scene.obstacles.iter().flat_map(|o| o.outline()).map(|v| v.y).fold(0.0, f64::min);
+        for strat in ["bug2", "greedy"] {
+            let mut cfg = RunConfig::new(strat, SensorKind::Vision);
+            cfg.seed = seed;
+            let adv = Box::new(Sprinkle { x0: xmax + 5.0, y0: ymin, k: 0 });
+            if let Ok(r) = run::run_adversary(&scene, &cfg, adv) {
+                runs += 1;
+                motions += r.motions;
+            }
+        }
+    }
+    let bad = LOOK_MISMATCHES.load(Ordering::SeqCst);
+    eprintln!("{runs} adversarial runs, {motions} motions (a look after each), {bad} looks differed");
+    assert!(runs >= 8, "too few runs: {runs}");
+    assert!(motions > 300, "too few motions: {motions}");
+    assert_eq!(bad, 0, "{bad} looks differed from the reference");
 }

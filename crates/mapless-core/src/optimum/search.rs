@@ -1,6 +1,7 @@
 //! Lazy A* over the tangent visibility graph (see the module docs of `optimum`).
 
 use super::visibility::{Domain, LegScratch, Node};
+use crate::bvh::{box_d2, Bvh};
 use crate::geom::{orient, p2, P2};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -811,14 +812,6 @@ impl Hidden {
     }
 }
 
-/// Squared distance from x to the box [bmin, bmax] (0 inside).
-#[inline]
-fn box_d2(bmin: P2, bmax: P2, x: P2) -> f64 {
-    let dx = (bmin.x - x.x).max(x.x - bmax.x).max(0.0);
-    let dy = (bmin.y - x.y).max(x.y - bmax.y).max(0.0);
-    dx * dx + dy * dy
-}
-
 #[inline]
 fn seg_d2(a: P2, b: P2, x: P2) -> f64 {
     let d = b.sub(a);
@@ -934,73 +927,4 @@ impl Ord for Pending {
     fn cmp(&self, o: &Self) -> Ordering {
         o.far2.total_cmp(&self.far2).then(o.ob.cmp(&self.ob)).then(o.level.cmp(&self.level))
     }
-}
-
-struct BNode {
-    min: P2,
-    max: P2,
-    /// Leaf: items[a..b]; else the two children.
-    a: u32,
-    b: u32,
-    leaf: bool,
-}
-
-/// A bounding-volume tree (median split on the wider axis of the box centres): visited
-/// best-first by distance, it reads items roughly by distance however they are
-/// distributed, and a box whose directions are hidden is skipped whole.
-struct Bvh {
-    nodes: Vec<BNode>,
-    /// Item numbers (into `boxes` and `ext`), leaves' runs contiguous.
-    items: Vec<u32>,
-    /// Item number → node or obstacle index.
-    ext: Vec<u32>,
-}
-
-impl Bvh {
-    fn build(boxes: Vec<(P2, P2)>, ext: Vec<u32>, leaf: usize) -> Bvh {
-        let mut items: Vec<u32> = (0..boxes.len() as u32).collect();
-        let mut nodes = Vec::new();
-        if !boxes.is_empty() {
-            bvh_rec(&boxes, &mut items, &mut nodes, 0, boxes.len(), leaf.max(1));
-        }
-        Bvh { nodes, items, ext }
-    }
-    #[inline]
-    fn box_d2(&self, node: usize, x: P2) -> f64 {
-        let n = &self.nodes[node];
-        box_d2(n.min, n.max, x)
-    }
-}
-
-fn bvh_rec(boxes: &[(P2, P2)], items: &mut [u32], nodes: &mut Vec<BNode>, lo: usize, hi: usize, leaf: usize) -> u32 {
-    let (mut mn, mut mx) = (p2(f64::INFINITY, f64::INFINITY), p2(f64::NEG_INFINITY, f64::NEG_INFINITY));
-    let (mut cmn, mut cmx) = (mn, mx);
-    for &it in &items[lo..hi] {
-        let (a, b) = boxes[it as usize];
-        mn = p2(mn.x.min(a.x), mn.y.min(a.y));
-        mx = p2(mx.x.max(b.x), mx.y.max(b.y));
-        let c = p2(0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
-        cmn = p2(cmn.x.min(c.x), cmn.y.min(c.y));
-        cmx = p2(cmx.x.max(c.x), cmx.y.max(c.y));
-    }
-    let id = nodes.len();
-    nodes.push(BNode { min: mn, max: mx, a: lo as u32, b: hi as u32, leaf: true });
-    if hi - lo <= leaf {
-        return id as u32;
-    }
-    let xaxis = cmx.x - cmn.x >= cmx.y - cmn.y;
-    let key = |it: u32| {
-        let (a, b) = boxes[it as usize];
-        if xaxis {
-            a.x + b.x
-        } else {
-            a.y + b.y
-        }
-    };
-    let mid = (lo + hi) / 2;
-    items[lo..hi].select_nth_unstable_by(mid - lo, |&p, &q| key(p).total_cmp(&key(q)));
-    let l = bvh_rec(boxes, items, nodes, lo, mid, leaf);
-    let r = bvh_rec(boxes, items, nodes, mid, hi, leaf);
-    nodes[id] = BNode { min: mn, max: mx, a: l, b: r, leaf: false };
-    id as u32
 }

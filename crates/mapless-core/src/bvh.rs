@@ -1,0 +1,110 @@
+//! A bounding-volume tree over axis-aligned boxes, shared by the optimum's visibility scan
+//! (`optimum/search.rs`) and the vision look (`World::visible_solids`).
+use crate::geom::{p2, P2};
+
+/// Squared distance from x to the closed box [bmin, bmax] (0 inside).
+#[inline]
+pub(crate) fn box_d2(bmin: P2, bmax: P2, x: P2) -> f64 {
+    let dx = (bmin.x - x.x).max(x.x - bmax.x).max(0.0);
+    let dy = (bmin.y - x.y).max(x.y - bmax.y).max(0.0);
+    dx * dx + dy * dy
+}
+
+pub(crate) struct BNode {
+    pub(crate) min: P2,
+    pub(crate) max: P2,
+    /// Leaf: items[a..b]; else the two children.
+    pub(crate) a: u32,
+    pub(crate) b: u32,
+    pub(crate) leaf: bool,
+}
+
+/// A bounding-volume tree (median split on the wider axis of the box centres): visited
+/// best-first by distance, it reads items roughly by distance however they are
+/// distributed, and a box whose directions are hidden is skipped whole.
+pub(crate) struct Bvh {
+    pub(crate) nodes: Vec<BNode>,
+    /// Item numbers (into `boxes` and `ext`), leaves' runs contiguous.
+    pub(crate) items: Vec<u32>,
+    /// Item number → the caller's index (a visibility node, an obstacle, a solid).
+    pub(crate) ext: Vec<u32>,
+}
+
+impl Bvh {
+    pub(crate) fn build(boxes: Vec<(P2, P2)>, ext: Vec<u32>, leaf: usize) -> Bvh {
+        let mut items: Vec<u32> = (0..boxes.len() as u32).collect();
+        let mut nodes = Vec::new();
+        if !boxes.is_empty() {
+            bvh_rec(&boxes, &mut items, &mut nodes, 0, boxes.len(), leaf.max(1));
+        }
+        Bvh { nodes, items, ext }
+    }
+    #[inline]
+    pub(crate) fn box_d2(&self, node: usize, x: P2) -> f64 {
+        let n = &self.nodes[node];
+        box_d2(n.min, n.max, x)
+    }
+}
+
+fn bvh_rec(boxes: &[(P2, P2)], items: &mut [u32], nodes: &mut Vec<BNode>, lo: usize, hi: usize, leaf: usize) -> u32 {
+    let (mut mn, mut mx) = (p2(f64::INFINITY, f64::INFINITY), p2(f64::NEG_INFINITY, f64::NEG_INFINITY));
+    let (mut cmn, mut cmx) = (mn, mx);
+    for &it in &items[lo..hi] {
+        let (a, b) = boxes[it as usize];
+        mn = p2(mn.x.min(a.x), mn.y.min(a.y));
+        mx = p2(mx.x.max(b.x), mx.y.max(b.y));
+        let c = p2(0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+        cmn = p2(cmn.x.min(c.x), cmn.y.min(c.y));
+        cmx = p2(cmx.x.max(c.x), cmx.y.max(c.y));
+    }
+    let id = nodes.len();
+    nodes.push(BNode { min: mn, max: mx, a: lo as u32, b: hi as u32, leaf: true });
+    if hi - lo <= leaf {
+        return id as u32;
+    }
+    let xaxis = cmx.x - cmn.x >= cmx.y - cmn.y;
+    let key = |it: u32| {
+        let (a, b) = boxes[it as usize];
+        if xaxis {
+            a.x + b.x
+        } else {
+            a.y + b.y
+        }
+    };
+    let mid = (lo + hi) / 2;
+    items[lo..hi].select_nth_unstable_by(mid - lo, |&p, &q| key(p).total_cmp(&key(q)));
+    let l = bvh_rec(boxes, items, nodes, lo, mid, leaf);
+    let r = bvh_rec(boxes, items, nodes, mid, hi, leaf);
+    nodes[id] = BNode { min: mn, max: mx, a: l, b: r, leaf: false };
+    id as u32
+}
+
+/// The clockwise-most and counter-clockwise-most corners of the box [bmin, bmax] seen from x:
+/// the box's directions from x are those from x→cw counter-clockwise to x→ccw (less than a half
+/// turn). `None` when x is in the closed box.
+pub(crate) fn box_silhouette(x: P2, bmin: P2, bmax: P2) -> Option<(P2, P2)> {
+    let (left, right, below, above) = (x.x < bmin.x, x.x > bmax.x, x.y < bmin.y, x.y > bmax.y);
+    Some(if below {
+        if left {
+            (p2(bmax.x, bmin.y), p2(bmin.x, bmax.y))
+        } else if right {
+            (p2(bmax.x, bmax.y), p2(bmin.x, bmin.y))
+        } else {
+            (p2(bmax.x, bmin.y), p2(bmin.x, bmin.y))
+        }
+    } else if above {
+        if left {
+            (p2(bmin.x, bmin.y), p2(bmax.x, bmax.y))
+        } else if right {
+            (p2(bmin.x, bmax.y), p2(bmax.x, bmin.y))
+        } else {
+            (p2(bmin.x, bmax.y), p2(bmax.x, bmax.y))
+        }
+    } else if left {
+        (p2(bmin.x, bmin.y), p2(bmin.x, bmax.y))
+    } else if right {
+        (p2(bmax.x, bmax.y), p2(bmax.x, bmin.y))
+    } else {
+        return None;
+    })
+}
