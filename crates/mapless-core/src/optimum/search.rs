@@ -831,29 +831,8 @@ fn box_pruned(x: P2, bmin: P2, bmax: P2, a0: f64, width: f64, hid: &Hidden) -> b
     if full && hid.iv.is_empty() {
         return false;
     }
-    let (left, right, below, above) = (x.x < bmin.x, x.x > bmax.x, x.y < bmin.y, x.y > bmax.y);
     // The clockwise-most and counter-clockwise-most corners seen from x.
-    let (cw, ccw) = if below {
-        if left {
-            (p2(bmax.x, bmin.y), p2(bmin.x, bmax.y))
-        } else if right {
-            (p2(bmax.x, bmax.y), p2(bmin.x, bmin.y))
-        } else {
-            (p2(bmax.x, bmin.y), p2(bmin.x, bmin.y))
-        }
-    } else if above {
-        if left {
-            (p2(bmin.x, bmin.y), p2(bmax.x, bmax.y))
-        } else if right {
-            (p2(bmin.x, bmax.y), p2(bmax.x, bmin.y))
-        } else {
-            (p2(bmin.x, bmax.y), p2(bmax.x, bmax.y))
-        }
-    } else if left {
-        (p2(bmin.x, bmin.y), p2(bmin.x, bmax.y))
-    } else if right {
-        (p2(bmax.x, bmax.y), p2(bmax.x, bmin.y))
-    } else {
+    let Some((cw, ccw)) = crate::bvh::box_silhouette(x, bmin, bmax) else {
         return false; // x in the closed box
     };
     let t1 = (cw.y - x.y).atan2(cw.x - x.x);
