@@ -108,3 +108,39 @@ pub(crate) fn box_silhouette(x: P2, bmin: P2, bmax: P2) -> Option<(P2, P2)> {
         return None;
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::orient;
+    use std::cmp::Ordering;
+
+    /// From every point outside the box (all eight regions, and the lines through its sides), each
+    /// corner of the box lies in the arc from x→cw counter-clockwise to x→ccw, exactly.
+    #[test]
+    fn silhouette_corners_bound_every_corner() {
+        let (bmin, bmax) = (p2(2.0, -1.0), p2(5.0, 3.0));
+        let corners = [bmin, p2(bmax.x, bmin.y), bmax, p2(bmin.x, bmax.y)];
+        let mut seen = 0;
+        for i in -4..=12 {
+            for j in -6..=10 {
+                let x = p2(i as f64 * 0.5, j as f64 * 0.5);
+                let inside = x.x >= bmin.x && x.x <= bmax.x && x.y >= bmin.y && x.y <= bmax.y;
+                match box_silhouette(x, bmin, bmax) {
+                    None => assert!(inside, "{x:?}"),
+                    Some((cw, ccw)) => {
+                        assert!(!inside, "{x:?}");
+                        // Less than a half turn from cw to ccw.
+                        assert_eq!(orient(x, cw, ccw), Ordering::Greater, "{x:?}: {cw:?} {ccw:?}");
+                        for c in corners {
+                            assert_ne!(orient(x, cw, c), Ordering::Less, "{x:?}: {c:?} before cw {cw:?}");
+                            assert_ne!(orient(x, c, ccw), Ordering::Less, "{x:?}: {c:?} after ccw {ccw:?}");
+                        }
+                        seen += 1;
+                    }
+                }
+            }
+        }
+        assert!(seen > 200);
+    }
+}
