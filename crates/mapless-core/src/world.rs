@@ -1589,39 +1589,14 @@ impl World {
             .map(|(e, d2)| (e.idx, d2.sqrt()))
             .take_while(|&(_, d)| d <= r)
             .collect();
-        let mut covering: Vec<(f64, f64, f64)> = vec![]; // (max distance, lo, hi) pending
-        let mut cover: Vec<(f64, f64)> = vec![];
-        let mut next_check = 8usize;
+        let mut horizon = Horizon::default();
         let mut visible = vec![];
         for (i, dmin) in order {
-            // Move covering obstacles whose far side is nearer than this candidate.
-            if covering.len() + cover.len() >= next_check {
-                covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
-                while let Some(&(dmax, lo, hi)) = covering.last() {
-                    if dmax < dmin {
-                        cover.push((lo, hi));
-                        covering.pop();
-                    } else {
-                        break;
-                    }
-                }
-                if covers_circle(&mut cover) {
-                    break;
-                }
-                next_check = (covering.len() + cover.len()) * 2;
+            if horizon.reached(dmin) {
+                break;
             }
             let s = self.set.get(i);
-            let convex = match s.kind {
-                SolidKind::Segment => true,
-                SolidKind::Polygon => is_convex(&s.verts),
-                SolidKind::Outside => false,
-            };
-            if convex {
-                if let Some((lo, hi)) = angular_extent(x, &s.verts) {
-                    let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
-                    covering.push((dmax, lo, hi));
-                }
-            }
+            horizon.add(x, s);
             let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
             if known && !all {
                 continue;
@@ -1645,9 +1620,7 @@ impl World {
         self.set.ensure_bvh();
         let x = self.pos;
         let r = self.vision_range;
-        let mut covering: Vec<(f64, f64, f64)> = vec![]; // (max distance, lo, hi) pending
-        let mut cover: Vec<(f64, f64)> = vec![];
-        let mut next_check = 8usize;
+        let mut horizon = Horizon::default();
         let mut visible = vec![];
         let mut occ = crate::occlude::Occlusion::new(x);
         let mut heap: BinaryHeap<LookItem> = BinaryHeap::new();
@@ -1688,34 +1661,12 @@ impl World {
                 continue;
             }
             let i = id as usize;
-            // Move covering obstacles whose far side is nearer than this candidate.
-            if covering.len() + cover.len() >= next_check {
-                covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
-                while let Some(&(dmax, lo, hi)) = covering.last() {
-                    if dmax < dmin {
-                        cover.push((lo, hi));
-                        covering.pop();
-                    } else {
-                        break;
-                    }
-                }
-                if covers_circle(&mut cover) {
-                    break;
-                }
-                next_check = (covering.len() + cover.len()) * 2;
+            if horizon.reached(dmin) {
+                break;
             }
             occ.advance(dmin);
             let s = self.set.get(i);
-            let convex = match s.kind {
-                SolidKind::Segment => true,
-                SolidKind::Polygon => is_convex(&s.verts),
-                SolidKind::Outside => false,
-            };
-            if convex {
-                if let Some((lo, hi)) = angular_extent(x, &s.verts) {
-                    let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
-                    covering.push((dmax, lo, hi));
-                }
+            if horizon.add(x, s) {
                 occ.add(s);
             }
             let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
@@ -1787,6 +1738,63 @@ impl PartialOrd for LookItem {
 impl Ord for LookItem {
     fn cmp(&self, o: &Self) -> Ordering {
         o.d2.total_cmp(&self.d2).then(o.node.cmp(&self.node)).then(o.id.cmp(&self.id))
+    }
+}
+
+/// The horizon of a look: once convex solids whose far side is nearer than the next candidate
+/// cover every direction (open angular intervals, so a seam where two solids touch never
+/// counts as covered), nothing farther can be seen.
+struct Horizon {
+    /// (farthest vertex distance, lo, hi) of convex solids not yet known to be nearer.
+    covering: Vec<(f64, f64, f64)>,
+    cover: Vec<(f64, f64)>,
+    next_check: usize,
+}
+
+impl Default for Horizon {
+    fn default() -> Self {
+        Horizon { covering: vec![], cover: vec![], next_check: 8 }
+    }
+}
+
+impl Horizon {
+    /// Is everything at distance `dmin` or more hidden? (Checked when the number of recorded
+    /// solids has doubled since the last check, so the cost stays linear.)
+    fn reached(&mut self, dmin: f64) -> bool {
+        if self.covering.len() + self.cover.len() < self.next_check {
+            return false;
+        }
+        // Move covering solids whose far side is nearer than this candidate.
+        self.covering.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap());
+        while let Some(&(dmax, lo, hi)) = self.covering.last() {
+            if dmax < dmin {
+                self.cover.push((lo, hi));
+                self.covering.pop();
+            } else {
+                break;
+            }
+        }
+        if covers_circle(&mut self.cover) {
+            return true;
+        }
+        self.next_check = (self.covering.len() + self.cover.len()) * 2;
+        false
+    }
+
+    /// Record solid `s` seen from x; returns whether it is convex (it can hide what is behind it).
+    fn add(&mut self, x: P2, s: &Solid) -> bool {
+        let convex = match s.kind {
+            SolidKind::Segment => true,
+            SolidKind::Polygon => is_convex(&s.verts),
+            SolidKind::Outside => false,
+        };
+        if convex {
+            if let Some((lo, hi)) = angular_extent(x, &s.verts) {
+                let dmax = s.verts.iter().map(|v| v.dist(x)).fold(0.0, f64::max);
+                self.covering.push((dmax, lo, hi));
+            }
+        }
+        convex
     }
 }
 
