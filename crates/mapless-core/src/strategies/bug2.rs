@@ -8,7 +8,7 @@
 //! m-line is the perpendicular from the start to the wall.
 //! Choice: the robot always turns left (the original's "local direction" fixed once).
 
-use super::blocks::goal_point;
+use super::kit::goal_point;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};

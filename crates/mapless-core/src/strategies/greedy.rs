@@ -7,7 +7,7 @@
 //! cannot know it and takes the way that turns least from the target heading. It gives up when
 //! it hits the same point twice (a loop) or goes all the way round an obstacle.
 
-use super::blocks::{goal_heading, goal_point, shorter_side, tactile_side};
+use super::kit::{goal_heading, goal_point, shorter_side, tactile_side};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};

@@ -3,9 +3,9 @@
 //! To add one: write `strategies/NAME.rs` with a type implementing
 //! [`crate::strategy::Strategy`] and a `pub fn info() -> StrategyInfo`, then list it in
 //! [`all`]. Shared building blocks (greedy paths, going round an obstacle, doubling walks) live
-//! in [`blocks`] and are written once.
+//! in [`kit`] and are written once.
 
-pub mod blocks;
+pub mod kit;
 pub mod bug2;
 pub mod greedy;
 pub mod point_to_point;

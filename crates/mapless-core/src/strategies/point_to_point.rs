@@ -15,7 +15,7 @@
 //!   sweep goes north to the line y = n; the rest is the same by symmetry.
 //! - **The room version** is a parameter (`version`, default recursive as in Theorem 3.2).
 
-use super::blocks::{fail, greedy, outcome_of, tol_at, Dir, Frame, GreedyEnd, Limits, Nav, PathPos, Step};
+use super::kit::{fail, greedy, outcome_of, tol_at, Compass, Frame, GreedyEnd, Limits, FramedRobot, PathPos, HaltOr};
 use super::room_find::{Room, RoomStats, Version};
 use super::wall_sweep::{sweep, SweepGoal, SweepStats};
 use crate::geom::{p2, P2};
@@ -64,7 +64,7 @@ pub fn navigate_stats(robot: &mut Robot, version: Version) -> (Outcome, P2pStats
     (out, st)
 }
 
-fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
+fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> HaltOr<()> {
     let tw = match robot.target_point() {
         Some(t) => t,
         None => return fail("point-to-point needs a point target (§4)"),
@@ -72,11 +72,11 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
     let sw = robot.position();
     // Frame F1: t north-east of s.
     let f1 = Frame::new(tw.x < sw.x, tw.y < sw.y, false);
-    let mut nav = Nav::new(robot, f1);
+    let mut nav = FramedRobot::new(robot, f1);
     let t = f1.to_local(tw);
     // 1. Greedy ⟨+x,+y⟩ to s'.
     let w0 = nav.walked();
-    let g = greedy(&mut nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 });
+    let g = greedy(&mut nav, Compass::E, Compass::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 });
     st.greedy1 = nav.walked() - w0;
     let g = g?;
     // F2: the sweep walks "east" to t's line; in F2, s' has t's y.
@@ -104,7 +104,7 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> Step<()> {
     let mut nav3 = nav2.with(f3);
     let t3 = f3.to_local(tw);
     let w2 = nav3.walked();
-    let back = greedy(&mut nav3, Dir::S, Dir::W, Limits { a: Some(-t3.y), b: None, path: None, far: 0.0 });
+    let back = greedy(&mut nav3, Compass::S, Compass::W, Limits { a: Some(-t3.y), b: None, path: None, far: 0.0 });
     st.greedy2 = nav3.walked() - w2;
     let back = back?;
     // 4. The room of Theorem 3.2: mirror y so that t is north-east of P; P read from (x0, n).

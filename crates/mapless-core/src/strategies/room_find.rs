@@ -31,9 +31,9 @@
 //! - **Tactile (§5)**: the brute-force path and Step 1's walk into the region use the doubling
 //!   walk; everything else is greedy paths, which need touch only.
 
-use super::blocks::{
+use super::kit::{
     brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, outcome_of, path_at_x, path_at_y, tol_at, walk_path, BruteEnd,
-    Dir, End, Frame, GreedyEnd, Limits, Nav, PathPos, RegionEnd, Step,
+    Compass, Halt, Frame, GreedyEnd, Limits, FramedRobot, PathPos, RegionEnd, HaltOr,
 };
 use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
@@ -139,7 +139,7 @@ impl Room {
     /// Theorem 3.2: from a known monotone obstacle-free path `path` from (x0, T.y) to (T.x, y0)
     /// (local frame, x never decreasing, y never increasing), the robot standing on it at
     /// `at`, reach `t` (or the obstacle containing it).
-    pub fn from_path(&mut self, nav: &mut Nav, t: P2, path: Vec<P2>, at: PathPos, depth: u64) -> Step<RoomEnd> {
+    pub fn from_path(&mut self, nav: &mut FramedRobot, t: P2, path: Vec<P2>, at: PathPos, depth: u64) -> HaltOr<RoomEnd> {
         self.stats.calls += 1;
         self.stats.max_depth = self.stats.max_depth.max(depth);
         if path.len() < 2 {
@@ -163,7 +163,7 @@ impl Room {
         self.solve(nav, t, path, at, depth)
     }
 
-    fn solve(&mut self, nav: &mut Nav, t: P2, path: Vec<P2>, at: PathPos, depth: u64) -> Step<RoomEnd> {
+    fn solve(&mut self, nav: &mut FramedRobot, t: P2, path: Vec<P2>, at: PathPos, depth: u64) -> HaltOr<RoomEnd> {
         let r = self.solve_iterations(nav, t, path, at, depth);
         if depth == 0 {
             // The iteration that ended the call (at t, on the obstacle containing it, or by a
@@ -182,7 +182,7 @@ impl Room {
         }
     }
 
-    fn solve_iterations(&mut self, nav: &mut Nav, t: P2, mut path: Vec<P2>, mut at: PathPos, depth: u64) -> Step<RoomEnd> {
+    fn solve_iterations(&mut self, nav: &mut FramedRobot, t: P2, mut path: Vec<P2>, mut at: PathPos, depth: u64) -> HaltOr<RoomEnd> {
         let x_min = path[0].x;
         let y_min = path.last().unwrap().y;
         let big_n = (t.x - x_min).max(0.0);
@@ -244,7 +244,7 @@ impl Room {
                 return arrive(nav, t);
             }
             // ---- Step 2: greedy ⟨+x,+y⟩ from t' until x = N or y = n.
-            greedy(nav, Dir::E, Dir::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
+            greedy(nav, Compass::E, Compass::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
             let p = nav.pos();
             if p.dist(t) <= tl {
                 return arrive(nav, t);
@@ -256,7 +256,7 @@ impl Room {
             let north = p.y >= t.y - tl; // hit y = n to the west of t
             if north {
                 // Greedy ⟨+x,−y⟩ from (x̂, n) until (N, ŷ) or the old path.
-                let h = greedy(nav, Dir::E, Dir::S, Limits { a: Some(t.x), b: None, path: Some(&path), far: 0.0 })?;
+                let h = greedy(nav, Compass::E, Compass::S, Limits { a: Some(t.x), b: None, path: Some(&path), far: 0.0 })?;
                 let mut newp = h.points.clone();
                 match h.end {
                     GreedyEnd::ALimit => {
@@ -271,7 +271,7 @@ impl Room {
                 at = PathPos { seg: nearest_seg(&path, nav.pos()), pt: nav.pos() };
             } else {
                 // Greedy ⟨+y,−x⟩ from (N, ŷ) until (x̂, n) or the old path.
-                let h = greedy(nav, Dir::N, Dir::W, Limits { a: Some(t.y), b: None, path: Some(&path), far: 0.0 })?;
+                let h = greedy(nav, Compass::N, Compass::W, Limits { a: Some(t.y), b: None, path: Some(&path), far: 0.0 })?;
                 let mut rev = h.points.clone();
                 rev.reverse();
                 let newp = match h.end {
@@ -299,7 +299,7 @@ impl Room {
 
     /// Vision: is the robot on an obstacle that contains t? (Tactile answers `false`; it relies
     /// on Step 1 and Step 3's criteria.)
-    fn on_obstacle_containing(&self, nav: &Nav, t: P2) -> Step<bool> {
+    fn on_obstacle_containing(&self, nav: &FramedRobot, t: P2) -> HaltOr<bool> {
         Ok(match nav.feel()? {
             Some(f) => f.rect.map_or(false, |b| b.contains(t)),
             None => false,
@@ -310,7 +310,7 @@ impl Room {
     #[allow(clippy::too_many_arguments)]
     fn step1(
         &mut self,
-        nav: &mut Nav,
+        nav: &mut FramedRobot,
         t: P2,
         tt: P2,
         region: Aabb,
@@ -318,7 +318,7 @@ impl Room {
         at: PathPos,
         depth: u64,
         base: bool,
-    ) -> Step<Option<RoomEnd>> {
+    ) -> HaltOr<Option<RoomEnd>> {
         let a = match path_at_y(path, tt.y) {
             Some(a) => a,
             None => return fail("room: the path does not reach the height of t̃"),
@@ -353,7 +353,7 @@ impl Room {
                 self.stats.base_cases += 1;
             }
             walk_path(nav, path, at, a)?;
-            brute_force(nav, Dir::E, tt.x)? == BruteEnd::Covered
+            brute_force(nav, Compass::E, tt.x)? == BruteEnd::Covered
         };
         if !covered {
             return Ok(None);
@@ -416,13 +416,13 @@ fn choose_side(p: P2, rect: &Aabb, region: &Aabb) -> Side {
 
 /// Tactile: after the brute-force path found that the edge beyond the corner passes t̃.x, keep
 /// walking east on it (the side that walks east).
-fn continue_side(_nav: &Nav, f: &super::blocks::Feel) -> Side {
-    super::blocks::side_toward(f, Dir::E)
+fn continue_side(_nav: &FramedRobot, f: &super::kit::LocalContact) -> Side {
+    super::kit::side_toward(f, Compass::E)
 }
 
 /// The call's target is within the rounding tolerance: step onto it exactly (the world judges
 /// arrival by exact equality).
-fn arrive(nav: &mut Nav, t: P2) -> Step<RoomEnd> {
+fn arrive(nav: &mut FramedRobot, t: P2) -> HaltOr<RoomEnd> {
     nav.goto(t)?;
     Ok(RoomEnd::AtTarget)
 }
@@ -449,7 +449,7 @@ pub fn navigate_stats(robot: &mut Robot, version: Version, n_param: f64) -> (Out
     (out, room.stats)
 }
 
-fn run_room(robot: &mut Robot, room: &mut Room) -> Step<RoomEnd> {
+fn run_room(robot: &mut Robot, room: &mut Room) -> HaltOr<RoomEnd> {
     let t = match robot.target_point() {
         Some(t) => t,
         None => return fail("room-find needs a point target (§3)"),
@@ -465,13 +465,13 @@ fn run_room(robot: &mut Robot, room: &mut Room) -> Step<RoomEnd> {
     let flip_x = c.x > t.x || (c.x == t.x && c.x == b.max.x);
     let flip_y = c.y > t.y || (c.y == t.y && c.y == b.max.y);
     let frame = Frame::new(flip_x, flip_y, false);
-    let mut nav = Nav::new(robot, frame);
+    let mut nav = FramedRobot::new(robot, frame);
     let cl = frame.to_local(c);
     let tl = frame.to_local(t);
     // Walk to the corner: greedy ⟨−x,−y⟩ to a wall, then along the wall.
     let p = nav.pos();
     if p != cl {
-        greedy(&mut nav, Dir::W, Dir::S, Limits { a: Some(-cl.x), b: Some(-cl.y), path: None, far: 0.0 })?;
+        greedy(&mut nav, Compass::W, Compass::S, Limits { a: Some(-cl.x), b: Some(-cl.y), path: None, far: 0.0 })?;
         let q = nav.pos();
         if q.dist(cl) > tol_at(cl) {
             // On the west wall (x = c.x) or the south wall (y = c.y): slide along it.
@@ -487,7 +487,7 @@ fn run_room(robot: &mut Robot, room: &mut Room) -> Step<RoomEnd> {
     let at = PathPos { seg: 0, pt: cl };
     let e = room.from_path(&mut nav, tl, path, at, 0)?;
     if !nav.robot.reached() {
-        return Err(End::Failed(format!("room-find: the algorithm ended ({e:?}) but the world says not at the target")));
+        return Err(Halt::Failed(format!("room-find: the algorithm ended ({e:?}) but the world says not at the target")));
     }
     Ok(e)
 }

@@ -40,7 +40,7 @@
 //!   direction, which is what its proof uses. The Rule 2 test costs at most 2W per sweep, so
 //!   Theorem 2.1 keeps its order.
 
-use super::blocks::{doubling_corner, fail, greedy, outcome_of, side_toward, tol_at, Dir, End, Frame, Limits, Mv, Nav, Step};
+use super::kit::{doubling_corner, fail, greedy, outcome_of, side_toward, tol_at, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
 use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
@@ -142,7 +142,7 @@ fn cap_x(s: &State, goal: &SweepGoal) -> f64 {
 
 /// Run the sweep (local frame: walk east) until the world's target, `goal.x_goal`, or the
 /// Theorem 2.4 switch point. `far` is how far east to aim when no cap applies.
-pub fn sweep(nav: &mut Nav, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> Step<()> {
+pub fn sweep(nav: &mut FramedRobot, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
     let n = n.max(1e-9);
     let mut s = State { sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
     st.n = n;
@@ -155,7 +155,7 @@ pub fn sweep(nav: &mut Nav, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut
     r
 }
 
-fn sweep_inner(nav: &mut Nav, s: &mut State, goal: SweepGoal, far: f64, st: &mut SweepStats) -> Step<()> {
+fn sweep_inner(nav: &mut FramedRobot, s: &mut State, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
     loop {
         let p = nav.pos();
         let cap = cap_x(s, &goal);
@@ -164,8 +164,8 @@ fn sweep_inner(nav: &mut Nav, s: &mut State, goal: SweepGoal, far: f64, st: &mut
         }
         let q = if cap.is_finite() { p2(cap, p.y) } else { p2(p.x + far, p.y) };
         match nav.move_to(q)? {
-            Mv::Arrived => continue,
-            Mv::Contact(f) => {
+            MoveEnd::Arrived => continue,
+            MoveEnd::Contact(f) => {
                 st.contacts += 1;
                 if f.wall {
                     return fail("wall-sweep: hit the room's walls; §2 assumes an unbounded plane");
@@ -180,7 +180,7 @@ fn sweep_inner(nav: &mut Nav, s: &mut State, goal: SweepGoal, far: f64, st: &mut
 
 /// Apply Rules 1–3 at the obstacle the robot has just hit, until it can go on east. Returns
 /// true when a goal (the cap) was reached meanwhile.
-fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepStats) -> Step<bool> {
+fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut SweepStats) -> HaltOr<bool> {
     for _ in 0..100_000 {
         let p = nav.pos();
         if p.x >= cap_x(s, goal) - tol_at(p) {
@@ -190,7 +190,7 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
             Some(f) => f,
             None => return Ok(false),
         };
-        let sweep_dir = if s.south { Dir::S } else { Dir::N };
+        let sweep_dir = if s.south { Compass::S } else { Compass::N };
         let (edge_lo, edge_hi) = (s.bot(), s.top());
         match f.rect {
             Some(rect) => {
@@ -200,7 +200,7 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 if dn.min(ds) < s.tau {
                     // Rule 1: go round through the nearest corner, back to (x + w, y).
                     st.rule1_count += 1;
-                    let via = if dn <= ds { Dir::N } else { Dir::S };
+                    let via = if dn <= ds { Compass::N } else { Compass::S };
                     let k = nav.trace_len();
                     let cx = cap_x(s, goal);
                     let mut conds = vec![Until::Y(p.y)];
@@ -274,7 +274,7 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 let reached_edge = if beyond {
                     true
                 } else {
-                    let f = nav.feel()?.ok_or_else(|| End::Failed("wall-sweep: lost contact".into()))?;
+                    let f = nav.feel()?.ok_or_else(|| Halt::Failed("wall-sweep: lost contact".into()))?;
                     let res = nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)]);
                     if res.is_err() {
                         st.rule3 += nav.xy_from(k).1;
@@ -287,7 +287,7 @@ fn at_obstacle(nav: &mut Nav, s: &mut State, goal: &SweepGoal, st: &mut SweepSta
                 }
                 // At the window's edge: does the obstacle span the window (Rule 2)?
                 let other = if s.south { edge_hi } else { edge_lo };
-                let f = nav.feel()?.ok_or_else(|| End::Failed("wall-sweep: lost contact".into()))?;
+                let f = nav.feel()?.ok_or_else(|| Halt::Failed("wall-sweep: lost contact".into()))?;
                 let res = nav.follow(side_toward(&f, against), &[Until::Corner, Until::Y(other)]);
                 st.rule3 += nav.xy_from(k).1;
                 let i = res?;
@@ -340,14 +340,14 @@ pub fn navigate_stats(robot: &mut Robot, n_param: f64) -> (Outcome, SweepStats) 
     (out, st)
 }
 
-fn run_wall(robot: &mut Robot, n_param: f64, st: &mut SweepStats) -> Step<()> {
+fn run_wall(robot: &mut Robot, n_param: f64, st: &mut SweepStats) -> HaltOr<()> {
     let (point, normal) = match robot.target() {
         Target::Wall { point, normal } => (p2(point[0], point[1]), p2(normal[0], normal[1])),
         Target::Point(_) => return fail("wall-sweep needs a wall target (§2); use point-to-point for a point"),
     };
     let start = robot.position();
     let (frame, pl, dl) = wall_frame(start, point, normal);
-    let mut nav = Nav::new(robot, frame);
+    let mut nav = FramedRobot::new(robot, frame);
     let s = nav.pos();
     // Distance from s to the wall (the paper's n).
     let dist = ((pl.x - s.x) * dl.x + (pl.y - s.y) * dl.y) / dl.norm();
@@ -365,13 +365,13 @@ fn run_wall(robot: &mut Robot, n_param: f64, st: &mut SweepStats) -> Step<()> {
     if sin_theta >= 1.0 / n.sqrt() {
         // Theorem 2.4, case 1: the greedy east-south path.
         st.tilt_case = 1;
-        greedy(&mut nav, Dir::E, Dir::S, Limits { far, ..Default::default() })?;
+        greedy(&mut nav, Compass::E, Compass::S, Limits { far, ..Default::default() })?;
         return fail("greedy east-south path ended without reaching the wall");
     }
     // Case 2: sweep until (x0, −W/2) is on or beyond the wall, then the greedy east-south path.
     st.tilt_case = 2;
     sweep(&mut nav, n, s.y, SweepGoal { x_goal: None, tilt: Some((c0, k)) }, far, st)?;
-    greedy(&mut nav, Dir::E, Dir::S, Limits { far, ..Default::default() })?;
+    greedy(&mut nav, Compass::E, Compass::S, Limits { far, ..Default::default() })?;
     fail("greedy east-south path ended without reaching the wall")
 }
 

@@ -3,7 +3,7 @@
 mod common;
 use mapless_core::geom::p2;
 use mapless_core::robot::Robot;
-use mapless_core::strategies::blocks::{doubling_corner, greedy, is_monotone_se, Dir, Frame, Limits, Mv, Nav};
+use mapless_core::strategies::kit::{doubling_corner, greedy, is_monotone_se, Compass, Frame, Limits, MoveEnd, FramedRobot};
 use mapless_core::world::{Budget, World};
 use mapless_core::*;
 
@@ -17,13 +17,13 @@ fn one_rect(lo: f64, hi: f64) -> Scene {
 }
 
 /// Walk from the contact point to a corner; returns (walked, nearest corner distance).
-fn doubling_cost(lo: f64, hi: f64, first: Dir) -> (f64, f64) {
+fn doubling_cost(lo: f64, hi: f64, first: Compass) -> (f64, f64) {
     let s = one_rect(lo, hi);
     let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
     let mut r = Robot::new(&mut w);
-    let mut nav = Nav::new(&mut r, Frame::IDENTITY);
+    let mut nav = FramedRobot::new(&mut r, Frame::IDENTITY);
     match nav.move_to(p2(10.0, 0.0)).unwrap() {
-        Mv::Contact(_) => {}
+        MoveEnd::Contact(_) => {}
         other => panic!("expected a contact, got {other:?}"),
     }
     let w0 = nav.walked();
@@ -45,7 +45,7 @@ fn doubling_walk_costs_at_most_9d_plus_2() {
     while d <= 1000.0 {
         for far_mul in [1.0, 1.5, 3.0, 100.0] {
             for near_north in [false, true] {
-                for first in [Dir::N, Dir::S] {
+                for first in [Compass::N, Compass::S] {
                     let far = (d * far_mul).max(d);
                     let (lo, hi) = if near_north { (-far, d) } else { (-d, far) };
                     let (walked, dd) = doubling_cost(lo, hi, first);
@@ -62,7 +62,7 @@ fn doubling_walk_costs_at_most_9d_plus_2() {
         let d = (rng.range(-6.0, 7.0)).exp2();
         let far = d * rng.range(1.0, 50.0);
         let (lo, hi) = if rng.f() < 0.5 { (-far, d) } else { (-d, far) };
-        let first = if rng.f() < 0.5 { Dir::N } else { Dir::S };
+        let first = if rng.f() < 0.5 { Compass::N } else { Compass::S };
         let (walked, dd) = doubling_cost(lo, hi, first);
         assert!(walked <= 9.0 * dd + 2.0 + 1e-9, "random d={dd}: walked {walked} > 9d+2");
         cases += 1;
@@ -76,9 +76,9 @@ fn doubling_walk_respects_caps() {
     let s = one_rect(lo, hi);
     let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
     let mut r = Robot::new(&mut w);
-    let mut nav = Nav::new(&mut r, Frame::IDENTITY);
+    let mut nav = FramedRobot::new(&mut r, Frame::IDENTITY);
     nav.move_to(p2(10.0, 0.0)).unwrap();
-    let c = doubling_corner(&mut nav, Dir::S, [5.0, 7.0]).unwrap();
+    let c = doubling_corner(&mut nav, Compass::S, [5.0, 7.0]).unwrap();
     assert!(c.is_none());
     let y = nav.pos().y;
     assert!((y + 5.0).abs() < 1e-9 || (y - 7.0).abs() < 1e-9, "stopped at y = {y}");
@@ -92,12 +92,12 @@ fn greedy_paths_are_monotone_in_every_frame() {
             for sensor in [SensorKind::Vision, SensorKind::Tactile] {
                 let mut w = World::new(&s, sensor, Budget { max_distance: 1e7, max_motions: 1_000_000 }).unwrap();
                 let mut r = Robot::new(&mut w);
-                let mut nav = Nav::new(&mut r, f);
+                let mut nav = FramedRobot::new(&mut r, f);
                 let p = nav.pos();
-                let g = greedy(&mut nav, Dir::E, Dir::S, Limits { a: Some(p.x + 25.0), b: Some(-p.y + 25.0), path: None, far: 0.0 });
+                let g = greedy(&mut nav, Compass::E, Compass::S, Limits { a: Some(p.x + 25.0), b: Some(-p.y + 25.0), path: None, far: 0.0 });
                 let g = match g {
                     Ok(g) => g,
-                    Err(mapless_core::strategies::blocks::End::Reached) => continue,
+                    Err(mapless_core::strategies::kit::Halt::Reached) => continue,
                     Err(e) => panic!("seed {seed} {f:?}: {e:?}"),
                 };
                 // East-south: x never decreases, y never increases.
@@ -109,15 +109,15 @@ fn greedy_paths_are_monotone_in_every_frame() {
     }
 }
 
-fn dir_of(v: mapless_core::P2) -> Dir {
+fn dir_of(v: mapless_core::P2) -> Compass {
     if v.x > 0.5 {
-        Dir::E
+        Compass::E
     } else if v.x < -0.5 {
-        Dir::W
+        Compass::W
     } else if v.y > 0.5 {
-        Dir::N
+        Compass::N
     } else {
-        Dir::S
+        Compass::S
     }
 }
 
@@ -132,9 +132,9 @@ fn doubling_walk_from_a_corner_in_every_frame() {
                 let s = one_rect(lo, hi);
                 let mut w = World::new(&s, SensorKind::Tactile, Budget { max_distance: 1e9, max_motions: 1_000_000 }).unwrap();
                 let mut r = Robot::new(&mut w);
-                let mut nav = Nav::new(&mut r, f);
+                let mut nav = FramedRobot::new(&mut r, f);
                 let q = f.to_local(p2(10.0, 0.0));
-                assert!(matches!(nav.move_to(q).unwrap(), Mv::Contact(_)));
+                assert!(matches!(nav.move_to(q).unwrap(), MoveEnd::Contact(_)));
                 let w0 = nav.walked();
                 let first = dir_of(f.to_local(first_world));
                 let c = doubling_corner(&mut nav, first, [f64::INFINITY, f64::INFINITY]).unwrap().unwrap();
@@ -156,7 +156,7 @@ fn doubling_walk_from_a_corner_in_every_frame() {
 /// a bar whose bottom is on that line, that read as entering the bar).
 #[test]
 fn first_hit_of_an_axis_parallel_motion_is_exact() {
-    use mapless_core::strategies::blocks::first_hit;
+    use mapless_core::strategies::kit::first_hit;
     let mut checked = 0;
     for i in 0..400 {
         let yb = 0.5 + (i as f64) * 0.0123456789; // the path's horizontal line

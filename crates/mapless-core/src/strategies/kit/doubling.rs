@@ -1,0 +1,69 @@
+//! The doubling walk to a corner (§5, after Baeza-Yates, Culberson and Rawlins).
+
+use super::frame::Compass;
+use super::framed_robot::{side_toward, FramedRobot};
+use super::halt::{fail, Halt, HaltOr};
+use crate::world::{Side, Until};
+
+
+/// A corner found by the doubling walk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Corner {
+    /// Which way along the edge it lies from the start point.
+    pub dir: Compass,
+    /// Its distance from the start point.
+    pub dist: f64,
+    /// The side the robot followed to get there (continuing on it turns the corner).
+    pub side: Side,
+}
+
+/// Baeza-Yates, Culberson and Rawlins' doubling walk to a corner of the edge the robot
+/// touches (§5): walk 1 unit one way, turn back and walk 2 past the start, then 4 past it the
+/// first way, ..., 2^(i−1) past it on the i-th leg, until a corner is reached; at most 9d + 2
+/// for a nearest corner at distance d. `first` is the way of the first leg (it must lie along
+/// the edge). `caps` bound the exploration in the `first` and the opposite direction: once both
+/// sides are explored to their caps without a corner, it returns `None` (the robot stands at the
+/// cap of the last leg). With infinite caps it always finds a corner of a bounded edge.
+///
+/// Choice: the paper's optional "walk an equal distance the other way to make sure this corner
+/// is the nearest" is not done: every caller needs *a* corner within a constant factor of the
+/// nearest (Rule 1 needs one closer than τ; the brute-force path needs one within O(d)).
+pub fn doubling_corner(nav: &mut FramedRobot, first: Compass, caps: [f64; 2]) -> HaltOr<Option<Corner>> {
+    let f = match nav.feel()? {
+        Some(f) => f,
+        None => return fail("doubling walk: not touching an obstacle"),
+    };
+    if f.tangent.dot(first.v()).abs() < 0.5 {
+        return fail("doubling walk: the first direction does not run along the touched edge");
+    }
+    let p = nav.pos();
+    let dirs = [first, first.opp()];
+    let mut explored = [0.0f64, 0.0f64];
+    let mut r = 1.0f64;
+    let mut i = 0usize;
+    loop {
+        if explored[0] >= caps[0] && explored[1] >= caps[1] {
+            return Ok(None);
+        }
+        let k = i % 2;
+        let d = dirs[k];
+        let reach = r.min(caps[k]);
+        if reach > explored[k] {
+            let f = nav.feel()?.ok_or_else(|| Halt::Failed("doubling walk: lost contact".into()))?;
+            let side = side_toward(&f, d);
+            let c = d.coord(p) + reach;
+            let met = nav.follow(side, &[Until::Corner, d.until(c)])?;
+            let at_corner = met == 0 || nav.feel()?.map_or(false, |f| f.at_corner);
+            if at_corner {
+                let dist = (d.coord(nav.pos()) - d.coord(p)).abs();
+                return Ok(Some(Corner { dir: d, dist, side }));
+            }
+            explored[k] = reach;
+        }
+        i += 1;
+        r *= 2.0;
+        if i > 2200 {
+            return fail("doubling walk: no corner found (unbounded edge?)");
+        }
+    }
+}
