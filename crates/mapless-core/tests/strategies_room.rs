@@ -2,93 +2,12 @@
 //! §5): on ≥ 200 seeded rooms per start placement, version and sensor it reaches t, never
 //! penetrates an obstacle, and walks within the bound of the section's proof.
 mod common;
-use mapless_core::robot::Robot;
-use mapless_core::strategies::room_find::{m_of, navigate_stats, RoomStats, Version};
-use mapless_core::world::{Budget, World};
+use common::bounds::*;
+use mapless_core::strategies::room_find::Version;
 use mapless_core::*;
 use serde_json::{json, Map};
 
 const SEEDS: u64 = 200;
-
-/// §3's proof, per top-level iteration, in the frame of the call (t = (N, n), r = N/n):
-/// - Step 1 (non-recursive): the walk along the monotone path (its L1 length, ≤ N + n), the
-///   brute-force path of m·r east plus, for each of at most m·r + 1 obstacles (each ≥ 1 wide)
-///   whose lower end is above the path (so within m below the line), a detour of 2m (vision) or
-///   (9m + 2) + (4m + 1) (tactile: the doubling walk and the way back from the corner it found;
-///   the paper's §5 only says "a constant factor", so 13m + 3 is this implementation's
-///   constant, from the walk's 9d + 2 bound), and the final obstacle's boundary into the
-///   region, 3n (the paper's allowance for the square room; in a rectangular room the paper
-///   allows 5nr for the path and the final obstacle together, and the 3n used here is stricter);
-/// - Steps 2 and 3: n + 2N (two greedy paths, one coordinate non-decreasing over both).
-fn detour(m: f64, tactile: bool) -> f64 {
-    if tactile {
-        13.0 * m + 3.0
-    } else {
-        2.0 * m
-    }
-}
-fn step1_bound(big_n: f64, n: f64, m: f64, tactile: bool) -> f64 {
-    let r = big_n / n;
-    (big_n + n) + m * r + (m * r + 1.0) * detour(m, tactile) + 3.0 * n
-}
-fn steps23_bound(big_n: f64, n: f64) -> f64 {
-    n + 2.0 * big_n
-}
-/// At most 2⌈n/m⌉ iterations advance the path (§3); the implementation's loop counts one more
-/// pass, the last, which finds t on the path (or reached) and only walks there.
-fn iterations_bound(n: f64, m: f64) -> u64 {
-    2 * (n / m).ceil() as u64 + 1
-}
-/// The non-recursive version: iterations × (Step 1 + Steps 2 and 3).
-fn nonrecursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
-    let m = m_of(Version::NonRecursive, n);
-    iterations_bound(n, m) as f64 * (step1_bound(big_n, n, m, tactile) + steps23_bound(big_n, n))
-}
-/// The recursive version: the paper's recurrence T(n, r) ≤ 2⌈n/m⌉ [T(m, r) + 8nr] (§3, with
-/// Step 1's walk, final obstacle and Steps 2-3 as above instead of the rounded 8nr), evaluated
-/// numerically rather than through the closed form c·n·2^√(3 log n) (c = 16(2 + √2)), which is
-/// far looser at these sizes; base case n ≤ 8: the brute-force path, costed like Step 1 with
-/// m = n.
-fn recursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
-    let r = big_n / n;
-    if n <= 8.0 {
-        return step1_bound(big_n, n, n, tactile) + steps23_bound(big_n, n);
-    }
-    let m = m_of(Version::Recursive, n);
-    let per = recursive_bound(m * r, m, tactile) + (big_n + n) + 3.0 * n + steps23_bound(big_n, n);
-    iterations_bound(n, m) as f64 * per
-}
-
-/// The per-iteration and iteration-count claims of the proof, on the statistics of one run.
-/// Returns the fractions used: iterations, Steps 2+3, Step 1 of their bounds.
-fn check_iterations(name: &str, st: &RoomStats, version: Version, tactile: bool) -> [f64; 3] {
-    let (big_n, n, m) = (st.n_long, st.n_short, st.m);
-    assert!(st.top_iterations <= iterations_bound(n, m), "{name}: {} iterations > 2⌈n/m⌉ + 1 ({st:?})", st.top_iterations);
-    assert!(st.max_steps23 <= steps23_bound(big_n, n) * (1.0 + 1e-9), "{name}: Steps 2+3 walked {} > n + 2N ({st:?})", st.max_steps23);
-    // Step 1: non-recursive as above; recursive: the walk along the path, the recursive call
-    // T(m, r) (the recurrence below), and the final obstacle (§3: "2n ... T(m) ... 3n").
-    let b = match version {
-        Version::NonRecursive => step1_bound(big_n, n, m, tactile),
-        Version::Recursive => (big_n + n) + recursive_bound(m * big_n / n, m, tactile) + 3.0 * n,
-    };
-    assert!(st.max_step1 <= b * (1.0 + 1e-9), "{name}: Step 1 walked {} > {b} ({st:?})", st.max_step1);
-    [
-        st.top_iterations as f64 / iterations_bound(n, m) as f64,
-        st.max_steps23 / steps23_bound(big_n, n),
-        st.max_step1 / b,
-    ]
-}
-
-fn run_room(scene: &Scene, sensor: SensorKind, v: Version) -> (bool, String, f64, Vec<(f64, f64)>, RoomStats) {
-    let n = scene.n();
-    let mut w = World::new(scene, sensor, Budget { max_distance: 1e4 + 1e3 * n.powf(1.5), max_motions: 5_000_000 }).unwrap();
-    let (out, st) = {
-        let mut r = Robot::new(&mut w);
-        navigate_stats(&mut r, v, 0.0)
-    };
-    (w.reached(), out.reason(), w.walked(), w.trace().iter().map(|p| (p.x, p.y)).collect(), st)
-}
-
 fn evidence(start: &str, version: Version) {
     let mut params = Map::new();
     params.insert("start".into(), json!(start));

@@ -2,81 +2,12 @@
 //! per family and sensor it reaches the wall, never penetrates an obstacle (the independent
 //! validator), and walks within the proofs' bounds, with the constants written out.
 mod common;
+use common::bounds::*;
 use mapless_core::geom::p2;
-use mapless_core::robot::Robot;
-use mapless_core::strategies::wall_sweep::{navigate_stats, SweepStats};
-use mapless_core::world::{Budget, World};
 use mapless_core::*;
 use serde_json::{json, Map, Value};
 
 const SEEDS: u64 = 200;
-
-fn budget(n: f64) -> Budget {
-    Budget { max_distance: 1e3 + 200.0 * n.powf(1.5) + 100.0 * n, max_motions: 2_000_000 }
-}
-
-struct Run {
-    reached: bool,
-    reason: String,
-    walked: f64,
-    trace: Vec<(f64, f64)>,
-    st: SweepStats,
-}
-
-fn run_sweep(scene: &Scene, sensor: SensorKind) -> Run {
-    let mut w = World::new(scene, sensor, budget(scene.n())).unwrap();
-    let (out, st) = {
-        let mut r = Robot::new(&mut w);
-        navigate_stats(&mut r, 0.0)
-    };
-    Run {
-        reached: w.reached(),
-        reason: out.reason(),
-        walked: w.walked(),
-        trace: w.trace().iter().map(|p| (p.x, p.y)).collect(),
-        st,
-    }
-}
-
-/// Theorem 2.1's three components, each against its bound from the proof:
-/// (1) horizontal = n ≤ W_f√n (the robot never walks west, W_f ≥ n);
-/// (2) Rule 1 vertical ≤ 2nτ_f (at most n obstacles, each ≥ 1 wide, each passed within 2τ);
-/// (3) Rule 3 vertical ≤ Σ_W (⌊√n⌋ + 2)·W ≤ 2W_f(√n + 2) (at most √n + 1 complete sweeps and a
-///     partial one per window, each ≤ W; windows double). Tactile: each sweep may also walk back
-///     across the window to test Rule 2: ≤ 4W_f(√n + 3).
-/// Tactile search (§5): ≤ 9τ_f + 2 per contact (the doubling walk, capped at τ).
-fn check_theorem_2_1(name: &str, n: f64, r: &Run, sensor: SensorKind) {
-    let st = &r.st;
-    let (wf, tf, sq) = (st.w_final, st.tau_final, n.sqrt());
-    let eps = 1e-6 * (1.0 + r.walked);
-    assert!(st.horizontal <= n + eps, "{name}: horizontal {} > n = {n}", st.horizontal);
-    assert!(st.rule1 <= 2.0 * n * tf + eps, "{name}: Rule 1 vertical {} > 2nτ_f = {}", st.rule1, 2.0 * n * tf);
-    let r3 = if sensor == SensorKind::Vision { 2.0 * wf * (sq + 2.0) } else { 4.0 * wf * (sq + 3.0) };
-    assert!(st.rule3 <= r3 + eps, "{name}: Rule 3 vertical {} > {r3}", st.rule3);
-    let search = st.contacts as f64 * (9.0 * tf + 2.0);
-    assert!(st.search <= search + eps, "{name}: search {} > {search}", st.search);
-    let sum = st.horizontal + st.rule1 + st.rule3 + st.search;
-    assert!((sum - r.walked).abs() <= 1e-6 * r.walked.max(1.0), "{name}: components {sum} ≠ walked {}", r.walked);
-    if sensor == SensorKind::Vision {
-        // The whole: n + 2W_f√n + 2W_f(√n+2) ≤ (5 + 4/√n)·W_f√n.
-        assert!(r.walked <= (5.0 + 4.0 / sq) * wf * sq + eps, "{name}: walked {} > (5+4/√n)W_f√n", r.walked);
-    }
-}
-
-/// Theorem 2.2: d(S) ≥ n, and d(S) ≥ c·W_f: W_f = n gives c = 1; a Rule-2 doubling (an obstacle
-/// past both sides of the window W_f/2 around the start's line) gives d ≥ W_f/4; √n + 1 sweeps
-/// of the window W = W_f/2 give d ≥ min(W/2 − τ, τ√n) = W_f(1/4 − 1/(2√n)).
-fn check_theorem_2_2(name: &str, n: f64, d: f64, st: &SweepStats) -> f64 {
-    let wf = st.w_final;
-    let c = match st.last_doubling {
-        "initial" => 1.0,
-        "rule2" => 0.25,
-        _ => 0.25 - 0.5 / n.sqrt(),
-    };
-    assert!(d >= n * (1.0 - 1e-9), "{name}: d(S) = {d} < n = {n}");
-    assert!(d >= c * wf * (1.0 - 1e-9), "{name}: d(S) = {d} < {c}·W_f = {} ({})", c * wf, st.last_doubling);
-    d / wf
-}
 
 fn family_evidence(family: &str, params: Map<String, Value>) {
     let t0 = std::time::Instant::now();

@@ -6,6 +6,8 @@
 //! world's event-by-predicate method.
 #![allow(dead_code)]
 
+pub mod bounds;
+pub mod lattice;
 pub mod scenes;
 
 use mapless_core::{Obstacle, Scene, Shape};

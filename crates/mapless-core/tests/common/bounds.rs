@@ -1,0 +1,222 @@
+//! The proofs' bounds with their constants written out, shared by the evidence tests
+//! (strategies_wall, strategies_room, strategies_p2p, lattice): each strategy run with its own
+//! statistics, and the inequality of each part of the proof checked on them.
+use mapless_core::robot::Robot;
+use mapless_core::strategies::point_to_point::P2pStats;
+use mapless_core::strategies::room_find::{m_of, RoomStats, Version};
+use mapless_core::strategies::wall_sweep::SweepStats;
+use mapless_core::world::{Budget, World};
+use mapless_core::*;
+
+// ---- §2, wall-sweep (Theorems 2.1, 2.2)
+
+pub fn budget(n: f64) -> Budget {
+    Budget { max_distance: 1e3 + 200.0 * n.powf(1.5) + 100.0 * n, max_motions: 2_000_000 }
+}
+
+pub struct Run {
+    pub reached: bool,
+    pub reason: String,
+    pub walked: f64,
+    pub trace: Vec<(f64, f64)>,
+    pub st: SweepStats,
+}
+
+pub fn run_sweep(scene: &Scene, sensor: SensorKind) -> Run {
+    let mut w = World::new(scene, sensor, budget(scene.n())).unwrap();
+    let (out, st) = {
+        let mut r = Robot::new(&mut w);
+        mapless_core::strategies::wall_sweep::navigate_stats(&mut r, 0.0)
+    };
+    Run {
+        reached: w.reached(),
+        reason: out.reason(),
+        walked: w.walked(),
+        trace: w.trace().iter().map(|p| (p.x, p.y)).collect(),
+        st,
+    }
+}
+
+/// Theorem 2.1's bound on the whole walk: the sum of the component bounds checked below,
+/// n + 2nτ_f + (vision) 2W_f(√n + 2) or (tactile) 4W_f(√n + 3) + contacts·(9τ_f + 2).
+pub fn sweep_bound(n: f64, r: &Run, sensor: SensorKind) -> f64 {
+    let (wf, tf, sq) = (r.st.w_final, r.st.tau_final, n.sqrt());
+    let r3 = if sensor == SensorKind::Vision { 2.0 * wf * (sq + 2.0) } else { 4.0 * wf * (sq + 3.0) };
+    let search = if sensor == SensorKind::Vision { 0.0 } else { r.st.contacts as f64 * (9.0 * tf + 2.0) };
+    n + 2.0 * n * tf + r3 + search
+}
+
+/// Theorem 2.1's three components, each against its bound from the proof:
+/// (1) horizontal = n ≤ W_f√n (the robot never walks west, W_f ≥ n);
+/// (2) Rule 1 vertical ≤ 2nτ_f (at most n obstacles, each ≥ 1 wide, each passed within 2τ);
+/// (3) Rule 3 vertical ≤ Σ_W (⌊√n⌋ + 2)·W ≤ 2W_f(√n + 2) (at most √n + 1 complete sweeps and a
+///     partial one per window, each ≤ W; windows double). Tactile: each sweep may also walk back
+///     across the window to test Rule 2: ≤ 4W_f(√n + 3).
+/// Tactile search (§5): ≤ 9τ_f + 2 per contact (the doubling walk, capped at τ).
+pub fn check_theorem_2_1(name: &str, n: f64, r: &Run, sensor: SensorKind) {
+    let st = &r.st;
+    let (wf, tf, sq) = (st.w_final, st.tau_final, n.sqrt());
+    let eps = 1e-6 * (1.0 + r.walked);
+    assert!(st.horizontal <= n + eps, "{name}: horizontal {} > n = {n}", st.horizontal);
+    assert!(st.rule1 <= 2.0 * n * tf + eps, "{name}: Rule 1 vertical {} > 2nτ_f = {}", st.rule1, 2.0 * n * tf);
+    let r3 = if sensor == SensorKind::Vision { 2.0 * wf * (sq + 2.0) } else { 4.0 * wf * (sq + 3.0) };
+    assert!(st.rule3 <= r3 + eps, "{name}: Rule 3 vertical {} > {r3}", st.rule3);
+    let search = st.contacts as f64 * (9.0 * tf + 2.0);
+    assert!(st.search <= search + eps, "{name}: search {} > {search}", st.search);
+    let sum = st.horizontal + st.rule1 + st.rule3 + st.search;
+    assert!((sum - r.walked).abs() <= 1e-6 * r.walked.max(1.0), "{name}: components {sum} ≠ walked {}", r.walked);
+    if sensor == SensorKind::Vision {
+        // The whole: n + 2W_f√n + 2W_f(√n+2) ≤ (5 + 4/√n)·W_f√n.
+        assert!(r.walked <= (5.0 + 4.0 / sq) * wf * sq + eps, "{name}: walked {} > (5+4/√n)W_f√n", r.walked);
+    }
+}
+
+/// Theorem 2.2: d(S) ≥ n, and d(S) ≥ c·W_f: W_f = n gives c = 1; a Rule-2 doubling (an obstacle
+/// past both sides of the window W_f/2 around the start's line) gives d ≥ W_f/4; √n + 1 sweeps
+/// of the window W = W_f/2 give d ≥ min(W/2 − τ, τ√n) = W_f(1/4 − 1/(2√n)).
+pub fn check_theorem_2_2(name: &str, n: f64, d: f64, st: &SweepStats) -> f64 {
+    let wf = st.w_final;
+    let c = match st.last_doubling {
+        "initial" => 1.0,
+        "rule2" => 0.25,
+        _ => 0.25 - 0.5 / n.sqrt(),
+    };
+    assert!(d >= n * (1.0 - 1e-9), "{name}: d(S) = {d} < n = {n}");
+    assert!(d >= c * wf * (1.0 - 1e-9), "{name}: d(S) = {d} < {c}·W_f = {} ({})", c * wf, st.last_doubling);
+    d / wf
+}
+
+// ---- §3, room-find (Theorems 3.1, 3.2)
+
+
+/// §3's proof, per top-level iteration, in the frame of the call (t = (N, n), r = N/n):
+/// - Step 1 (non-recursive): the walk along the monotone path (its L1 length, ≤ N + n), the
+///   brute-force path of m·r east plus, for each of at most m·r + 1 obstacles (each ≥ 1 wide)
+///   whose lower end is above the path (so within m below the line), a detour of 2m (vision) or
+///   (9m + 2) + (4m + 1) (tactile: the doubling walk and the way back from the corner it found;
+///   the paper's §5 only says "a constant factor", so 13m + 3 is this implementation's
+///   constant, from the walk's 9d + 2 bound), and the final obstacle's boundary into the
+///   region, 3n (the paper's allowance for the square room; in a rectangular room the paper
+///   allows 5nr for the path and the final obstacle together, and the 3n used here is stricter);
+/// - Steps 2 and 3: n + 2N (two greedy paths, one coordinate non-decreasing over both).
+pub fn detour(m: f64, tactile: bool) -> f64 {
+    if tactile {
+        13.0 * m + 3.0
+    } else {
+        2.0 * m
+    }
+}
+pub fn step1_bound(big_n: f64, n: f64, m: f64, tactile: bool) -> f64 {
+    let r = big_n / n;
+    (big_n + n) + m * r + (m * r + 1.0) * detour(m, tactile) + 3.0 * n
+}
+pub fn steps23_bound(big_n: f64, n: f64) -> f64 {
+    n + 2.0 * big_n
+}
+/// At most 2⌈n/m⌉ iterations advance the path (§3); the implementation's loop counts one more
+/// pass, the last, which finds t on the path (or reached) and only walks there.
+pub fn iterations_bound(n: f64, m: f64) -> u64 {
+    2 * (n / m).ceil() as u64 + 1
+}
+/// The non-recursive version: iterations × (Step 1 + Steps 2 and 3).
+pub fn nonrecursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
+    let m = m_of(Version::NonRecursive, n);
+    iterations_bound(n, m) as f64 * (step1_bound(big_n, n, m, tactile) + steps23_bound(big_n, n))
+}
+/// The recursive version: the paper's recurrence T(n, r) ≤ 2⌈n/m⌉ [T(m, r) + 8nr] (§3, with
+/// Step 1's walk, final obstacle and Steps 2-3 as above instead of the rounded 8nr), evaluated
+/// numerically rather than through the closed form c·n·2^√(3 log n) (c = 16(2 + √2)), which is
+/// far looser at these sizes; base case n ≤ 8: the brute-force path, costed like Step 1 with
+/// m = n.
+pub fn recursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
+    let r = big_n / n;
+    if n <= 8.0 {
+        return step1_bound(big_n, n, n, tactile) + steps23_bound(big_n, n);
+    }
+    let m = m_of(Version::Recursive, n);
+    let per = recursive_bound(m * r, m, tactile) + (big_n + n) + 3.0 * n + steps23_bound(big_n, n);
+    iterations_bound(n, m) as f64 * per
+}
+
+/// The per-iteration and iteration-count claims of the proof, on the statistics of one run.
+/// Returns the fractions used: iterations, Steps 2+3, Step 1 of their bounds.
+pub fn check_iterations(name: &str, st: &RoomStats, version: Version, tactile: bool) -> [f64; 3] {
+    let (big_n, n, m) = (st.n_long, st.n_short, st.m);
+    assert!(st.top_iterations <= iterations_bound(n, m), "{name}: {} iterations > 2⌈n/m⌉ + 1 ({st:?})", st.top_iterations);
+    assert!(st.max_steps23 <= steps23_bound(big_n, n) * (1.0 + 1e-9), "{name}: Steps 2+3 walked {} > n + 2N ({st:?})", st.max_steps23);
+    // Step 1: non-recursive as above; recursive: the walk along the path, the recursive call
+    // T(m, r) (the recurrence below), and the final obstacle (§3: "2n ... T(m) ... 3n").
+    let b = match version {
+        Version::NonRecursive => step1_bound(big_n, n, m, tactile),
+        Version::Recursive => (big_n + n) + recursive_bound(m * big_n / n, m, tactile) + 3.0 * n,
+    };
+    assert!(st.max_step1 <= b * (1.0 + 1e-9), "{name}: Step 1 walked {} > {b} ({st:?})", st.max_step1);
+    [
+        st.top_iterations as f64 / iterations_bound(n, m) as f64,
+        st.max_steps23 / steps23_bound(big_n, n),
+        st.max_step1 / b,
+    ]
+}
+
+pub fn run_room(scene: &Scene, sensor: SensorKind, v: Version) -> (bool, String, f64, Vec<(f64, f64)>, RoomStats) {
+    let n = scene.n();
+    let mut w = World::new(scene, sensor, Budget { max_distance: 1e4 + 1e3 * n.powf(1.5), max_motions: 5_000_000 }).unwrap();
+    let (out, st) = {
+        let mut r = Robot::new(&mut w);
+        mapless_core::strategies::room_find::navigate_stats(&mut r, v, 0.0)
+    };
+    (w.reached(), out.reason(), w.walked(), w.trace().iter().map(|p| (p.x, p.y)).collect(), st)
+}
+
+// ---- §4, point-to-point (Theorem 4.1)
+
+pub fn run_p2p(scene: &Scene, sensor: SensorKind, v: Version) -> (bool, String, f64, Vec<(f64, f64)>, P2pStats) {
+    let n = scene.n();
+    let mut w = World::new(scene, sensor, Budget { max_distance: 1e4 + 1e3 * n.powf(1.5), max_motions: 5_000_000 }).unwrap();
+    let (out, st) = {
+        let mut r = Robot::new(&mut w);
+        mapless_core::strategies::point_to_point::navigate_stats(&mut r, v)
+    };
+    (w.reached(), out.reason(), w.walked(), w.trace().iter().map(|p| (p.x, p.y)).collect(), st)
+}
+
+/// Theorem 4.1's accounting, phase by phase:
+/// 1. the greedy ⟨+x,+y⟩ path to s' is monotone: ≤ |Δx| + |Δy| ≤ √2·n;
+/// 2. the sweep from s' to t's line: Theorem 2.1 with its own n' (distance from s' to the line):
+///    vision ≤ (5 + 4/√n')·W_f√n'; tactile ≤ n' + 2n'τ_f + 4W_f(√n'+3) + contacts·(9τ_f + 2);
+/// 3. the greedy ⟨−y,−x⟩ path back: ≤ (y0 − n) + (n − x0) ≤ W_f/2 + n';
+/// 4. the room of Theorem 3.2 on the rectangle N × n'' it leaves (N ≥ n''):
+///    ≤ c·N·2^√(3 log n'') with c = 16(2 + √2) (tactile: 13c, §5's constant factor);
+/// and d(S) ≥ max(n, c₂·W_f − |s s'|) with Theorem 2.2's c₂ for the sweep.
+pub fn check_theorem_4_1(name: &str, n: f64, d: f64, walked: f64, st: &P2pStats, tactile: bool) {
+    let eps = 1e-6 * walked.max(1.0);
+    assert!(st.greedy1 <= 2f64.sqrt() * n + eps, "{name}: greedy to s' walked {} > √2·n", st.greedy1);
+    let total = st.greedy1 + st.sweep + st.greedy2 + st.room;
+    assert!((total - walked).abs() <= 1e-6 * walked.max(1.0), "{name}: phases {total} ≠ walked {walked}");
+    assert!(d >= n * (1.0 - 1e-9), "{name}: d(S) = {d} < n");
+    let ss = &st.sweep_stats;
+    if ss.n == 0.0 {
+        return; // reached t on the way to s'
+    }
+    let (wf, tf, n1) = (ss.w_final, ss.tau_final, ss.n);
+    let sq = n1.sqrt();
+    let sweep_b = if tactile {
+        n1 + 2.0 * n1 * tf + 4.0 * wf * (sq + 3.0) + ss.contacts as f64 * (9.0 * tf + 2.0)
+    } else {
+        (5.0 + 4.0 / sq) * wf * sq
+    };
+    assert!(st.sweep <= sweep_b + eps, "{name}: sweep walked {} > {sweep_b}", st.sweep);
+    assert!(st.greedy2 <= wf / 2.0 + n1 + eps, "{name}: greedy back walked {} > W_f/2 + n'", st.greedy2);
+    let (a, b) = st.room_size;
+    let (big, small) = (a.max(b), a.min(b).max(2.0));
+    let c = 16.0 * (2.0 + 2f64.sqrt()) * if tactile { 13.0 } else { 1.0 };
+    let room_b = c * big.max(1.0) * 2f64.powf((3.0 * small.log2()).sqrt());
+    assert!(st.room <= room_b + eps, "{name}: room walked {} > {room_b}", st.room);
+    let c2 = match ss.last_doubling {
+        "initial" => 1.0,
+        "rule2" => 0.25,
+        _ => 0.25 - 0.5 / sq,
+    };
+    let lower = c2 * wf - st.greedy1;
+    assert!(d >= lower * (1.0 - 1e-9), "{name}: d(S) = {d} < c₂·W_f − |ss'| = {lower}");
+}
