@@ -33,7 +33,7 @@
 
 use super::kit::{
     brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, outcome_of, path_at_x, path_at_y, tol_at, walk_path, BruteEnd,
-    Compass, Halt, Frame, GreedyEnd, Limits, FramedRobot, PathPos, RegionEnd, HaltOr,
+    Compass, Halt, Frame, GreedyEnd, Limits, FramedRobot, MoveEnd, PathPos, RegionEnd, HaltOr,
 };
 use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
@@ -261,6 +261,9 @@ impl Room {
                 match h.end {
                     GreedyEnd::ALimit => {
                         if h.border_only && !nav.vision() {
+                            if reach_along_edge(nav, t)? {
+                                return arrive(nav, t);
+                            }
                             return Ok(RoomEnd::OnObstacle);
                         }
                     }
@@ -277,6 +280,9 @@ impl Room {
                 let newp = match h.end {
                     GreedyEnd::ALimit => {
                         if h.border_only && !nav.vision() {
+                            if reach_along_edge(nav, t)? {
+                                return arrive(nav, t);
+                            }
                             return Ok(RoomEnd::OnObstacle);
                         }
                         rev
@@ -298,10 +304,12 @@ impl Room {
     }
 
     /// Vision: is the robot on an obstacle that contains t? (Tactile answers `false`; it relies
-    /// on Step 1 and Step 3's criteria.)
+    /// on Step 1 and Step 3's criteria.) Tie: "contains" is strict (§3's t̃ "inside an
+    /// obstacle"): a t on the rectangle's boundary is a point the robot can stand on, and the
+    /// call goes on to reach it.
     fn on_obstacle_containing(&self, nav: &FramedRobot, t: P2) -> HaltOr<bool> {
         Ok(match nav.feel()? {
-            Some(f) => f.rect.map_or(false, |b| b.contains(t)),
+            Some(f) => f.rect.map_or(false, |b| b.contains_strictly(t)),
             None => false,
         })
     }
@@ -367,7 +375,7 @@ impl Room {
         let side = match nav.feel()? {
             Some(f) => match f.rect {
                 Some(rect) => {
-                    if rect.contains(t) {
+                    if rect.contains_strictly(t) {
                         return Ok(Some(RoomEnd::OnObstacle));
                     }
                     choose_side(nav.pos(), &rect, &region)
@@ -418,6 +426,23 @@ fn choose_side(p: P2, rect: &Aabb, region: &Aabb) -> Side {
 /// walking east on it (the side that walks east).
 fn continue_side(_nav: &FramedRobot, f: &super::kit::LocalContact) -> Side {
     super::kit::side_toward(f, Compass::E)
+}
+
+/// Tactile, Step 3's "followed the border of a single obstacle" criterion, tie case: the robot
+/// stopped on t's row or column (exactly: contacts and `Until` stops on axis-parallel edges are
+/// exact), so t is either inside the obstacle or on the edge the robot stands on. It tries the
+/// straight motion to t along that edge: arriving means t is on the boundary (§3's "containing"
+/// is strict); a blocked first step means t is inside.
+fn reach_along_edge(nav: &mut FramedRobot, t: P2) -> HaltOr<bool> {
+    let p = nav.pos();
+    if p.x != t.x && p.y != t.y {
+        return Ok(false);
+    }
+    match nav.move_to(t)? {
+        MoveEnd::Arrived => Ok(true),
+        MoveEnd::Contact(_) if nav.pos() == p => Ok(false),
+        MoveEnd::Contact(_) => fail("room: blocked part way along the edge towards t"),
+    }
 }
 
 /// The call's target is within the rounding tolerance: step onto it exactly (the world judges

@@ -39,6 +39,11 @@ pub fn brute_force(nav: &mut FramedRobot, a: Compass, goal: f64) -> HaltOr<Brute
             MoveEnd::Arrived => return Ok(BruteEnd::Arrived),
             MoveEnd::Contact(f) => f,
         };
+        // Tie: a contact exactly at the goal coordinate (the goal point on the obstacle's near
+        // edge; contacts on axis-parallel edges are exact) is arrival, not "covered".
+        if a.coord(nav.pos()) >= goal {
+            return Ok(BruteEnd::Arrived);
+        }
         let [u, d] = a.perp();
         let line = u.coord(nav.pos()); // the constant coordinate, read along u
         match &f.rect {
@@ -57,7 +62,11 @@ pub fn brute_force(nav: &mut FramedRobot, a: Compass, goal: f64) -> HaltOr<Brute
                     None => return fail("brute-force path: no corner"),
                 };
                 let met = nav.follow(c.side, &[Until::Corner, a.until(goal)])?;
-                if met == 1 {
+                // Tie: the far corner exactly at the goal coordinate puts the goal point on the
+                // far edge, not inside: the way back towards the line is then free (it runs
+                // along that edge), and the robot goes back to the line as at any corner.
+                let back = if u.coord(nav.pos()) < line { u } else { d };
+                if met == 1 && !nav.free_along(back) {
                     return Ok(BruteEnd::Covered);
                 }
                 nav.follow(c.side, &[u.until(line)])?;

@@ -128,6 +128,13 @@ impl<'a, 'w> FramedRobot<'a, 'w> {
         }
     }
 
+    /// Can the robot start moving in direction `d` from where it stands (a local feel, no
+    /// distance walked)?
+    pub fn free_along(&mut self, d: Compass) -> bool {
+        let q = self.frame.to_world(self.pos().add(d.v()));
+        self.robot.free_toward(q)
+    }
+
     /// Straight motion towards q (local).
     pub fn move_to(&mut self, q: P2) -> HaltOr<MoveEnd> {
         match self.robot.move_to(self.frame.to_world(q)) {
