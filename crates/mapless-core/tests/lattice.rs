@@ -91,7 +91,7 @@ fn baselines(t: &mut Tally, scene: &Scene, reachable: Option<bool>, tie: &str) {
                 t.greedy_unreached += 1;
             }
             let bound = scene.n() + r_count * perimeters(scene);
-            if strategy == "bug2" && r.reached {
+            if strategy == "bug2" && r.reached && reachable.is_some() {
                 t.worst(key, r.walked / bound);
             }
             t.check(&name, || {
@@ -154,7 +154,7 @@ fn lattice_wall_sweep() {
                 let name = format!("{} wall-sweep {sensor:?} {:?} [{tie}]", scene.name, scene.touching);
                 let r = run_sweep(&scene, sensor);
                 let b = sweep_bound(n, &r, sensor);
-                if r.reached {
+                if r.reached && reachable.is_some() {
                     t.worst(format!("wall-sweep {}", sensor.name()), r.walked / b);
                 }
                 t.check(&name, || {
@@ -195,7 +195,7 @@ fn lattice_room_find() {
                     Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, tactile),
                     Version::Recursive => recursive_bound(st.n_long, st.n_short, tactile),
                 };
-                if reached {
+                if reached && reachable.is_some() {
                     t.worst(format!("room-find {version:?} {}", sensor.name()), walked / b);
                 }
                 t.check(&name, || {

@@ -54,15 +54,29 @@ impl Strategy for Bug2 {
                 other => return Outcome::Failed(format!("unexpected stop: {other:?}")),
             };
             let dh = h.dist(t);
+            // The m-line as a follow condition: an axis-parallel m-line is the condition on its
+            // coordinate, which the world meets exactly on an axis-parallel edge (a rounded
+            // crossing a hair to one side of x = 0 put the robot under a neighbour's corner).
+            let m_line = if s.x == t.x {
+                Until::X(s.x)
+            } else if s.y == t.y {
+                Until::Y(s.y)
+            } else {
+                Until::Line(s, t)
+            };
             loop {
-                match robot.follow(self.side, &[Until::Point(h), Until::Line(s, t)]) {
+                match robot.follow(self.side, &[Until::Point(h), m_line]) {
                     Stop::Target => return Outcome::Reached,
                     Stop::Budget => return Outcome::Budget("distance or motion budget exhausted".into()),
                     Stop::Met(_, Until::Point(_)) => {
                         return Outcome::Unreachable("went round an obstacle back to the hit point".into())
                     }
-                    Stop::Met(_, Until::Line(..)) => {
+                    Stop::Met(_, Until::Line(..) | Until::X(_) | Until::Y(_)) => {
                         let x = robot.position();
+                        let on_m_line = x.x >= s.x.min(t.x) && x.x <= s.x.max(t.x) && x.y >= s.y.min(t.y) && x.y <= s.y.max(t.y);
+                        if !on_m_line {
+                            continue; // the m-line's line beyond its ends: not a leave point
+                        }
                         // Strictly closer, or the hit point's twin on the far side of a
                         // zero-width wall (the same point: the robot went round the wall's end).
                         let twin = x.dist(h) <= 1e-9 * h.mag();

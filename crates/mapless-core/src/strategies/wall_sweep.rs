@@ -40,7 +40,8 @@
 //!   direction, which is what its proof uses. The Rule 2 test costs at most 2W per sweep, so
 //!   Theorem 2.1 keeps its order.
 
-use super::kit::{doubling_corner, fail, greedy, outcome_of, side_toward, tol_at, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
+use super::kit::{doubling_corner, fail, greedy, outcome_of, side_toward, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
+use crate::world::Side;
 use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
@@ -83,8 +84,10 @@ pub struct SweepStats {
     pub rule1: f64,
     /// (3) vertical walking of Rule 3 (and, tactile, of its Rule-2 test).
     pub rule3: f64,
-    /// Tactile: the doubling walks that decide between the rules.
+    /// Tactile: the doubling walks that decide between the rules, and how many there were (one
+    /// per application of the rules: a contact, and again after each Rule 2 or flip there).
     pub search: f64,
+    pub searches: u64,
     pub contacts: u64,
     pub rule1_count: u64,
     pub rule2_count: u64,
@@ -109,6 +112,7 @@ pub struct SweepGoal {
 }
 
 struct State {
+    n: f64,
     sqrt_n: f64,
     yc: f64,
     w: f64,
@@ -144,7 +148,7 @@ fn cap_x(s: &State, goal: &SweepGoal) -> f64 {
 /// Theorem 2.4 switch point. `far` is how far east to aim when no cap applies.
 pub fn sweep(nav: &mut FramedRobot, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
     let n = n.max(1e-9);
-    let mut s = State { sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
+    let mut s = State { n, sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
     st.n = n;
     st.last_doubling = "initial";
     let k0 = nav.trace_len();
@@ -156,10 +160,11 @@ pub fn sweep(nav: &mut FramedRobot, n: f64, yc: f64, goal: SweepGoal, far: f64, 
 }
 
 fn sweep_inner(nav: &mut FramedRobot, s: &mut State, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
+    let mut last_passed: Option<P2> = None;
     loop {
         let p = nav.pos();
         let cap = cap_x(s, &goal);
-        if p.x >= cap - tol_at(p) {
+        if p.x >= cap {
             return Ok(());
         }
         let q = if cap.is_finite() { p2(cap, p.y) } else { p2(p.x + far, p.y) };
@@ -167,6 +172,10 @@ fn sweep_inner(nav: &mut FramedRobot, s: &mut State, goal: SweepGoal, far: f64, 
             MoveEnd::Arrived => continue,
             MoveEnd::Contact(f) => {
                 st.contacts += 1;
+                if nav.pos() == p && st.contacts > 1 && last_passed == Some(p) {
+                    return fail("wall-sweep: blocked going east where the rules let the robot pass (outside the model of §1.1?)");
+                }
+                last_passed = Some(nav.pos());
                 if f.wall {
                     return fail("wall-sweep: hit the room's walls; §2 assumes an unbounded plane");
                 }
@@ -178,12 +187,27 @@ fn sweep_inner(nav: &mut FramedRobot, s: &mut State, goal: SweepGoal, far: f64, 
     }
 }
 
+/// τ compared exactly: d < τ = W/√n ⟺ d²·n < W² (no square root rounded; d, n and W are input
+/// or exactly derived numbers, so on the lattice every product is exact).
+fn below_tau(d: f64, s: &State) -> bool {
+    d * d * s.n < s.w * s.w
+}
+
 /// Apply Rules 1–3 at the obstacle the robot has just hit, until it can go on east. Returns
 /// true when a goal (the cap) was reached meanwhile.
+///
+/// Ties, each decided by the paper's words (§2) and compared exactly:
+/// - Rule 1 "less than τ": a nearest corner at exactly τ is not Rule 1 ([`below_tau`]);
+/// - Rule 2 "greater than W/2 ... less than −W/2": an obstacle reaching exactly to a window
+///   edge does not extend past it;
+/// - Rule 3 "until either it hits the obstacle's corner or it reaches the window boundary":
+///   a corner exactly on the window edge is the first case (the robot goes on east; no sweep
+///   is counted), since it has reached the corner.
+/// The window edges yc ± W/2 are exact (W = n·2^k, halved).
 fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut SweepStats) -> HaltOr<bool> {
     for _ in 0..100_000 {
         let p = nav.pos();
-        if p.x >= cap_x(s, goal) - tol_at(p) {
+        if p.x >= cap_x(s, goal) {
             return Ok(true);
         }
         let f = match nav.feel()? {
@@ -194,23 +218,19 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
         let (edge_lo, edge_hi) = (s.bot(), s.top());
         match f.rect {
             Some(rect) => {
-                // Vision: the whole rectangle is known.
+                // Vision: the whole rectangle is known; the robot stands on its west edge.
                 let dn = rect.max.y - p.y;
                 let ds = p.y - rect.min.y;
-                if dn.min(ds) < s.tau {
-                    // Rule 1: go round through the nearest corner, back to (x + w, y).
+                if below_tau(dn.min(ds), s) {
+                    // Rule 1: to the nearest corner (tie: north), along the width, back along
+                    // the height to (x + w, y).
                     st.rule1_count += 1;
-                    let via = if dn <= ds { Compass::N } else { Compass::S };
+                    let cy = if dn <= ds { rect.max.y } else { rect.min.y };
                     let k = nav.trace_len();
-                    let cx = cap_x(s, goal);
-                    let mut conds = vec![Until::Y(p.y)];
-                    if cx.is_finite() {
-                        conds.push(Until::X(cx));
-                    }
-                    let res = nav.follow(side_toward(&f, via), &conds);
+                    let via = if dn <= ds { Compass::N } else { Compass::S };
+                    let res = go_round(nav, side_toward(&f, via), p, cy, cap_x(s, goal));
                     st.rule1 += nav.xy_from(k).1;
-                    let i = res?;
-                    return Ok(i == 1);
+                    return res;
                 }
                 if rect.max.y > edge_hi && rect.min.y < edge_lo {
                     // Rule 2.
@@ -220,14 +240,19 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                     s.south = true;
                     continue;
                 }
-                // Rule 3.
+                // Rule 3: to the corner if it lies within the closed window, else to the edge.
                 st.rule3_count += 1;
-                let bound = if s.south { edge_lo } else { edge_hi };
+                let (corner, bound) = if s.south { (rect.min.y, edge_lo) } else { (rect.max.y, edge_hi) };
+                let to_corner = if s.south { corner >= bound } else { corner <= bound };
                 let k = nav.trace_len();
-                let res = nav.follow(side_toward(&f, sweep_dir), &[Until::Corner, Until::Y(bound)]);
+                let res = if p.y == if to_corner { corner } else { bound } {
+                    Ok(0)
+                } else {
+                    nav.follow(side_toward(&f, sweep_dir), &[if to_corner { Until::Corner } else { Until::Y(bound) }])
+                };
                 st.rule3 += nav.xy_from(k).1;
-                let i = res?;
-                if i == 0 {
+                res?;
+                if to_corner {
                     return Ok(false); // at the corner: go on east
                 }
                 end_of_sweep(s, st);
@@ -245,23 +270,20 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                     Ok(None)
                 };
                 st.search += nav.xy_from(k).1;
+                st.searches += 1;
                 let c = c?;
                 if let Some(c) = c {
-                    if c.dist < s.tau {
-                        // Rule 1 through the corner found; back to (x + w, y_hit of this contact).
+                    if below_tau(c.dist, s) {
+                        // Rule 1 through the corner found: along the width to the far corner,
+                        // then back along the height to (x + w, y_hit of this contact).
                         st.rule1_count += 1;
                         let k = nav.trace_len();
                         let cx = cap_x(s, goal);
-                        let mut conds = vec![Until::Y(p.y)];
-                        if cx.is_finite() {
-                            conds.push(Until::X(cx));
-                        }
-                        let res = nav.follow(c.side, &conds);
+                        let res = tactile_round(nav, c.side, p.y, cx);
                         let (_, v) = nav.xy_from(k);
                         st.rule1 += v + c.dist;
                         st.search -= c.dist;
-                        let i = res?;
-                        return Ok(i == 1);
+                        return res;
                     }
                 }
                 // Rule 3 along the sweep direction, from wherever the search left the robot.
@@ -269,8 +291,7 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                 let bound = if s.south { edge_lo } else { edge_hi };
                 let k = nav.trace_len();
                 let here = nav.pos();
-                let tb = tol_at(here);
-                let beyond = if s.south { here.y <= bound + tb } else { here.y >= bound - tb };
+                let beyond = if s.south { here.y <= bound } else { here.y >= bound };
                 let reached_edge = if beyond {
                     true
                 } else {
@@ -281,30 +302,66 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                     }
                     res? == 1
                 };
-                if !reached_edge {
+                // Tie: a corner exactly on the window edge is Rule 3's first case (the way
+                // east is then free).
+                if !reached_edge || nav.free_along(Compass::E) {
                     st.rule3 += nav.xy_from(k).1;
                     return Ok(false);
                 }
-                // At the window's edge: does the obstacle span the window (Rule 2)?
+                // At the window's edge: does the obstacle extend past the other edge (Rule 2)?
                 let other = if s.south { edge_hi } else { edge_lo };
                 let f = nav.feel()?.ok_or_else(|| Halt::Failed("wall-sweep: lost contact".into()))?;
                 let res = nav.follow(side_toward(&f, against), &[Until::Corner, Until::Y(other)]);
                 st.rule3 += nav.xy_from(k).1;
                 let i = res?;
-                if i == 1 {
+                // Tie: "extends past" is strict (Rule 2): reaching the other edge at a corner
+                // (the way east free there) is a corner short of past it.
+                if i == 1 && !nav.free_along(Compass::E) {
                     st.rule2_count += 1;
                     s.double(st, "rule2");
                     s.counter = 0;
                     s.south = true;
                     continue;
                 }
-                // A corner short of the other edge: the sweep is complete (Rule 3, second case).
+                // A corner short of (or on) the other edge: the sweep is complete (Rule 3,
+                // second case), and the robot stands at the corner the next sweep walks to.
                 end_of_sweep(s, st);
                 return Ok(false);
             }
         }
     }
     fail("wall-sweep: the rules did not let the robot pass an obstacle")
+}
+
+/// Vision Rule 1: from p on the west edge to the corner at height `cy` (following on `side`),
+/// then as the tactile robot from its corner ([`tactile_round`]).
+fn go_round(nav: &mut FramedRobot, side: Side, p: P2, cy: f64, cx: f64) -> HaltOr<bool> {
+    if cy != p.y {
+        nav.follow(side, &[Until::Corner])?;
+    }
+    tactile_round(nav, side, p.y, cx)
+}
+
+/// Tactile Rule 1 from the corner the doubling walk reached: along the width to the far corner
+/// (or to the cap `cx`, then true), then back along the height to the contact's height `y`.
+/// Two legs, each stopped by a condition that crosses it (the width leg at the far corner, the
+/// height leg at y), so no `Until::Y` runs along an edge on its own y.
+fn tactile_round(nav: &mut FramedRobot, side: Side, y: f64, cx: f64) -> HaltOr<bool> {
+    let mut conds = vec![Until::Corner];
+    if cx.is_finite() {
+        conds.push(Until::X(cx));
+    }
+    if nav.follow(side, &conds)? == 1 {
+        return Ok(true);
+    }
+    if nav.pos().y == y {
+        return Ok(false);
+    }
+    let mut conds = vec![Until::Y(y)];
+    if cx.is_finite() {
+        conds.push(Until::X(cx));
+    }
+    Ok(nav.follow(side, &conds)? == 1)
 }
 
 fn end_of_sweep(s: &mut State, st: &mut SweepStats) {

@@ -42,7 +42,7 @@ pub fn run_sweep(scene: &Scene, sensor: SensorKind) -> Run {
 pub fn sweep_bound(n: f64, r: &Run, sensor: SensorKind) -> f64 {
     let (wf, tf, sq) = (r.st.w_final, r.st.tau_final, n.sqrt());
     let r3 = if sensor == SensorKind::Vision { 2.0 * wf * (sq + 2.0) } else { 4.0 * wf * (sq + 3.0) };
-    let search = if sensor == SensorKind::Vision { 0.0 } else { r.st.contacts as f64 * (9.0 * tf + 2.0) };
+    let search = if sensor == SensorKind::Vision { 0.0 } else { r.st.searches as f64 * (9.0 * tf + 2.0) };
     n + 2.0 * n * tf + r3 + search
 }
 
@@ -61,7 +61,7 @@ pub fn check_theorem_2_1(name: &str, n: f64, r: &Run, sensor: SensorKind) {
     assert!(st.rule1 <= 2.0 * n * tf + eps, "{name}: Rule 1 vertical {} > 2nτ_f = {}", st.rule1, 2.0 * n * tf);
     let r3 = if sensor == SensorKind::Vision { 2.0 * wf * (sq + 2.0) } else { 4.0 * wf * (sq + 3.0) };
     assert!(st.rule3 <= r3 + eps, "{name}: Rule 3 vertical {} > {r3}", st.rule3);
-    let search = st.contacts as f64 * (9.0 * tf + 2.0);
+    let search = st.searches as f64 * (9.0 * tf + 2.0);
     assert!(st.search <= search + eps, "{name}: search {} > {search}", st.search);
     let sum = st.horizontal + st.rule1 + st.rule3 + st.search;
     assert!((sum - r.walked).abs() <= 1e-6 * r.walked.max(1.0), "{name}: components {sum} ≠ walked {}", r.walked);
@@ -201,7 +201,7 @@ pub fn check_theorem_4_1(name: &str, n: f64, d: f64, walked: f64, st: &P2pStats,
     let (wf, tf, n1) = (ss.w_final, ss.tau_final, ss.n);
     let sq = n1.sqrt();
     let sweep_b = if tactile {
-        n1 + 2.0 * n1 * tf + 4.0 * wf * (sq + 3.0) + ss.contacts as f64 * (9.0 * tf + 2.0)
+        n1 + 2.0 * n1 * tf + 4.0 * wf * (sq + 3.0) + ss.searches as f64 * (9.0 * tf + 2.0)
     } else {
         (5.0 + 4.0 / sq) * wf * sq
     };

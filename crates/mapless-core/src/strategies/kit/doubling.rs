@@ -53,7 +53,10 @@ pub fn doubling_corner(nav: &mut FramedRobot, first: Compass, caps: [f64; 2]) ->
             let side = side_toward(&f, d);
             let c = d.coord(p) + reach;
             let met = nav.follow(side, &[Until::Corner, d.until(c)])?;
-            let at_corner = met == 0 || nav.feel()?.map_or(false, |f| f.at_corner);
+            // Tie: a corner exactly at the leg's end meets both conditions at once. The robot
+            // is at a corner iff the way across the edge, towards the obstacle's side, is free
+            // (it then runs along the next edge; mid-edge it enters the obstacle).
+            let at_corner = met == 0 || nav.feel()?.map_or(false, |f| f.at_corner) || nav.free_along(towards_obstacle(d, side));
             if at_corner {
                 let dist = (d.coord(nav.pos()) - d.coord(p)).abs();
                 return Ok(Some(Corner { dir: d, dist, side }));
@@ -65,5 +68,21 @@ pub fn doubling_corner(nav: &mut FramedRobot, first: Compass, caps: [f64; 2]) ->
         if i > 2200 {
             return fail("doubling walk: no corner found (unbounded edge?)");
         }
+    }
+}
+
+/// The direction from the robot across the boundary into the obstacle, walking in `d` with the
+/// obstacle on `side` (local frame: Left is counter-clockwise of `d`).
+pub fn towards_obstacle(d: Compass, side: Side) -> Compass {
+    let ccw = match d {
+        Compass::E => Compass::N,
+        Compass::N => Compass::W,
+        Compass::W => Compass::S,
+        Compass::S => Compass::E,
+    };
+    if side == Side::Left {
+        ccw
+    } else {
+        ccw.opp()
     }
 }
