@@ -839,6 +839,10 @@ impl World {
             }
             let back = if x == p { prev } else { Some(p) };
             let blocked = match back {
+                // Retracing the way the robot came (q straight back towards where it was): the
+                // motion runs over the path just walked, which was free (both arcs would be the
+                // full turn, and each holds material).
+                Some(bk) if orient_i(x, q, bk) == 0 && same_direction(x, q, bk) => false,
                 Some(bk) => material_in_arc(x, q, bk, &rays, &wedges) && material_in_arc(x, bk, q, &rays, &wedges),
                 None => {
                     // No history: blocked when running along a shared edge.

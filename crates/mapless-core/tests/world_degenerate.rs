@@ -521,3 +521,16 @@ fn oblique_motion_contact_on_an_axis_parallel_edge_is_on_the_edge_line() {
     assert!((x.y - y).abs() < 1e-12, "{x:?} vs {y}");
     no_penetration(&s, &w);
 }
+
+/// Issue 9 (found by the lattice test, room-find in a sealed room): walking back the way the
+/// robot just came, along a rectangle's edge in sealed mode, is free (it was "blocked on a path
+/// believed free": both arcs between the way back and the way in were the full turn).
+#[test]
+fn sealed_retracing_the_last_motion_along_an_edge_is_free() {
+    let s = scene(r#"{"kind":"rect","min":[2,6],"max":[7,7]}"#, [2., 9.], [10., 0.], r#","touching":"sealed""#);
+    let mut w = world(&s, SensorKind::Tactile);
+    assert_eq!(w.move_to(p2(2., 6.)), Stop::Arrived);
+    assert_eq!(w.move_to(p2(2., 9.)), Stop::Arrived);
+    assert_eq!(w.position(), p2(2., 9.));
+    no_penetration(&s, &w);
+}
