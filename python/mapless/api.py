@@ -124,6 +124,13 @@ def optimum(scene: SceneLike) -> Dict[str, Any]:
     return _core.optimum(as_scene(scene).to_json(indent=None))
 
 
+def check(scene: SceneLike, strategy: str) -> List[Dict[str, Any]]:
+    """Which of the strategy's declared preconditions hold on the scene: a list of dicts with
+    ``name``, ``severity`` (``refuse``: :func:`run` raises UnsupportedError; ``assume``: the run
+    goes ahead with ``assumptions_met`` false), ``holds`` and ``detail`` (why not)."""
+    return _core.check(as_scene(scene).to_json(indent=None), strategy)
+
+
 def strategies() -> List[Dict[str, Any]]:
     """Every registered strategy: name, summary, citation, sensors, params (type/default/range)."""
     return _core.strategies()

@@ -226,14 +226,29 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # -- validate -------------------------------------------------------------------------------------
 def _validate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("scenes", metavar="SCENE", nargs="+")
+    p.add_argument("--strategy", metavar="NAME", default=None,
+                   help="also say which of the strategy's preconditions hold (exit 2 when one the strategy cannot run without is broken)")
 
 
 @command("validate", "check scene files; name the place of the first error", _validate_args)
 def cmd_validate(args: argparse.Namespace) -> int:
+    status = EXIT_OK
     for path in args.scenes:
         scene = load_scene(path)
         print(f"{path}: ok ({scene!r})")
-    return EXIT_OK
+        if args.strategy:
+            from .api import check
+
+            try:
+                checked = check(scene, args.strategy)
+            except MaplessError as e:
+                raise CliError(path, str(e)) from None
+            for c in checked:
+                mark = "holds" if c["holds"] else f"BROKEN ({c['severity']}): {c['detail']}"
+                print(f"  {args.strategy} precondition {c['name']}: {mark}")
+                if not c["holds"] and c["severity"] == "refuse":
+                    status = EXIT_USAGE
+    return status
 
 
 # -- strategies -----------------------------------------------------------------------------------

@@ -243,3 +243,15 @@ def test_strategies_declare_typed_params():
 def test_version():
     assert mapless.__version__ == mapless._core.version()
     assert mapless.__version__.count(".") == 2
+
+
+def test_check_says_which_preconditions_hold():
+    import mapless
+
+    scene = mapless.Scene.load(str(EXAMPLES / "room.json"))
+    c = {d["name"]: d for d in mapless.check(scene, "wall-sweep")}
+    assert c["wall-target"]["holds"] is False and c["wall-target"]["severity"] == "refuse"
+    assert c["unit-disc"]["holds"] is True
+    assert not {d["name"]: d["holds"] for d in mapless.check(scene, "room-find")}["oriented-rectangles"]
+    with pytest.raises(mapless.UnsupportedError, match="precondition wall-target"):
+        mapless.run(scene, "wall-sweep")

@@ -203,3 +203,31 @@ def test_cli_table_is_extensible():
         assert cli.main(["hello-test", "you"]) == 0
     finally:
         del cli.COMMANDS["hello-test"]
+
+
+def test_validate_with_a_strategy_names_each_precondition(tmp_path):
+    # wall-sweep on a point target: the precondition it cannot run without is broken (exit 2).
+    r = run_cli("validate", str(EXAMPLES / "room.json"), "--strategy", "wall-sweep")
+    assert r.code == 2, r.out + r.err
+    assert any("precondition wall-target: BROKEN (refuse)" in line for line in r.out_lines), r.out
+    # room-find on a room with its start at a corner, t at the centre, rectangles apart.
+    room = {"format": "mapless/scene@1", "dim": 2, "start": [0, 0], "target": {"kind": "point", "at": [10, 10]},
+            "bounds": {"min": [0, 0], "max": [20, 20]}, "obstacles": [{"kind": "rect", "min": [3, 6], "max": [5, 14]}]}
+    path = tmp_path / "room.json"
+    path.write_text(json.dumps(room))
+    r = run_cli("validate", str(path), "--strategy", "room-find")
+    assert r.code == 0, r.out + r.err
+    lines = [line for line in r.out_lines if "precondition" in line]
+    assert len(lines) == 7 and all(line.endswith(": holds") for line in lines), r.out
+    # The example room has a triangle and a start off the corners.
+    r = run_cli("validate", str(EXAMPLES / "room.json"), "--strategy", "room-find")
+    assert r.code == 2
+    assert any("precondition oriented-rectangles: BROKEN (refuse)" in line for line in r.out_lines), r.out
+    assert any("precondition start-at-corner: BROKEN (assume)" in line for line in r.out_lines), r.out
+
+
+def test_run_refuses_a_scene_outside_the_model_in_one_line():
+    r = run_cli("run", str(EXAMPLES / "room.json"), "--strategy", "wall-sweep")
+    assert r.code == 2
+    assert r.out == ""
+    assert len(r.err.strip().splitlines()) == 1 and "precondition wall-target" in r.err, r.err

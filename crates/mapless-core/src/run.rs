@@ -65,6 +65,8 @@ pub struct RunResult {
     pub trace: Vec<P2>,
     pub reveals: Vec<Reveal>,
     pub assumptions_met: bool,
+    /// The strategy's `Assume` preconditions that the scene breaks (see [`crate::precondition`]).
+    pub assumptions_broken: Vec<String>,
     /// d(S) and its kind, filled by [`RunResult::attach_optimum`].
     pub optimum: Option<Value>,
     /// The scene the run ended in, when an adversary built it.
@@ -94,6 +96,7 @@ impl RunResult {
             "contacts": self.contacts,
             "motions": self.motions,
             "assumptions_met": self.assumptions_met,
+            "assumptions_broken": self.assumptions_broken,
             "trace": self.trace.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
             "reveals": self.reveals.iter().map(|r| json!({"trace_index": r.trace_index, "obstacle": r.obstacle})).collect::<Vec<_>>(),
         });
@@ -143,6 +146,8 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
         )));
     }
     let params = info.resolve(&cfg.params)?;
+    // Preconditions on the scene, before the first motion (the strategy never sees the scene).
+    let assumptions_broken = crate::precondition::gate(info.name, scene, info.preconditions)?;
     let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
     let mut world = World::new(scene, cfg.sensor, budget)?;
     let adversarial = adversary.is_some();
@@ -183,7 +188,8 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
         motions: world.motions(),
         trace: world.trace().to_vec(),
         reveals: world.reveals().to_vec(),
-        assumptions_met: scene.assumptions_met(),
+        assumptions_met: scene.assumptions_met() && assumptions_broken.is_empty(),
+        assumptions_broken,
         optimum: None,
         final_scene: adversarial.then(|| {
             let mut fs = scene.clone();

@@ -194,6 +194,8 @@ pub struct StrategyInfo {
     pub sensors: &'static [SensorKind],
     pub params: Vec<ParamSpec>,
     pub build: fn(&Params) -> Box<dyn Strategy>,
+    /// What the guarantee needs from the scene (checked by the runner before any motion).
+    pub preconditions: &'static [crate::precondition::Precondition],
 }
 
 impl StrategyInfo {
@@ -209,6 +211,7 @@ impl StrategyInfo {
             "citation": self.citation,
             "sensors": self.sensors.iter().map(|s| s.name()).collect::<Vec<_>>(),
             "params": self.params.iter().map(|p| p.to_value()).collect::<Vec<_>>(),
+            "preconditions": self.preconditions.iter().map(|p| p.name()).collect::<Vec<_>>(),
         })
     }
 }

@@ -127,22 +127,24 @@ fn room_find_recursion_happens() {
 
 #[test]
 fn room_find_refuses_scenes_outside_its_model() {
-    // No bounds: not a room.
+    // No bounds: not a room; a triangle in the room: not an oriented rectangle. Either is
+    // refused before any motion, naming the precondition (issue 9: one outcome, not "reached
+    // or a precondition reason").
     let s = gen::generate("rects-point", 20.0, 0, &Map::new()).unwrap();
-    let r = run(&s, &RunConfig::new("room-find", SensorKind::Vision)).unwrap();
-    assert!(!r.reached && r.reason.contains("room"), "{}", r.reason);
-    // A non-rectangular obstacle in the room: vision sees it and says which precondition fails;
-    // tactile fails when it touches a slanted edge (or reaches t without touching one).
-    let s = Scene::from_json(
+    let tri = Scene::from_json(
         r#"{"format":"mapless/scene@1","name":"tri","dim":2,"start":[0,0],"target":{"kind":"point","at":[10,10]},
         "bounds":{"min":[0,0],"max":[20,20]},
         "obstacles":[{"kind":"polygon","vertices":[[3,2],[17,2],[10,9]]}]}"#,
     )
     .unwrap();
-    let r = run(&s, &RunConfig::new("room-find", SensorKind::Vision)).unwrap();
-    assert!(!r.reached && r.reason.contains("precondition"), "{}", r.reason);
-    let r = run(&s, &RunConfig::new("room-find", SensorKind::Tactile)).unwrap();
-    assert!(r.reached || r.reason.contains("precondition"), "{}", r.reason);
+    for (scene, pre) in [(&s, "precondition room "), (&tri, "precondition oriented-rectangles ")] {
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            match run(scene, &RunConfig::new("room-find", sensor)) {
+                Err(Error::Unsupported(m)) => assert!(m.contains(pre), "{m}"),
+                other => panic!("{sensor:?}: expected UnsupportedError naming {pre:?}, got {other:?}"),
+            }
+        }
+    }
 }
 
 /// Rectangular rooms (§3 end, Theorem 3.2): [0, 2rn] × [0, 2n], t = (rn, n), r = N/n in [1, 4];

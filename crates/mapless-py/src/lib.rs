@@ -48,6 +48,16 @@ fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
     parse_scene(py, text).map(|_| ())
 }
 
+/// The declared preconditions of a strategy on a scene: a list of {name, severity, holds,
+/// detail} (`refuse`: a run raises UnsupportedError; `assume`: it runs with assumptions_met false).
+#[pyfunction]
+fn check(py: Python<'_>, scene_json: &str, strategy: &str) -> PyResult<PyObject> {
+    let scene = parse_scene(py, scene_json)?;
+    let info = mapless_core::strategy::find(strategy).map_err(errors::err(py))?;
+    let checked = mapless_core::precondition::check(&scene, info.preconditions);
+    convert::to_py(py, &Value::Array(checked.iter().map(|c| c.to_value()).collect()))
+}
+
 /// d(S): the length of a shortest obstacle-free path from the start to the target, with its
 /// kind (`exact`, `bounds` with a certified bracket, or `unreachable`) and the path itself.
 #[pyfunction]
@@ -140,6 +150,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(validate, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
+    m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;

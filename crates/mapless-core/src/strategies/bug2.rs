@@ -29,6 +29,7 @@ pub fn info() -> StrategyInfo {
         build: |p: &Params| {
             Box::new(Bug2 { side: if p.str("turn") == "left" { Side::Left } else { Side::Right } })
         },
+        preconditions: &[],
     }
 }
 

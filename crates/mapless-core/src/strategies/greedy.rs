@@ -26,6 +26,7 @@ pub fn info() -> StrategyInfo {
         sensors: &[SensorKind::Vision, SensorKind::Tactile],
         params: vec![ParamSpec::int("max_hits", 100000, Some(1.0), None, "give up after this many contacts")],
         build: |p: &Params| Box::new(Greedy { max_hits: p.i64("max_hits") }),
+        preconditions: &[],
     }
 }
 

@@ -19,6 +19,7 @@ use super::kit::{fail, greedy, outcome_of, tol_at, Compass, Frame, GreedyEnd, Li
 use super::room_find::{Room, RoomStats, Version};
 use super::wall_sweep::{sweep, SweepGoal, SweepStats};
 use crate::geom::{p2, P2};
+use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
@@ -41,6 +42,7 @@ pub fn info() -> StrategyInfo {
             "the room algorithm's version (§3)",
         )],
         build: |p: &Params| Box::new(PointToPoint { version: Version::parse(p.str("version")) }),
+        preconditions: &[Pre::PointTarget, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::NoRoom],
     }
 }
 

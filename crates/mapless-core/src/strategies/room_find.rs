@@ -36,6 +36,7 @@ use super::kit::{
     Compass, Halt, Frame, GreedyEnd, Limits, FramedRobot, MoveEnd, PathPos, RegionEnd, HaltOr,
 };
 use crate::geom::{p2, Aabb, P2};
+use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
@@ -79,6 +80,7 @@ pub fn info() -> StrategyInfo {
             ParamSpec::float("n", 0.0, Some(0.0), None, "the paper's n for m (0: the room's smaller half-side)"),
         ],
         build: |p: &Params| Box::new(RoomFind { version: Version::parse(p.str("version")), n: p.f64("n") }),
+        preconditions: &[Pre::PointTarget, Pre::Room, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::StartAtCorner, Pre::TargetAtCentre],
     }
 }
 

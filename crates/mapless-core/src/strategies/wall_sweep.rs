@@ -43,6 +43,7 @@
 use super::kit::{doubling_corner, fail, greedy, outcome_of, side_toward, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
 use crate::world::Side;
 use crate::geom::{p2, P2};
+use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::SensorKind;
@@ -68,6 +69,7 @@ pub fn info() -> StrategyInfo {
             "the paper's n (0: the distance from the start to the wall)",
         )],
         build: |p: &Params| Box::new(WallSweep { n: p.f64("n") }),
+        preconditions: &[Pre::WallTarget, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::NoRoom],
     }
 }
 
