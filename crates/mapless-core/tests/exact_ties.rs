@@ -126,14 +126,24 @@ fn room_target_on_an_obstacle_boundary() {
     }
 }
 
+struct Run {
+    walked: f64,
+    st: mapless_core::strategies::wall_sweep::SweepStats,
+}
+
 /// §5: the tactile robot pays at most 9× the vision robot's distance plus a constant. The
 /// issue's tall rectangle (start (0, 0), wall x = 1, rect [0, −1000]–[1, 2000]) cost 19×.
 #[test]
 fn tactile_overhead_on_a_tall_rectangle() {
     let s = wall([0.0, 0.0], 1.0, &[[0.0, -1000.0, 1.0, 2000.0]]);
-    let v = run_sweep(&s, SensorKind::Vision);
-    let t = run_sweep(&s, SensorKind::Tactile);
-    assert!(v.reached && t.reached, "{} / {}", v.reason, t.reason);
+    let go = |sensor| {
+        let mut w = mapless_core::world::World::new(&s, sensor, mapless_core::world::Budget { max_distance: 1e6, max_motions: 100_000 }).unwrap();
+        let (out, st) = mapless_core::strategies::wall_sweep::navigate_stats(&mut mapless_core::robot::Robot::new(&mut w), 0.0);
+        assert!(w.reached(), "{sensor:?}: {}", out.reason());
+        (w.walked(), st)
+    };
+    let (v, t) = (go(SensorKind::Vision), go(SensorKind::Tactile));
+    let (v, t) = (Run { walked: v.0, st: v.1 }, Run { walked: t.0, st: t.1 });
     eprintln!("tall rectangle: vision {}, tactile {}, ratio {:.3}", v.walked, t.walked, t.walked / v.walked);
     // The constant: the doubling walk's +2 per search, and one unit of the first leg.
     assert!(t.walked <= 9.0 * v.walked + 2.0 * t.st.searches as f64 + 1.0, "tactile {} > 9 × {} + c", t.walked, v.walked);

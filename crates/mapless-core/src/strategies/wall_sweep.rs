@@ -40,7 +40,7 @@
 //!   direction, which is what its proof uses. The Rule 2 test costs at most 2W per sweep, so
 //!   Theorem 2.1 keeps its order.
 
-use super::kit::{doubling_corner, fail, greedy, outcome_of, side_toward, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
+use super::kit::{doubling_resume, fail, Doubling, greedy, outcome_of, side_toward, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
 use crate::world::Side;
 use crate::geom::{p2, P2};
 use crate::precondition::Precondition as Pre;
@@ -195,6 +195,11 @@ fn below_tau(d: f64, s: &State) -> bool {
     d * d * s.n < s.w * s.w
 }
 
+/// d ≤ τ, compared as [`below_tau`] is.
+fn within_tau(d: f64, s: &State) -> bool {
+    d * d * s.n <= s.w * s.w
+}
+
 /// Apply Rules 1–3 at the obstacle the robot has just hit, until it can go on east. Returns
 /// true when a goal (the cap) was reached meanwhile.
 ///
@@ -207,6 +212,7 @@ fn below_tau(d: f64, s: &State) -> bool {
 ///   is counted), since it has reached the corner.
 /// The window edges yc ± W/2 are exact (W = n·2^k, halved).
 fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut SweepStats) -> HaltOr<bool> {
+    let mut search: Option<Doubling> = None;
     for _ in 0..100_000 {
         let p = nav.pos();
         if p.x >= cap_x(s, goal) {
@@ -261,33 +267,44 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                 continue;
             }
             None => {
-                // Tactile (§5): the doubling walk decides between the rules.
-                let against = sweep_dir.opp();
-                let to_edge = if s.south { p.y - edge_lo } else { edge_hi - p.y };
-                let caps = [s.tau.min(to_edge.max(0.0)), s.tau];
+                // Tactile (§5): the doubling walk decides between the rules. One walk per
+                // obstacle, resumed with the larger caps after a Rule 2 that the walk itself
+                // decided (so the tall obstacle costs one doubling walk, not one per window).
+                let walk = search.get_or_insert_with(|| Doubling::new(p, sweep_dir));
+                let o = walk.origin;
+                let (to_lo, to_hi) = ((o.y - edge_lo).max(0.0), (edge_hi - o.y).max(0.0));
+                let (to_sweep, to_against) = if s.south { (to_lo, to_hi) } else { (to_hi, to_lo) };
+                // Caps: τ against the sweep, min(τ, the window's edge) along it.
+                let cap_of = |d: Compass| if d == sweep_dir { s.tau.min(to_sweep) } else { s.tau };
+                let caps = [cap_of(walk.dirs[0]), cap_of(walk.dirs[1])];
                 let k = nav.trace_len();
-                let c = if caps[0] > 0.0 || caps[1] > 0.0 {
-                    doubling_corner(nav, sweep_dir, caps)
-                } else {
-                    Ok(None)
-                };
+                let c = if caps[0] > 0.0 || caps[1] > 0.0 { doubling_resume(nav, walk, caps) } else { Ok(None) };
                 st.search += nav.xy_from(k).1;
                 st.searches += 1;
                 let c = c?;
                 if let Some(c) = c {
                     if below_tau(c.dist, s) {
-                        // Rule 1 through the corner found: along the width to the far corner,
-                        // then back along the height to (x + w, y_hit of this contact).
+                        // Rule 1 through the corner found; back to (x + w, y of the contact).
                         st.rule1_count += 1;
                         let k = nav.trace_len();
                         let cx = cap_x(s, goal);
-                        let res = tactile_round(nav, c.side, p.y, cx);
+                        let res = tactile_round(nav, c.side, o.y, cx);
                         let (_, v) = nav.xy_from(k);
                         st.rule1 += v + c.dist;
                         st.search -= c.dist;
                         return res;
                     }
+                } else if within_tau(to_sweep, s) && within_tau(to_against, s) {
+                    // Rule 2 decided by the walk: no corner within τ ≥ the distance to either
+                    // window edge, so the obstacle extends past both (a corner exactly at a cap
+                    // is a corner, see the doubling walk).
+                    st.rule2_count += 1;
+                    s.double(st, "rule2");
+                    s.counter = 0;
+                    s.south = true;
+                    continue;
                 }
+                search = None;
                 // Rule 3 along the sweep direction, from wherever the search left the robot.
                 st.rule3_count += 1;
                 let bound = if s.south { edge_lo } else { edge_hi };
@@ -313,7 +330,7 @@ fn at_obstacle(nav: &mut FramedRobot, s: &mut State, goal: &SweepGoal, st: &mut 
                 // At the window's edge: does the obstacle extend past the other edge (Rule 2)?
                 let other = if s.south { edge_hi } else { edge_lo };
                 let f = nav.feel()?.ok_or_else(|| Halt::Failed("wall-sweep: lost contact".into()))?;
-                let res = nav.follow(side_toward(&f, against), &[Until::Corner, Until::Y(other)]);
+                let res = nav.follow(side_toward(&f, sweep_dir.opp()), &[Until::Corner, Until::Y(other)]);
                 st.rule3 += nav.xy_from(k).1;
                 let i = res?;
                 // Tie: "extends past" is strict (Rule 2): reaching the other edge at a corner

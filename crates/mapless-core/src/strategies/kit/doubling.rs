@@ -29,26 +29,50 @@ pub struct Corner {
 /// is the nearest" is not done: every caller needs *a* corner within a constant factor of the
 /// nearest (Rule 1 needs one closer than τ; the brute-force path needs one within O(d)).
 pub fn doubling_corner(nav: &mut FramedRobot, first: Compass, caps: [f64; 2]) -> HaltOr<Option<Corner>> {
+    let mut walk = Doubling::new(nav.pos(), first);
+    doubling_resume(nav, &mut walk, caps)
+}
+
+/// A doubling walk that can be resumed with larger caps: its origin (where it started), the two
+/// ways (`first`, then the opposite), how far each is explored without a corner, and the next
+/// leg. Resuming it is the same walk as one started with the larger caps, so a robot that learns
+/// between two calls that it needs to look further (wall-sweep's window doubling at one
+/// obstacle, §5) pays for one doubling walk, not one per call.
+#[derive(Clone, Debug)]
+pub struct Doubling {
+    pub origin: crate::geom::P2,
+    pub dirs: [Compass; 2],
+    explored: [f64; 2],
+    r: f64,
+    i: usize,
+}
+
+impl Doubling {
+    pub fn new(origin: crate::geom::P2, first: Compass) -> Doubling {
+        Doubling { origin, dirs: [first, first.opp()], explored: [0.0, 0.0], r: 1.0, i: 0 }
+    }
+}
+
+/// [`doubling_corner`] on a walk that may already have run (its caps only grow).
+pub fn doubling_resume(nav: &mut FramedRobot, walk: &mut Doubling, caps: [f64; 2]) -> HaltOr<Option<Corner>> {
+    let first = walk.dirs[0];
     let f = match nav.feel()? {
         Some(f) => f,
         None => return fail("doubling walk: not touching an obstacle"),
     };
-    if f.tangent.dot(first.v()).abs() < 0.5 {
+    if walk.i == 0 && f.tangent.dot(first.v()).abs() < 0.5 {
         return fail("doubling walk: the first direction does not run along the touched edge");
     }
-    let p = nav.pos();
-    let dirs = [first, first.opp()];
-    let mut explored = [0.0f64, 0.0f64];
-    let mut r = 1.0f64;
-    let mut i = 0usize;
+    let p = walk.origin;
+    let dirs = walk.dirs;
     loop {
-        if explored[0] >= caps[0] && explored[1] >= caps[1] {
+        if walk.explored[0] >= caps[0] && walk.explored[1] >= caps[1] {
             return Ok(None);
         }
-        let k = i % 2;
+        let k = walk.i % 2;
         let d = dirs[k];
-        let reach = r.min(caps[k]);
-        if reach > explored[k] {
+        let reach = walk.r.min(caps[k]);
+        if reach > walk.explored[k] {
             let f = nav.feel()?.ok_or_else(|| Halt::Failed("doubling walk: lost contact".into()))?;
             let side = side_toward(&f, d);
             let c = d.coord(p) + reach;
@@ -61,11 +85,11 @@ pub fn doubling_corner(nav: &mut FramedRobot, first: Compass, caps: [f64; 2]) ->
                 let dist = (d.coord(nav.pos()) - d.coord(p)).abs();
                 return Ok(Some(Corner { dir: d, dist, side }));
             }
-            explored[k] = reach;
+            walk.explored[k] = reach;
         }
-        i += 1;
-        r *= 2.0;
-        if i > 2200 {
+        walk.i += 1;
+        walk.r *= 2.0;
+        if walk.i > 2200 {
             return fail("doubling walk: no corner found (unbounded edge?)");
         }
     }

@@ -23,7 +23,7 @@ pub mod halt;
 pub mod polyline;
 
 pub use brute_force::{brute_force, BruteEnd};
-pub use doubling::{doubling_corner, Corner};
+pub use doubling::{doubling_corner, doubling_resume, Corner, Doubling};
 pub use follow_region::{follow_to_region, RegionEnd};
 pub use frame::{Compass, Frame};
 pub use framed_robot::{side_toward, tol_at, FramedRobot, LocalContact, MoveEnd};
