@@ -149,13 +149,16 @@ def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
     a strategy that refuses the smallest scene without moving (e.g. wall-sweep on a point
     target) is bad input, not a run that failed."""
     from . import _core
-    from .errors import ConfigError
+    from .errors import ConfigError, UnsupportedError
 
     small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
     for k, e in enumerate(entries):
         opt = "--param" if k == 0 else "--versus"
         try:
-            _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
+            try:
+                _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
+            except UnsupportedError:
+                pass  # the parameters resolved; the probe room is outside the strategy's model
             if small is not None:
                 r = _core.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
                 if not r.get("reached") and r.get("motions", 0) == 0:

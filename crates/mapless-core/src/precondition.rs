@@ -68,7 +68,7 @@ impl Precondition {
         let b = s.bounds2();
         match self {
             Precondition::WallTarget => {
-                matches!(s.target, Target::Point(_)).then(|| "the target is a point; §2 needs a wall".into())
+                matches!(s.target, Target::Point(_)).then(|| "the target is a point; §2 needs a wall target".into())
             }
             Precondition::PointTarget => {
                 matches!(s.target, Target::Wall { .. }).then(|| "the target is a wall; this strategy needs a point".into())

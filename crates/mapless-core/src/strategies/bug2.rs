@@ -74,7 +74,13 @@ impl Strategy for Bug2 {
                     }
                     Stop::Met(_, Until::Line(..) | Until::X(_) | Until::Y(_)) => {
                         let x = robot.position();
-                        let on_m_line = x.x >= s.x.min(t.x) && x.x <= s.x.max(t.x) && x.y >= s.y.min(t.y) && x.y <= s.y.max(t.y);
+                        // Met the m-line's line; on the m-line itself when within its span along
+                        // it (the coordinate across is the line's, as the world says it met it).
+                        let on_m_line = match m_line {
+                            Until::X(_) => x.y >= s.y.min(t.y) && x.y <= s.y.max(t.y),
+                            Until::Y(_) => x.x >= s.x.min(t.x) && x.x <= s.x.max(t.x),
+                            _ => true,
+                        };
                         if !on_m_line {
                             continue; // the m-line's line beyond its ends: not a leave point
                         }
