@@ -1066,6 +1066,9 @@ impl World {
         let len = p.dist(q);
         match self.first_block(p, q, prev) {
             None => true,
+            // Axis-parallel probes are decided exactly (contacts on axis-parallel edges are
+            // exact); the relative allowance is for rounded starts on oblique boundaries.
+            Some(b) if p.x == q.x || p.y == q.y => b.t > 0.0,
             Some(b) => b.t * len > 1e-9 * p.mag(),
         }
     }
@@ -1176,7 +1179,10 @@ impl World {
         let mut rays = vec![];
         let mut wedges = vec![];
         let mut near = vec![];
-        let tol = |p: P2| 1e-9 * p.mag();
+        // Rounding allowance for points computed on oblique pieces: 1e-12·|p| (about 4,500
+        // ulps; 1e-9·|p| was a whole unit at |p| = 1e9). Axis-parallel pieces are exact
+        // (point_param, exact `X`/`Y` crossings).
+        let tol = |p: P2| 1e-12 * p.mag();
         let mut back = match self.prev_point() {
             Some(b) => b,
             None => {
@@ -1336,7 +1342,11 @@ impl World {
                     // Conditions are met strictly after the start of the follow.
                     // The first piece's conditions must be met away from the start point (the
                     // start may be a rounded point a hair off a line or a coordinate).
-                    let away = pieces > 1 || t * plen > 1e-9 * x.mag();
+                    // On an axis-parallel piece an `X`/`Y` crossing is exact (a start exactly on
+                    // the coordinate gives no crossing at all), so any t > 0 is away; the
+                    // relative allowance is for rounded starts on oblique pieces only.
+                    let exact_cross = matches!(u, Until::X(_) | Until::Y(_)) && (x.x == z.x || x.y == z.y);
+                    let away = pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > 1e-9 * x.mag() };
                     // A return to a point wins over any other condition met within the
                     // tolerance of it (a hit point is also on the line it was hit from).
                     let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
@@ -1943,6 +1953,13 @@ fn cross_param(a: f64, b: f64) -> Option<f64> {
 }
 
 fn point_param(x: P2, z: P2, pt: P2, tol: f64) -> Option<f64> {
+    // An axis-parallel piece holds pt exactly or not at all (its points are exact coordinates;
+    // the allowance is for rounded points on oblique pieces; 1e-9·|pt| was a whole unit at
+    // |pt| = 1e9).
+    if x.x == z.x || x.y == z.y {
+        let on = if x.x == z.x { pt.x == x.x && pt.y >= x.y.min(z.y) && pt.y <= x.y.max(z.y) } else { pt.y == x.y && pt.x >= x.x.min(z.x) && pt.x <= x.x.max(z.x) };
+        return on.then(|| crate::geom::project_param(x, z, pt).clamp(0.0, 1.0));
+    }
     if crate::geom::dist_point_segment(x, z, pt) <= tol {
         Some(crate::geom::project_param(x, z, pt).clamp(0.0, 1.0))
     } else {

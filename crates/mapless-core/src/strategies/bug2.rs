@@ -86,8 +86,10 @@ impl Strategy for Bug2 {
                         }
                         // Strictly closer, or the hit point's twin on the far side of a
                         // zero-width wall (the same point: the robot went round the wall's end).
-                        let twin = x.dist(h) <= 1e-9 * h.mag();
-                        let closer = x.dist(t) < dh - 1e-12 * dh.max(1.0) || twin;
+                        // The twin is the same point reached again by a rounded crossing of the
+                        // m-line (an oblique wall): equal within its rounding (1e-12·|h|).
+                        let twin = x == h || x.dist(h) <= 1e-12 * h.mag();
+                        let closer = x.dist(t) < dh || twin;
                         // Leave when the way to the target does not run into the boundary being
                         // followed. If another obstacle touches here and blocks the way, the
                         // move below hits it at once: that is the next hit point, strictly

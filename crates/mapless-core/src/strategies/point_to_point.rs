@@ -15,7 +15,7 @@
 //!   sweep goes north to the line y = n; the rest is the same by symmetry.
 //! - **The room version** is a parameter (`version`, default recursive as in Theorem 3.2).
 
-use super::kit::{fail, greedy, outcome_of, tol_at, Compass, Frame, GreedyEnd, Limits, FramedRobot, PathPos, HaltOr};
+use super::kit::{fail, greedy, outcome_of, Compass, Frame, GreedyEnd, Limits, FramedRobot, PathPos, HaltOr};
 use super::room_find::{Room, RoomStats, Version};
 use super::wall_sweep::{sweep, SweepGoal, SweepStats};
 use crate::geom::{p2, P2};
@@ -89,7 +89,7 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> HaltOr<()>
     let mut nav2 = nav.with(f2);
     let t2 = f2.to_local(tw);
     let s2 = nav2.pos();
-    if (s2.y - t2.y).abs() > tol_at(t2) {
+    if s2.y != t2.y {
         return fail(format!("point-to-point: s' = ({}, {}) is not on t's line", s2.x, s2.y));
     }
     // 2. The wall sweep to x = t.x.

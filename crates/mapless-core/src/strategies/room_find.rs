@@ -32,7 +32,7 @@
 //!   walk; everything else is greedy paths, which need touch only.
 
 use super::kit::{
-    brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, outcome_of, path_at_x, path_at_y, tol_at, walk_path, BruteEnd,
+    brute_force, fail, follow_to_region, greedy, is_monotone_se, nearest_seg, outcome_of, path_at_x, path_at_y, walk_path, BruteEnd,
     Compass, Halt, Frame, GreedyEnd, Limits, FramedRobot, MoveEnd, PathPos, RegionEnd, HaltOr,
 };
 use crate::geom::{p2, Aabb, P2};
@@ -212,15 +212,16 @@ impl Room {
             if iter > max_iter {
                 return fail(format!("room: no progress after {max_iter} iterations (n = {n}, m = {m})"));
             }
-            let tl = tol_at(t);
-            if !is_monotone_se(&path, 1e-6 * t.mag()) {
+            // Exact comparisons throughout: the path's points are contacts on axis-parallel
+            // edges or stops on `Until::X/Y` along them, exact input or derived coordinates.
+            if !is_monotone_se(&path, 0.0) {
                 return fail("room: the invariant's path is not monotone");
             }
             let x0 = path[0].x;
             let y0 = path.last().unwrap().y;
-            if x0 >= t.x - tl || y0 >= t.y - tl {
+            if x0 >= t.x || y0 >= t.y {
                 // The path passes through t: walk there.
-                let to = if x0 >= t.x - tl {
+                let to = if x0 >= t.x {
                     PathPos { seg: 0, pt: path[0] }
                 } else {
                     PathPos { seg: path.len() - 2, pt: *path.last().unwrap() }
@@ -242,20 +243,20 @@ impl Room {
                 self.close_iteration(nav.walked());
                 self.mark = Some((0.0, Some(nav.walked())));
             }
-            if nav.pos().dist(t) <= tl {
+            if nav.pos() == t {
                 return arrive(nav, t);
             }
             // ---- Step 2: greedy ⟨+x,+y⟩ from t' until x = N or y = n.
             greedy(nav, Compass::E, Compass::N, Limits { a: Some(t.x), b: Some(t.y), path: None, far: 0.0 })?;
             let p = nav.pos();
-            if p.dist(t) <= tl {
+            if p == t {
                 return arrive(nav, t);
             }
             if self.on_obstacle_containing(nav, t)? {
                 return Ok(RoomEnd::OnObstacle);
             }
             // ---- Step 3.
-            let north = p.y >= t.y - tl; // hit y = n to the west of t
+            let north = p.y >= t.y; // hit y = n to the west of t
             if north {
                 // Greedy ⟨+x,−y⟩ from (x̂, n) until (N, ŷ) or the old path.
                 let h = greedy(nav, Compass::E, Compass::S, Limits { a: Some(t.x), b: None, path: Some(&path), far: 0.0 })?;
@@ -396,7 +397,7 @@ impl Room {
 /// Vision: the way round the rectangle that reaches the region sooner (north edge at x = t̃.x,
 /// or east edge at y = t̃.y, whichever exists and is nearer along the boundary).
 fn choose_side(p: P2, rect: &Aabb, region: &Aabb) -> Side {
-    let on_west = (p.x - rect.min.x).abs() <= tol_at(p);
+    let on_west = p.x == rect.min.x;
     let top_ok = rect.max.y <= region.max.y;
     let east_ok = rect.max.x <= region.max.x;
     if on_west {
@@ -416,7 +417,7 @@ fn choose_side(p: P2, rect: &Aabb, region: &Aabb) -> Side {
         }
     } else {
         // On the top or bottom edge (tactile-style position): keep going east.
-        if (p.y - rect.max.y).abs() <= tol_at(p) {
+        if p.y == rect.max.y {
             Side::Right
         } else {
             Side::Left
@@ -500,9 +501,9 @@ fn run_room(robot: &mut Robot, room: &mut Room) -> HaltOr<RoomEnd> {
     if p != cl {
         greedy(&mut nav, Compass::W, Compass::S, Limits { a: Some(-cl.x), b: Some(-cl.y), path: None, far: 0.0 })?;
         let q = nav.pos();
-        if q.dist(cl) > tol_at(cl) {
+        if q != cl {
             // On the west wall (x = c.x) or the south wall (y = c.y): slide along it.
-            if (q.x - cl.x).abs() <= tol_at(q) {
+            if q.x == cl.x {
                 nav.goto(p2(cl.x, q.y))?;
             } else {
                 nav.goto(p2(q.x, cl.y))?;

@@ -2,7 +2,7 @@
 
 use super::doubling::doubling_corner;
 use super::frame::Compass;
-use super::framed_robot::{side_toward, tol_at, FramedRobot, MoveEnd};
+use super::framed_robot::{side_toward, FramedRobot, MoveEnd};
 use super::halt::{fail, HaltOr};
 use crate::world::Until;
 
@@ -31,7 +31,7 @@ pub fn brute_force(nav: &mut FramedRobot, a: Compass, goal: f64) -> HaltOr<Brute
             return fail("brute-force path: too many steps");
         }
         let p = nav.pos();
-        if a.coord(p) >= goal - tol_at(p) {
+        if a.coord(p) >= goal {
             return Ok(BruteEnd::Arrived);
         }
         let q = a.with_coord(p, goal);

@@ -27,10 +27,6 @@ pub enum MoveEnd {
     Contact(LocalContact),
 }
 
-/// Relative tolerance for "the robot is at this coordinate" after a rounded contact.
-pub fn tol_at(p: P2) -> f64 {
-    1e-7 * p.mag()
-}
 
 /// The robot seen through a frame.
 pub struct FramedRobot<'a, 'w> {
@@ -89,7 +85,7 @@ impl<'a, 'w> FramedRobot<'a, 'w> {
         } else {
             self.frame.to_local(t.tangent).scale(-1.0)
         };
-        if !(tangent.x.abs() < 1e-12 || tangent.y.abs() < 1e-12) {
+        if !(tangent.x == 0.0 || tangent.y == 0.0) {
             return fail(format!(
                 "precondition: touched an edge that is not axis-parallel at ({}, {}); §2–§5 assume oriented rectangles",
                 t.point.x, t.point.y
@@ -154,7 +150,7 @@ impl<'a, 'w> FramedRobot<'a, 'w> {
         }
         match self.move_to(q)? {
             MoveEnd::Arrived => Ok(()),
-            MoveEnd::Contact(_) if self.pos().dist(q) <= tol_at(q) => Ok(()),
+            MoveEnd::Contact(_) if self.pos() == q => Ok(()),
             MoveEnd::Contact(f) => fail(format!(
                 "blocked at ({}, {}) on a path believed free, {} short of ({}, {})",
                 f.point.x,

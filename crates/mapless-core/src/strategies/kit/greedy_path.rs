@@ -1,7 +1,7 @@
 //! The greedy ⟨a, b⟩ path of §3.
 
 use super::frame::Compass;
-use super::framed_robot::{side_toward, tol_at, FramedRobot, MoveEnd};
+use super::framed_robot::{side_toward, FramedRobot, MoveEnd};
 use super::halt::{fail, HaltOr};
 use super::polyline::{first_hit, nearest_seg};
 use crate::geom::P2;
@@ -44,7 +44,7 @@ fn path_cond(nav: &FramedRobot, d: Compass, path: Option<&[P2]>, reach: f64) -> 
     let p = nav.pos();
     let path = path?;
     let q = d.with_coord(p, d.coord(p) + reach);
-    first_hit(p, q, path, tol_at(p)).map(|(_, _, h)| (d.until(d.coord(h)), d.coord(h)))
+    first_hit(p, q, path, 0.0).map(|(_, _, h)| (d.until(d.coord(h)), d.coord(h)))
 }
 
 /// A greedy ⟨a, b⟩ path (§3: "travels in the first direction if possible and otherwise the
@@ -65,16 +65,15 @@ pub fn greedy(nav: &mut FramedRobot, a: Compass, b: Compass, lim: Limits) -> Hal
             return fail("greedy path: too many steps");
         }
         let p = nav.pos();
-        let tl = tol_at(p);
         if let Some(path) = lim.path {
-            if let Some((_, k, _)) = first_hit(p, p, path, tl) {
+            if let Some((_, k, _)) = first_hit(p, p, path, 0.0) {
                 break GreedyEnd::Path { seg: k };
             }
         }
-        if lim.a.map_or(false, |al| a.coord(p) >= al - tl) {
+        if lim.a.map_or(false, |al| a.coord(p) >= al) {
             break GreedyEnd::ALimit;
         }
-        if lim.b.map_or(false, |bl| b.coord(p) >= bl - tl) {
+        if lim.b.map_or(false, |bl| b.coord(p) >= bl) {
             break GreedyEnd::BLimit;
         }
         let mut q = match lim.a {
@@ -83,7 +82,7 @@ pub fn greedy(nav: &mut FramedRobot, a: Compass, b: Compass, lim: Limits) -> Hal
         };
         let mut hit = None;
         if let Some(path) = lim.path {
-            if let Some((_, k, h)) = first_hit(p, q, path, tl) {
+            if let Some((_, k, h)) = first_hit(p, q, path, 0.0) {
                 q = a.with_coord(p, a.coord(h));
                 hit = Some(k);
             }
@@ -98,11 +97,11 @@ pub fn greedy(nav: &mut FramedRobot, a: Compass, b: Compass, lim: Limits) -> Hal
                 }
             }
             MoveEnd::Contact(f) => {
-                if nav.pos().dist(p) > tl {
+                if nav.pos() != p {
                     border_only = false;
                 }
                 if let Some(k) = hit {
-                    if nav.pos().dist(q) <= tol_at(q) {
+                    if nav.pos() == q {
                         break GreedyEnd::Path { seg: k };
                     }
                 }

@@ -26,7 +26,7 @@ pub use brute_force::{brute_force, BruteEnd};
 pub use doubling::{doubling_corner, doubling_resume, Corner, Doubling};
 pub use follow_region::{follow_to_region, RegionEnd};
 pub use frame::{Compass, Frame};
-pub use framed_robot::{side_toward, tol_at, FramedRobot, LocalContact, MoveEnd};
+pub use framed_robot::{side_toward, FramedRobot, LocalContact, MoveEnd};
 pub use goal::{goal_heading, goal_point, shorter_side, tactile_side};
 pub use greedy_path::{greedy, GreedyEnd, GreedyRun, Limits};
 pub use halt::{fail, outcome_of, Halt, HaltOr};

@@ -74,7 +74,8 @@ fn exact_on_axis(p: P2, q: P2, t: f64, path: &[P2], k: usize) -> P2 {
     let snap = if along(u) == along(v) && across(u).min(across(v)) <= line && line <= across(u).max(across(v)) {
         Some(along(u)) // perpendicular piece crossing the motion's line
     } else {
-        [u, v].into_iter().map(along).find(|&c| (c - along(y)).abs() <= 1e-9 * c.abs().max(1.0))
+        // A vertex of the path on the motion's line (exact test): the motion meets it there.
+        [u, v].into_iter().filter(|w| across(*w) == line).map(along).min_by(|a, b| (a - along(y)).abs().total_cmp(&(b - along(y)).abs()))
     };
     match snap {
         Some(c) => {
