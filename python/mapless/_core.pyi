@@ -23,6 +23,10 @@ def run(
     """Run a strategy; return the mapless/run@1 result, ``trace`` as an (N, 2) float64 array.
     With ``optimum``, d(S) is attached (``optimum``, ``optimum_kind``, ``ratio``, ...)."""
 
+def check(scene_json: str, strategy: str) -> List[Dict[str, Any]]:
+    """The strategy's declared preconditions on the scene: ``name``, ``severity`` (refuse/assume),
+    ``holds``, ``detail``."""
+
 def optimum(scene_json: str) -> Dict[str, Any]:
     """d(S): ``optimum``, ``optimum_kind`` (exact/bounds/unreachable), ``optimum_lower``,
     ``optimum_upper`` and ``path`` (list of [x, y]). Raises UnsupportedError for 3-D scenes."""
