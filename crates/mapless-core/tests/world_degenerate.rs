@@ -295,9 +295,11 @@ fn nonconvex_polygon_pocket_is_followed_out() {
 fn greedy_is_trapped_by_a_nonconvex_pocket_and_says_so() {
     let u = r#"{"kind":"polygon","vertices":[[4,-3],[8,-3],[8,3],[4,3],[4,2],[7,2],[7,-2],[4,-2]]}"#;
     let s = scene(u, [0., 0.], [12., 0.], "");
-    let r = run(&s, &RunConfig::new("greedy", SensorKind::Tactile)).unwrap();
-    if !r.reached {
-        assert!(r.reason.starts_with("failed") || r.reason.starts_with("budget"), "{}", r.reason);
+    // Greedy heads for t, enters the pocket and comes back to the same hit point: one outcome.
+    for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+        let r = run(&s, &RunConfig::new("greedy", sensor)).unwrap();
+        assert!(!r.reached, "{sensor:?}");
+        assert_eq!(r.reason, "failed: loop: hit the same point twice", "{sensor:?}");
     }
 }
 
