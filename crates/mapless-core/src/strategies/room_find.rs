@@ -264,6 +264,11 @@ impl Room {
                 match h.end {
                     GreedyEnd::ALimit => {
                         if h.border_only && !nav.vision() {
+                            // The walk along the edge to a t on it is not part of Steps 2-3
+                            // (whose greedy paths are over): the iteration closes first.
+                            if depth == 0 {
+                                self.close_iteration(nav.walked());
+                            }
                             if reach_along_edge(nav, t)? {
                                 return arrive(nav, t);
                             }
@@ -283,6 +288,11 @@ impl Room {
                 let newp = match h.end {
                     GreedyEnd::ALimit => {
                         if h.border_only && !nav.vision() {
+                            // The walk along the edge to a t on it is not part of Steps 2-3
+                            // (whose greedy paths are over): the iteration closes first.
+                            if depth == 0 {
+                                self.close_iteration(nav.walked());
+                            }
                             if reach_along_edge(nav, t)? {
                                 return arrive(nav, t);
                             }
