@@ -9,9 +9,10 @@
 from . import errors
 from ._core import __version__
 from .api import adversaries, families, generate, optimum, run, run_adversary, strategies
-from .errors import ConfigError, MaplessError, SceneError, UnsupportedError
+from .errors import BudgetExhausted, ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
+from .world import Known, Outcome, Param, Robot, Stop, Touch, Until, World
 
 __all__ = [
     "Scene",
@@ -28,5 +29,14 @@ __all__ = [
     "SceneError",
     "ConfigError",
     "UnsupportedError",
+    "BudgetExhausted",
+    "World",
+    "Robot",
+    "Until",
+    "Stop",
+    "Touch",
+    "Known",
+    "Param",
+    "Outcome",
     "__version__",
 ]

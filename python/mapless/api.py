@@ -6,7 +6,8 @@ import json
 import os
 from typing import Any, Dict, List, Optional, Union
 
-from . import _core
+from . import _core, pystrategy
+from ._json import dumps
 from .errors import ConfigError, SceneError
 from .result import RunResult
 from .scene import PathLike, Scene
@@ -34,7 +35,7 @@ def _check_seed(seed: Any) -> None:
 
 def _params_json(strategy: str, params: Dict[str, Any]) -> str:
     try:
-        return json.dumps(params, allow_nan=False)
+        return dumps(params, allow_nan=False)
     except (TypeError, ValueError) as e:
         raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
 
@@ -50,6 +51,9 @@ def run(
     **params: Any,
 ) -> RunResult:
     """Run ``strategy`` on ``scene`` with the given sensor (``"vision"`` or ``"tactile"``).
+
+    ``strategy`` is a registered name (``mapless.strategies()``) or a Python strategy
+    reference, ``module:Class`` or ``path/to/file.py:Class`` (:mod:`mapless.world`).
 
     Strategy parameters go as keyword arguments; they are checked against the strategy's
     declarations (``mapless.strategies()``), so an unknown name or a value out of range raises
@@ -73,7 +77,7 @@ def run(
         except (TypeError, ValueError):
             raise ConfigError(f"max_distance must be a number, got {max_distance!r}") from None
     params_json = _params_json(strategy, params)
-    d = _core.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
+    d = pystrategy.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
     return RunResult(d, scene=sc)
 
 
@@ -104,7 +108,7 @@ def run_adversary(
     except (TypeError, ValueError):
         raise ConfigError(f"n must be a number, got {n!r}") from None
     params_json = _params_json(strategy, params)
-    d = _core.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
+    d = pystrategy.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
     final = d.get("final_scene")
     return RunResult(d, scene=Scene.from_dict(final) if final else None)
 
@@ -143,4 +147,4 @@ def generate(family: str, n: float, seed: int = 0, **params: Any) -> Scene:
     """
     import json
 
-    return Scene.from_dict(_core.generate(family, float(n), int(seed), json.dumps(params)))
+    return Scene.from_dict(_core.generate(family, float(n), int(seed), dumps(params)))

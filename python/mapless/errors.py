@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Optional, Tuple
 
-__all__ = ["MaplessError", "SceneError", "ConfigError", "UnsupportedError"]
+__all__ = ["MaplessError", "SceneError", "ConfigError", "UnsupportedError", "BudgetExhausted"]
 
 
 class MaplessError(Exception):
@@ -47,3 +47,11 @@ class UnsupportedError(MaplessError):
     """A strategy or sensor that cannot run on this scene (e.g. a 3-D scene, a 2-D strategy)."""
 
     kind = "unsupported"
+
+
+class BudgetExhausted(MaplessError):
+    """Raised inside a Python strategy that keeps driving the robot after a motion answered
+    ``budget`` (or that calls the robot more than ``10 * max_motions + 10**6`` times): it ends
+    the strategy, and the run is recorded with ``reason = "budget: ..."``."""
+
+    kind = "budget"

@@ -10,6 +10,7 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
+from ._json import dumps
 from .errors import MaplessError
 from .scene import PathLike, Scene
 
@@ -120,7 +121,7 @@ class RunResult:
         return d
 
     def to_json(self, indent: Optional[int] = None) -> str:
-        return json.dumps(self.to_dict(), indent=indent)
+        return dumps(self.to_dict(), indent=indent)
 
     def save(self, path: PathLike) -> None:
         with open(os.fspath(path), "w", encoding="utf-8") as f:

@@ -14,6 +14,7 @@ import os
 from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 from . import _core
+from ._json import dumps
 from .errors import MaplessError
 
 __all__ = ["Scene", "PathLike"]
@@ -47,7 +48,7 @@ class Scene:
             from .errors import SceneError
 
             raise SceneError(f"expected a scene as a dict, got {type(data).__name__}", kind="parse")
-        return cls.from_json(json.dumps(data, allow_nan=True))
+        return cls.from_json(dumps(data, allow_nan=True))
 
     @classmethod
     def load(cls, path: PathLike) -> "Scene":

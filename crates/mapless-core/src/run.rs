@@ -143,52 +143,106 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
         )));
     }
     let params = info.resolve(&cfg.params)?;
-    let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
-    let mut world = World::new(scene, cfg.sensor, budget)?;
-    let adversarial = adversary.is_some();
-    if let Some(a) = adversary {
-        world = world.with_adversary(a);
-    }
+    let mut session = Session::new(scene, cfg.sensor, cfg.seed, cfg.budget, adversary)?;
     let mut strategy = (info.build)(&params);
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let outcome = {
-        let mut robot = Robot::new(&mut world);
+        let mut robot = session.robot();
         if robot.reached() {
             Outcome::Reached
         } else {
             strategy.navigate(&mut robot, &mut rng)
         }
     };
-    // The world is the judge of arrival: a strategy cannot claim it.
-    let reached = world.reached();
-    let reason = match (&outcome, reached) {
-        (_, true) => "reached".to_string(),
-        (Outcome::Reached, false) => "failed: strategy stopped before the target".to_string(),
-        (o, false) if world.budget_hit() && !matches!(o, Outcome::Budget(_)) => {
-            format!("budget: exhausted ({})", o.reason())
+    Ok(session.finish(info.name, params.to_value(), &outcome))
+}
+
+/// One run in progress: the hidden world and what its result will record. [`run`] drives it
+/// with a registered strategy; the Python binding drives it with a strategy written in Python
+/// (through the same [`Robot`]), and both end it with [`Session::finish`], so both are judged
+/// and recorded alike.
+pub struct Session {
+    scene: Scene,
+    world: World,
+    seed: u64,
+    budget: Budget,
+    adversarial: bool,
+}
+
+impl Session {
+    /// The world of `scene` under `sensor`; `budget` `None` is [`default_budget`].
+    pub fn new(
+        scene: &Scene,
+        sensor: SensorKind,
+        seed: u64,
+        budget: Option<Budget>,
+        adversary: Option<Box<dyn crate::world::Adversary>>,
+    ) -> Result<Session> {
+        let budget = budget.unwrap_or_else(|| default_budget(scene));
+        let mut world = World::new(scene, sensor, budget)?;
+        let adversarial = adversary.is_some();
+        if let Some(a) = adversary {
+            world = world.with_adversary(a);
         }
-        (o, false) => o.reason(),
-    };
-    Ok(RunResult {
-        scene: scene.name.clone(),
-        strategy: info.name.to_string(),
-        sensor: cfg.sensor,
-        seed: cfg.seed,
-        params: params.to_value(),
-        budget,
-        reached,
-        reason,
-        walked: world.walked(),
-        contacts: world.contacts(),
-        motions: world.motions(),
-        trace: world.trace().to_vec(),
-        reveals: world.reveals().to_vec(),
-        assumptions_met: scene.assumptions_met(),
-        optimum: None,
-        final_scene: adversarial.then(|| {
-            let mut fs = scene.clone();
-            fs.obstacles = world.committed().to_vec();
-            fs
-        }),
-    })
+        Ok(Session { scene: scene.clone(), world, seed, budget, adversarial })
+    }
+
+    /// The strategy's door (the only one).
+    pub fn robot(&mut self) -> Robot<'_> {
+        Robot::new(&mut self.world)
+    }
+
+    /// The run's budget.
+    pub fn budget(&self) -> Budget {
+        self.budget
+    }
+
+    /// The scene's name (no geometry).
+    pub fn scene_name(&self) -> &str {
+        &self.scene.name
+    }
+
+    /// The scene as it ends: the given scene, or the obstacles an adversary committed. For the
+    /// offline optimum and the record, after the run; never for a strategy.
+    pub fn final_scene(&self) -> Scene {
+        let mut fs = self.scene.clone();
+        if self.adversarial {
+            fs.obstacles = self.world.committed().to_vec();
+        }
+        fs
+    }
+
+    /// The world's verdict and the record. The world, not the strategy, decides whether the
+    /// target was reached; a strategy that claims arrival short of it has failed, and a run that
+    /// ran out of budget says so whatever the strategy answered.
+    pub fn finish(&self, strategy: &str, params: Value, outcome: &Outcome) -> RunResult {
+        let world = &self.world;
+        let reached = world.reached();
+        let reason = match (outcome, reached) {
+            (_, true) => "reached".to_string(),
+            (Outcome::Reached, false) => "failed: strategy stopped before the target".to_string(),
+            (o, false) if world.budget_hit() && !matches!(o, Outcome::Budget(_)) => {
+                format!("budget: exhausted ({})", o.reason())
+            }
+            (o, false) => o.reason(),
+        };
+        RunResult {
+            scene: self.scene.name.clone(),
+            strategy: strategy.to_string(),
+            sensor: world.sensor(),
+            seed: self.seed,
+            params,
+            budget: self.budget,
+            reached,
+            reason,
+            walked: world.walked(),
+            contacts: world.contacts(),
+            motions: world.motions(),
+            trace: world.trace().to_vec(),
+            reveals: world.reveals().to_vec(),
+            assumptions_met: self.scene.assumptions_met(),
+            optimum: None,
+            final_scene: self.adversarial.then(|| self.final_scene()),
+        }
+    }
 }

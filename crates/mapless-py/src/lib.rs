@@ -10,6 +10,7 @@ mod errors;
 mod adversary;
 mod gen;
 mod movingai;
+mod robot;
 
 use mapless_core::run::{default_budget, RunConfig};
 use mapless_core::{Error, Scene, SensorKind};
@@ -19,11 +20,11 @@ use pyo3::types::PyDict;
 use serde_json::Value;
 use std::collections::BTreeMap;
 
-fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
+pub(crate) fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
     py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
 }
 
-fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
+pub(crate) fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
     if text.trim().is_empty() {
         return Ok(BTreeMap::new());
     }
@@ -145,5 +146,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     gen::register(m)?;
     adversary::register(m)?;
     movingai::register(m)?;
+    robot::register(m)?;
     Ok(())
 }

@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::{p2, P2};
-use crate::run::{run_adversary, RunConfig, RunResult};
+use crate::run::{run_adversary, RunConfig, RunResult, Session};
 use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
 use crate::sensor::SensorKind;
 use crate::world::{Adversary, Budget, SolidSet};
@@ -121,6 +121,17 @@ pub fn names() -> Vec<&'static str> {
     vec!["py-wall"]
 }
 
+/// The scene adversary `name` (e.g. "py-wall") starts from at the paper's n, and the adversary.
+fn build(name: &str, n: f64, sensor: SensorKind) -> Result<(Scene, Box<dyn Adversary>)> {
+    match name.strip_prefix("adversary:").unwrap_or(name) {
+        "py-wall" => {
+            let a = PyWall::new(p2(0.0, 0.0), n, sensor)?;
+            Ok((a.scene(), Box::new(a)))
+        }
+        other => Err(Error::Config(format!("unknown adversary {other:?} (known: {})", names().join(", ")))),
+    }
+}
+
 /// Run `cfg` against the adversary `name` (e.g. "py-wall") with the paper's n. The default
 /// budget allows the O(n^{3/2}) a sweep pays here.
 pub fn run(name: &str, n: f64, params: &Map<String, Value>, cfg: &RunConfig) -> Result<RunResult> {
@@ -128,20 +139,20 @@ pub fn run(name: &str, n: f64, params: &Map<String, Value>, cfg: &RunConfig) -> 
     if let Some(k) = params.keys().next() {
         return Err(Error::Config(format!("adversary {name} takes no parameters (got {k:?})")));
     }
-    match name {
-        "py-wall" => {
-            let a = PyWall::new(p2(0.0, 0.0), n, cfg.sensor)?;
-            let scene = a.scene();
-            let mut cfg = cfg.clone();
-            if cfg.budget.is_none() {
-                cfg.budget = Some(default_budget(n));
-            }
-            run_adversary(&scene, &cfg, Box::new(a))
-        }
-        _ => Err(Error::Config(format!("unknown adversary {name:?} (known: {})", names().join(", ")))),
+    let (scene, a) = build(name, n, cfg.sensor)?;
+    let mut cfg = cfg.clone();
+    if cfg.budget.is_none() {
+        cfg.budget = Some(default_budget(n));
     }
+    run_adversary(&scene, &cfg, a)
 }
 
+/// A run against adversary `name` at n, to be driven from outside (the Python binding's
+/// world): the same scene, adversary and default budget as [`run`].
+pub fn session(name: &str, n: f64, sensor: SensorKind, seed: u64, budget: Option<Budget>) -> Result<Session> {
+    let (scene, a) = build(name, n, sensor)?;
+    Session::new(&scene, sensor, seed, Some(budget.unwrap_or_else(|| default_budget(n))), Some(a))
+}
 
 /// The budget of a run against an adversary when none is given: enough for the O(n^{3/2}) a
 /// sweep pays against the PY wall.
