@@ -7,57 +7,88 @@ use crate::robot::Robot;
 
 /// The distance from the robot along `k` rays, at angles 2πi/k from +x, to the nearest boundary
 /// the robot knows: the revealed obstacles (`Robot::known`: vision; none under tactile) and the
-/// room's walls (`Robot::bounds`). A ray that meets nothing known within `max_range` reads
-/// `max_range`. A reading, not a decision: plain floating point (the robot standing on a
-/// boundary reads 0 in the directions into it and along it).
+/// room's walls (`Robot::bounds`). A ray counts a boundary where it goes into solid (into a
+/// polygon's interior, across a zero-width wall, out of the room); grazing along an edge or a
+/// corner does not count, so standing on a boundary the rays that leave it read past it and
+/// those that go into it read 0. A ray that meets nothing known within `max_range` reads
+/// `max_range`. A reading, not a decision: plain floating point.
 pub fn ray_distances(robot: &Robot, k: usize, max_range: f64) -> Vec<f64> {
     let o = robot.position();
-    let mut edges: Vec<(P2, P2)> = vec![];
-    for ob in robot.known() {
-        let v = &ob.outline;
-        if ob.is_segment || v.len() == 2 {
-            edges.push((v[0], v[1]));
-        } else {
-            for i in 0..v.len() {
-                edges.push((v[i], v[(i + 1) % v.len()]));
-            }
-        }
-    }
-    if let Some(b) = robot.bounds() {
-        let c = [b.min, p2(b.max.x, b.min.y), b.max, p2(b.min.x, b.max.y)];
-        for i in 0..4 {
-            edges.push((c[i], c[(i + 1) % 4]));
-        }
-    }
+    let known = robot.known();
+    let bounds = robot.bounds();
     (0..k)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / k as f64;
             let d = p2(a.cos(), a.sin());
-            edges.iter().filter_map(|&(p, q)| ray_hit(o, d, p, q)).fold(max_range, f64::min)
+            let mut best = max_range;
+            for ob in known {
+                if let Some(t) = ray_into(o, d, &ob.outline, ob.is_segment || ob.outline.len() == 2) {
+                    best = best.min(t);
+                }
+            }
+            if let Some(b) = bounds {
+                // Leaving the room (the robot is inside it): the nearest wall ahead.
+                for (dc, oc, lo, hi) in [(d.x, o.x, b.min.x, b.max.x), (d.y, o.y, b.min.y, b.max.y)] {
+                    if dc > 0.0 {
+                        best = best.min(((hi - oc) / dc).max(0.0));
+                    } else if dc < 0.0 {
+                        best = best.min(((lo - oc) / dc).max(0.0));
+                    }
+                }
+            }
+            best
         })
         .collect()
 }
 
-/// The parameter t ≥ 0 where the ray o + t·d meets the segment pq, if it does.
-fn ray_hit(o: P2, d: P2, p: P2, q: P2) -> Option<f64> {
-    let e = q.sub(p);
-    let w = p.sub(o);
-    let den = d.x * e.y - d.y * e.x;
-    if den == 0.0 {
-        // Parallel: collinear only if o is on the line; then the nearer end point ahead.
-        if w.x * d.y - w.y * d.x != 0.0 {
-            return None;
-        }
-        let (tp, tq) = (w.x * d.x + w.y * d.y, (q.x - o.x) * d.x + (q.y - o.y) * d.y);
-        return match (tp >= 0.0, tq >= 0.0) {
-            (true, true) => Some(tp.min(tq)),
-            (false, false) => None,
-            _ => Some(0.0),
-        };
+/// Where the ray o + t·d (t ≥ 0) first goes into the obstacle with outline `v`: for a
+/// zero-width wall the first crossing ahead (t > 0); for a polygon the first crossing t_i after
+/// which the ray runs strictly inside (tested at the midpoint to the next crossing).
+fn ray_into(o: P2, d: P2, v: &[P2], segment: bool) -> Option<f64> {
+    let n = if segment { 1 } else { v.len() };
+    let mut ts: Vec<f64> = (0..n)
+        .filter_map(|i| {
+            let (p, q) = (v[i], v[(i + 1) % v.len()]);
+            let e = q.sub(p);
+            let w = p.sub(o);
+            let den = e.x * d.y - e.y * d.x;
+            if den == 0.0 {
+                return None;
+            }
+            let t = (e.x * w.y - e.y * w.x) / den;
+            let s = (d.x * w.y - d.y * w.x) / den;
+            (t >= 0.0 && (0.0..=1.0).contains(&s)).then_some(t)
+        })
+        .collect();
+    if segment {
+        return ts.into_iter().find(|&t| t > 0.0);
     }
-    let t = (w.x * e.y - w.y * e.x) / den;
-    let s = (w.x * d.y - w.y * d.x) / den;
-    (t >= 0.0 && (0.0..=1.0).contains(&s)).then_some(t)
+    ts.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    ts.dedup();
+    for (i, &t) in ts.iter().enumerate() {
+        let next = ts.get(i + 1).copied().unwrap_or(t + 1.0 + t.abs());
+        let m = 0.5 * (t + next);
+        if strictly_inside(v, p2(o.x + m * d.x, o.y + m * d.y)) {
+            return Some(t);
+        }
+    }
+    None
+}
+
+/// c strictly inside the polygon v (even-odd, and not on an edge).
+fn strictly_inside(v: &[P2], c: P2) -> bool {
+    let n = v.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        if crate::geom::dist_point_segment(a, b, c) <= 1e-12 * c.mag() {
+            return false;
+        }
+        if (a.y > c.y) != (b.y > c.y) && c.x < (b.x - a.x) * (c.y - a.y) / (b.y - a.y) + a.x {
+            inside = !inside;
+        }
+    }
+    inside
 }
 
 #[cfg(test)]
@@ -89,5 +120,19 @@ mod tests {
         let d = ray_distances(&s.robot(), 4, 100.0);
         assert_eq!(d, vec![10.0, 10.0, 10.0, 10.0]);
         assert_eq!(ray_distances(&s.robot(), 2, 5.0), vec![5.0, 5.0], "capped at max_range");
+    }
+
+    #[test]
+    fn on_a_corner_rays_that_leave_read_past_it_and_rays_into_it_read_zero() {
+        let mut s = Session::new(&room(), SensorKind::Vision, 0, None, None).unwrap();
+        let mut r = s.robot();
+        r.move_to(p2(9.0, 0.0));
+        assert_eq!(r.position(), p2(2.0, 0.0));
+        r.follow(crate::world::Side::Right, &[crate::world::Until::Corner]);
+        assert_eq!(r.position(), p2(2.0, 1.0));
+        // East grazes the top edge, north and west leave, south grazes the west edge; south-east
+        // goes into the rect.
+        assert_eq!(ray_distances(&r, 4, 100.0), vec![10.0 - 2.0, 9.0, 12.0, 11.0]);
+        assert_eq!(ray_distances(&r, 8, 100.0)[7], 0.0);
     }
 }

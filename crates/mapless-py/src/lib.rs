@@ -11,6 +11,7 @@ mod adversary;
 mod gen;
 mod movingai;
 mod robot;
+mod testscenes;
 
 use mapless_core::run::{default_budget, RunConfig};
 use mapless_core::{Error, Scene, SensorKind};
@@ -147,5 +148,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     adversary::register(m)?;
     movingai::register(m)?;
     robot::register(m)?;
+    testscenes::register(m)?;
     Ok(())
 }
