@@ -45,7 +45,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     from .api import strategies
 
     known = [s["name"] for s in strategies()]
-    if args.strategy not in known:
+    if not _known(args.strategy, known, "--strategy"):
         raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
     params = parse_params(args.param)
     fparams = parse_params(args.family_param)
@@ -89,7 +89,7 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
             e = experiment.Entry.parse(spec)
         except ValueError as err:
             raise CliError("--versus", str(err)) from None
-        if e.strategy not in known:
+        if not _known(e.strategy, known, "--versus"):
             raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
         entries.append(e)
     _check_params(entries, args.sensor, args.family, ns, fparams)
@@ -125,6 +125,17 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
     return _report_failures(cmp.failures, code)
 
 
+def _known(name: str, registered, opt: str) -> bool:
+    """A registered strategy, or a Python strategy reference that loads (module:Class)."""
+    from . import pystrategy
+    from .errors import ConfigError
+
+    try:
+        return pystrategy.known(name, registered)
+    except ConfigError as e:
+        raise CliError(opt, str(e)) from None
+
+
 #: A tiny room: strategy parameters are checked by building the strategy on it, before any run.
 _PROBE = json.dumps({"format": "mapless/scene@1", "start": [0, 0], "target": {"kind": "point", "at": [4, 4]},
                      "bounds": {"min": [0, 0], "max": [8, 8]}, "obstacles": []})
@@ -148,16 +159,16 @@ def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
     """Every entry's parameters (built on a tiny room), and that it can run on the family at all:
     a strategy that refuses the smallest scene without moving (e.g. wall-sweep on a point
     target) is bad input, not a run that failed."""
-    from . import _core
+    from . import _core, pystrategy
     from .errors import ConfigError
 
     small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
     for k, e in enumerate(entries):
         opt = "--param" if k == 0 else "--versus"
         try:
-            _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
+            pystrategy.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
             if small is not None:
-                r = _core.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
+                r = pystrategy.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
                 if not r.get("reached") and r.get("motions", 0) == 0:
                     raise CliError(opt if k else "--strategy", f"{e.label} cannot run on {family}: {r.get('reason')}")
         except ConfigError as err:

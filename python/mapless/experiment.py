@@ -250,7 +250,7 @@ def theorem_curve(strategy: str, params: Optional[Dict[str, Any]] = None):
 
 
 def _core_runner(strategy, family, n, seed, sensor, params, family_params, budget=None):
-    from . import _core
+    from . import _core, pystrategy
 
     budget = budget or {}
     md, mm = budget.get("max_distance"), budget.get("max_motions")
@@ -262,7 +262,7 @@ def _core_runner(strategy, family, n, seed, sensor, params, family_params, budge
                 "the native module has no run_adversary(name, n, strategy, sensor, params_json, seed); "
                 "it should wrap mapless_core::adversary::run and attach d(S) of the final scene"
             )
-        res = fn(family, float(n), strategy, sensor, json.dumps(params), int(seed), True, md, mm)
+        res = pystrategy.run_adversary(family, float(n), strategy, sensor, json.dumps(params), int(seed), True, md, mm)
     else:
         gen = getattr(_core, "generate", None)
         if gen is None:
@@ -271,7 +271,7 @@ def _core_runner(strategy, family, n, seed, sensor, params, family_params, budge
                 "mapless_core::gen::generate (or pass runner= to growth)"
             )
         scene = gen(family, float(n), int(seed), json.dumps(family_params))
-        res = _core.run(json.dumps(scene), strategy, sensor, json.dumps(params), int(seed), md, mm, True)
+        res = pystrategy.run(json.dumps(scene), strategy, sensor, json.dumps(params), int(seed), md, mm, True)
     if not res.get("reached"):
         raise RuntimeError(f"{strategy} did not reach the target on {family} n={n} seed={seed}: {res.get('reason')}")
     return float(res["walked"]), float(res["optimum"])
@@ -386,7 +386,9 @@ class Entry:
     @staticmethod
     def parse(spec: str) -> "Entry":
         """``NAME`` or ``NAME:K=V,K=V`` (values parsed as JSON when they are JSON)."""
-        name, _, rest = spec.partition(":")
+        from .pystrategy import split_spec
+
+        name, rest = split_spec(spec.strip())
         name = name.strip()
         if not name:
             raise ValueError(f"expected NAME or NAME:K=V,K=V, got {spec!r}")
@@ -499,6 +501,8 @@ def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: flo
     None with its reason, and the other runs go on; a bad family or parameter raises."""
     from . import _core
 
+    from . import pystrategy
+
     where = f"{family} n={n:g} seed={seed}"
     ws: List[Optional[float]] = []
     ds: List[Optional[float]] = []
@@ -523,7 +527,7 @@ def _compare_task(entries: List[Tuple[str, Dict[str, Any]]], family: str, n: flo
     for strategy, params in entries:
         try:
             b = budget or {}
-            res = _core.run(scene, strategy, sensor, json.dumps(params), int(seed), b.get("max_distance"),
+            res = pystrategy.run(scene, strategy, sensor, json.dumps(params), int(seed), b.get("max_distance"),
                             b.get("max_motions"), False)
         except MaplessError as e:  # checked up front by the CLI; here it costs this run only
             ws.append(None)

@@ -257,6 +257,20 @@ def _named(entry: Any, keys: Any, at: str, known: Any, noun: str, desc: str, sta
     return name
 
 
+def _python_strategy(entry: Any, registry: Dict[str, Any], path: Optional[str], at: str) -> Any:
+    """A strategy written in Python (``name = "file.py:Class"``, relative to the spec, or
+    ``"module:Class"``): loaded and checked like a registered one (:mod:`mapless.pystrategy`)."""
+    from .. import pystrategy
+    from ..errors import ConfigError
+
+    try:
+        return pystrategy.spec_entry(entry, registry, os.path.dirname(os.path.abspath(path)) if path else None)
+    except ConfigError as e:
+        if isinstance(entry, dict) and entry.get("optional") is True:
+            return entry
+        raise SpecError(f"{at}.name", str(e)) from None
+
+
 def _optional(d: Dict[str, Any], at: str) -> bool:
     v = d.get("optional", False)
     if not isinstance(v, bool):
@@ -302,6 +316,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     strats: List[Tuple[str, List[Dict[str, Any]], List[str], Optional[List[str]]]] = []
     for i, s in enumerate(raw_strats):
         at = f"strategies[{i}]"
+        s = _python_strategy(s, registry, path, at)
         sname = _named(s, STRATEGY_KEYS, at, registry, "strategy", "strategy", "registered", warn)
         if sname is None:
             continue

@@ -82,7 +82,7 @@ def _optimum(scene_json: str, key: str) -> Tuple[Dict[str, Any], float]:
 def execute(task: Dict[str, Any]) -> Dict[str, Any]:
     """Run one task; return its row (see store.RUN_COLUMNS). Never raises for a failed run: an
     error becomes ``reason = "error: ..."`` with ``reached = 0``."""
-    from .. import __version__, _core
+    from .. import __version__, pystrategy
 
     wall0 = time.time()
     row: Dict[str, Any] = {
@@ -103,7 +103,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
             # The adversary builds the scene during the run: run first, store the committed scene.
             budget = task.get("budget") or {}
             t0 = time.process_time()
-            r = _core.run_adversary(adv, float(task["n"]), task["strategy"], task["sensor"],
+            r = pystrategy.run_adversary(adv, float(task["n"]), task["strategy"], task["sensor"],
                                     json.dumps(task.get("params") or {}), int(task["seed"]), False,
                                     budget.get("max_distance"), budget.get("max_motions"))
             row["cpu_seconds"] = time.process_time() - t0
@@ -120,7 +120,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         if r is None:
             budget = task.get("budget") or {}
             t0 = time.process_time()
-            r = _core.run(scene_json, task["strategy"], task["sensor"], json.dumps(task.get("params") or {}),
+            r = pystrategy.run(scene_json, task["strategy"], task["sensor"], json.dumps(task.get("params") or {}),
                           int(task["seed"]), budget.get("max_distance"), budget.get("max_motions"), False)
             row["cpu_seconds"] = time.process_time() - t0
         trace = r.pop("trace")
