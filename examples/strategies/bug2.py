@@ -15,6 +15,7 @@ the path) is the Rust one's (tests/python/test_pyrobot.py checks the traces agre
 import numpy as np
 
 from mapless import Param, Until
+from mapless.world import goal_point
 
 
 def dist(a, b):
@@ -24,17 +25,6 @@ def dist(a, b):
 def mag(p):
     """The core's P2::mag: the scale of a point for relative tolerances."""
     return max(1.0, abs(p[0]), abs(p[1]))
-
-
-def goal_point(robot, p):
-    """The target point, or the foot of the perpendicular from p on the target wall (blocks.rs
-    goal_point)."""
-    t = robot.target
-    if t["kind"] == "point":
-        return np.array(t["at"], dtype=float)
-    (px, py), (nx, ny) = t["point"], t["normal"]
-    s = ((p[0] - px) * nx + (p[1] - py) * ny) / (nx * nx + ny * ny)
-    return np.array([p[0] - nx * s, p[1] - ny * s])
 
 
 class Bug2:
@@ -51,7 +41,7 @@ class Bug2:
 
     def navigate(self, robot, rng):
         s = robot.position
-        t = goal_point(robot, s)
+        t = goal_point(robot.target, s)   # the target, or the foot of the perpendicular on the wall
         line = Until.line(s, t)
         while True:
             if robot.reached:

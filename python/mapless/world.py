@@ -62,7 +62,7 @@ from . import _core
 from ._json import dumps
 from .errors import BudgetExhausted, ConfigError
 
-__all__ = ["World", "Robot", "Until", "Stop", "Touch", "Known", "Param", "Outcome", "run_strategy"]
+__all__ = ["World", "Robot", "Until", "Stop", "Touch", "Known", "Param", "Outcome", "run_strategy", "goal_point"]
 
 Robot = _core.Robot
 Until = _core.Until
@@ -127,6 +127,17 @@ class Outcome:
                 return Outcome(kind, why.strip())
         raise TypeError(f"navigate() returned {value!r}: expected None, 'reached', 'unreachable: why', "
                         "'failed: why', 'budget: why' or a mapless.Outcome")
+
+
+def goal_point(target: Dict[str, Any], p: Any) -> np.ndarray:
+    """Where the robot heads from ``p`` (the core's ``blocks::goal_point``): the target point, or
+    the foot of the perpendicular from ``p`` on the target wall. ``target`` is ``robot.target``.
+    The arithmetic is the core's, operation for operation."""
+    if target["kind"] == "point":
+        return np.array(target["at"][:2], dtype=float)
+    (px, py), (nx, ny) = target["point"][:2], target["normal"][:2]
+    s = ((p[0] - px) * nx + (p[1] - py) * ny) / (nx * nx + ny * ny)
+    return np.array([p[0] - nx * s, p[1] - ny * s])
 
 
 def _instantiate(cls: type, params: Dict[str, Any]):
