@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import numbers
 import os
 from typing import Any, Dict, List, Optional, Union
 
@@ -28,9 +29,18 @@ def as_scene(scene: SceneLike) -> Scene:
     raise SceneError(f"expected a Scene, a dict or a path, got {type(scene).__name__}", kind="parse")
 
 
-def _check_seed(seed: Any) -> None:
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+def _int(x: Any) -> Optional[int]:
+    """x as a Python int if it is an integer (numpy integers too), else None."""
+    if isinstance(x, bool) or not isinstance(x, numbers.Integral):
+        return None
+    return int(x)
+
+
+def _check_seed(seed: Any) -> int:
+    s = _int(seed)
+    if s is None or not 0 <= s < 2**64:
         raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    return s
 
 
 def _params_json(strategy: str, params: Dict[str, Any]) -> str:
@@ -68,9 +78,12 @@ def run(
     (True, 2, [0.0, 0.0])
     """
     sc = as_scene(scene)
-    _check_seed(seed)
-    if max_motions is not None and (isinstance(max_motions, bool) or not isinstance(max_motions, int) or max_motions < 0):
-        raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+    seed = _check_seed(seed)
+    if max_motions is not None:
+        m = _int(max_motions)
+        if m is None or m < 0:
+            raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+        max_motions = m
     if max_distance is not None:
         try:
             max_distance = float(max_distance)
@@ -102,7 +115,7 @@ def run_adversary(
     >>> r.reached, len(r.scene) > 0, abs(mapless.run(r.scene, "wall-sweep").walked - r.walked) < 1e-6
     (True, True, True)
     """
-    _check_seed(seed)
+    seed = _check_seed(seed)
     try:
         n = float(n)
     except (TypeError, ValueError):

@@ -192,7 +192,7 @@ class World:
                  max_motions: Optional[int] = None) -> None:
         from .api import _check_seed, as_scene
 
-        _check_seed(seed)
+        seed = _check_seed(seed)
         sc = as_scene(scene)
         self._w = _core.World(sc.to_json(indent=None), sensor, seed, max_distance, max_motions)
         self._sensor = sensor
@@ -202,6 +202,9 @@ class World:
     @classmethod
     def adversary(cls, name: str, n: float, sensor: str = "tactile", seed: int = 0,
                   max_distance: Optional[float] = None, max_motions: Optional[int] = None) -> "World":
+        from .api import _check_seed
+
+        seed = _check_seed(seed)
         w = cls.__new__(cls)
         w._w = _core.World.adversary(name, float(n), sensor, seed, max_distance, max_motions)
         w._sensor, w._seed, w._scene_name = sensor, seed, w._w.scene_name
