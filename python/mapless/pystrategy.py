@@ -181,8 +181,9 @@ def run_adversary(name: str, n: float, strategy: str, sensor: str = "tactile", p
 
 def spec_entry(entry: Dict[str, Any], registry: Dict[str, Any], base_dir: Optional[str]) -> Dict[str, Any]:
     """A bench spec's ``[[strategies]]`` entry whose ``name`` is a reference: the file path
-    resolved against the spec's folder (then made absolute, so that every worker loads the same
-    file), and its info added to ``registry`` (the spec checks parameters and sensors against
+    resolved against the spec's folder (then written relative to the current directory if it is
+    below it, else absolute, so that every worker loads the same file), and its info added to
+    ``registry`` (the spec checks parameters and sensors against
     it like a registered strategy's). Other entries are returned as they are. Raises ConfigError
     for a reference that does not load."""
     name = entry.get("name") if isinstance(entry, dict) else None
@@ -191,7 +192,9 @@ def spec_entry(entry: Dict[str, Any], registry: Dict[str, Any], base_dir: Option
     mod, cls = name.rsplit(":", 1)
     if mod.endswith(".py"):
         cand = os.path.join(base_dir, mod) if base_dir and not os.path.isabs(mod) else mod
-        name = os.path.abspath(cand if os.path.isfile(cand) else mod) + ":" + cls
+        path = os.path.abspath(cand if os.path.isfile(cand) else mod)
+        rel = os.path.relpath(path)
+        name = (rel if not rel.startswith("..") else path) + ":" + cls
     if name not in registry:
         registry[name] = info(name)
     return dict(entry, name=name)
