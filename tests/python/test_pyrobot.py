@@ -335,3 +335,59 @@ def test_driving_the_robot_by_hand():
     assert r.reason == "failed: by hand" and r.trace.shape == (3, 2) and world.finished
     with pytest.raises(mapless.MaplessError):
         world.finish()
+
+
+# -- everywhere a Rust strategy runs --------------------------------------------------------------
+
+def test_a_python_strategy_in_a_bench_spec_matches_the_rust_bug2(tmp_path):
+    import shutil
+    import sqlite3
+
+    shutil.copy(os.path.join(REPO, "examples", "strategies", "bug2.py"), tmp_path / "mybug2.py")
+    spec = tmp_path / "spec.toml"
+    spec.write_text('name = "t"\nsensors = ["tactile"]\nseeds = 2\n'
+                    '[[strategies]]\nname = "bug2"\n'
+                    '[[strategies]]\nname = "mybug2.py:Bug2"\nparams = { turn = ["left", "right"] }\n'
+                    '[[families]]\nname = "rects-wall"\nn = [16, 32]\n')
+    db = tmp_path / "r.sqlite"
+    p = subprocess.run([MAPLESS, "bench", str(spec), "--db", str(db), "--jobs", "2"], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    rows = sqlite3.connect(db).execute("select strategy, params, n, seed, walked, reached, reason from runs").fetchall()
+    py = {(json.loads(r[1]).get("turn"), r[2], r[3]): r for r in rows if r[0] == "mybug2.py:Bug2"}
+    rust = {(r[2], r[3]): r for r in rows if r[0] == "bug2"}
+    assert len(py) == 8 and len(rust) == 4
+    for (turn, n, seed), r in py.items():
+        assert r[5] == 1, r[6]
+        if turn == "left":
+            assert r[4] == rust[(n, seed)][4]
+    bad = tmp_path / "bad.toml"
+    bad.write_text(spec.read_text().replace("mybug2.py:Bug2", "nope.py:Bug2"))
+    p = subprocess.run([MAPLESS, "bench", str(bad), "--db", str(tmp_path / "b.sqlite")], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert p.returncode == 2 and "strategies[1].name" in p.stderr and "no such file" in p.stderr
+
+
+def test_a_python_strategy_in_experiment_growth_versus(tmp_path):
+    out = tmp_path / "cmp.json"
+    p = subprocess.run([MAPLESS, "experiment", "growth", "--strategy", "wall-sweep", "--family", "rects-wall",
+                        "--n", "16..64", "--seeds", "2", "--versus", "bug2",
+                        "--versus", "examples/strategies/bug2.py:Bug2:turn=left", "--json", str(out)],
+                       capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 0, p.stderr + p.stdout
+    d = json.loads(out.read_text())
+    labels = [e["label"] for e in d["entries"]]
+    assert labels == ["wall-sweep", "bug2", "examples/strategies/bug2.py:Bug2 (turn=left)"]
+    assert d["walked"][1] == d["walked"][2]          # the Python Bug2 walks the Rust bug2's distances
+    p = subprocess.run([MAPLESS, "experiment", "growth", "--strategy", "examples/strategies/bug2.py:Nope",
+                        "--family", "rects-wall", "--n", "16..32"], capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 2 and "--strategy" in p.stderr and "has no class Nope" in p.stderr
+
+
+def test_split_spec_keeps_the_reference_whole():
+    from mapless.pystrategy import split_spec
+
+    assert split_spec("wall-sweep:W=2") == ("wall-sweep", "W=2")
+    assert split_spec("examples/strategies/bug2.py:Bug2") == ("examples/strategies/bug2.py:Bug2", "")
+    assert split_spec("examples/strategies/bug2.py:Bug2:turn=right") == ("examples/strategies/bug2.py:Bug2", "turn=right")
+    assert split_spec("pkg.mod:Cls:a=1,b=2") == ("pkg.mod:Cls", "a=1,b=2")
