@@ -44,3 +44,86 @@ def run_adversary(
 ) -> Dict[str, Any]: ...
 def adversaries() -> List[str]: ...
 def adversary_sensors(name: str) -> List[str]: ...
+def resolve_params(owner: str, specs_json: str, given_json: str) -> Dict[str, Any]:
+    """Check parameters against declarations written in Python (the core's ParamSpec shape)."""
+def property_scene(seed: int) -> Dict[str, Any]:
+    """The core property tests' seeded random scene ``seed`` (for cross-language tests)."""
+
+class World:
+    """The hidden world of one run (python/mapless/world.py); exposes no obstacle."""
+    def __init__(self, scene_json: str, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
+                 max_motions: Optional[int] = None) -> None: ...
+    @staticmethod
+    def adversary(name: str, n: float, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
+                  max_motions: Optional[int] = None) -> "World": ...
+    def robot(self) -> "Robot": ...
+    @property
+    def scene_name(self) -> str: ...
+    @property
+    def finished(self) -> bool: ...
+    def finish(self, strategy: str, params_json: str = "{}", kind: str = "reached", why: str = "",
+               optimum: bool = True) -> Dict[str, Any]: ...
+
+class Robot:
+    """The strategy's door: the core Robot's methods."""
+    position: Any
+    target: Dict[str, Any]
+    target_point: Any
+    bounds: Any
+    sensor: str
+    walked: float
+    contacts: int
+    motions: int
+    reached: bool
+    budget_exhausted: bool
+    distance_left: float
+    trace: Any
+    in_contact: bool
+    def move_to(self, q: Any) -> "Stop": ...
+    def follow(self, side: str, until: List["Until"]) -> "Stop": ...
+    def free_toward(self, q: Any) -> bool: ...
+    def into_touched(self, q: Any) -> bool: ...
+    def touch(self) -> Optional["Touch"]: ...
+    def look(self) -> List["Known"]: ...
+    def known(self) -> List["Known"]: ...
+    def ray_distances(self, k: int, max_range: float) -> Any: ...
+
+class Until:
+    kind: str
+    @staticmethod
+    def corner() -> "Until": ...
+    @staticmethod
+    def x(v: float) -> "Until": ...
+    @staticmethod
+    def y(v: float) -> "Until": ...
+    @staticmethod
+    def line(p: Any, q: Any) -> "Until": ...
+    @staticmethod
+    def point(p: Any) -> "Until": ...
+    @staticmethod
+    def opens_toward(p: Any) -> "Until": ...
+    @staticmethod
+    def opens_dir(d: Any) -> "Until": ...
+    @staticmethod
+    def full_loop() -> "Until": ...
+    @staticmethod
+    def distance(d: float) -> "Until": ...
+
+class Stop:
+    kind: str
+    touch: Optional["Touch"]
+    index: Optional[int]
+    until: Optional[Until]
+
+class Touch:
+    point: Any
+    tangent: Any
+    normal: Any
+    at_corner: bool
+    wall: bool
+    obstacle: Optional["Known"]
+
+class Known:
+    id: int
+    outline: Any
+    is_segment: bool
