@@ -126,3 +126,14 @@ def test_the_scripted_policy_example_prints_its_mean_spl():
     assert "5 episodes of rects-point" in p.stdout and "mean SPL" in p.stdout
     spl = float(p.stdout.split("mean SPL")[1].split(",")[0])
     assert 0.0 < spl <= 1.0
+
+
+def test_human_render_runs_headless():
+    code = ("import warnings; warnings.simplefilter('ignore'); import mapless.gym\n"
+            "env = mapless.gym.NavigateEnv(render_mode='human', n=16)\n"
+            "env.reset(seed=0)\n"
+            "for _ in range(2): env.step(env.action_space.sample())\n"
+            "env.close(); print('ok')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ, MPLBACKEND="Agg"))
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr
