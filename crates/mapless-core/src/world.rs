@@ -258,7 +258,7 @@ fn first_entry(s: &Solid, p: P2, q: P2, si: usize, seg_side: Option<i32>) -> Opt
                     let sq = orient_i(a, b, q);
                     if sp < 0 && sq > 0 {
                         let t = crate::geom::line_param(p, q, a, b).clamp(0.0, 1.0);
-                        consider(Block { t, solid: si, feature: Feature::Edge(k), exact: None });
+                        consider(Block { t, solid: si, feature: Feature::Edge(k), exact: axis_parallel_contact(p, q, a, b, t) });
                     } else if sp == 0 && sq > 0 {
                         consider(Block { t: 0.0, solid: si, feature: Feature::Edge(k), exact: Some(p) });
                     }
@@ -274,6 +274,26 @@ fn first_entry(s: &Solid, p: P2, q: P2, si: usize, seg_side: Option<i32>) -> Opt
         }
     }
     best
+}
+
+/// The contact rule on an axis-parallel edge a→b crossed transversally by the motion p→q at
+/// parameter t: the coordinate across the edge is the edge's own (an input number, exact); the
+/// coordinate along it is p's when the motion is axis-parallel (then the contact is exact), and
+/// otherwise the rounded crossing, clamped into the edge's span (so the point lies on the edge
+/// itself, never strictly inside the solid, and within an ulp or so of the motion's line).
+/// `None` for an edge that is not axis-parallel: that contact is interpolated and pulled back
+/// until the exact orientation test puts it on the free side ([`World::pull_back`]).
+fn axis_parallel_contact(p: P2, q: P2, a: P2, b: P2, t: f64) -> Option<P2> {
+    let x = p.lerp(q, t);
+    if a.x == b.x {
+        let y = if p.y == q.y { p.y } else { x.y.clamp(a.y.min(b.y), a.y.max(b.y)) };
+        Some(p2(a.x, y))
+    } else if a.y == b.y {
+        let xx = if p.x == q.x { p.x } else { x.x.clamp(a.x.min(b.x), a.x.max(b.x)) };
+        Some(p2(xx, a.y))
+    } else {
+        None
+    }
 }
 
 /// Is direction v→d strictly inside the interior wedge at vertex v of a boundary u→v→w whose

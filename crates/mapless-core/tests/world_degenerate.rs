@@ -478,3 +478,46 @@ fn follow_until_y_on_a_vertical_edge_stops_exactly_on_the_coordinate() {
     assert_eq!(w.position(), p2(11., v), "the stop is exact");
     no_penetration(&s, &w);
 }
+
+/// A one-rectangle scene built in Rust (JSON text would round the coordinates once more).
+fn rect_scene(min: P2, max: P2, start: P2) -> Scene {
+    let mut s = scene(R, [0., 0.], [100., 100.], "");
+    s.start = vec![start.x, start.y];
+    s.obstacles[0].shape = Shape::Rect { min, max };
+    s
+}
+
+/// Issue 9, "rounded contacts": an axis-parallel motion meeting an axis-parallel edge stops
+/// exactly on the edge's coordinate and keeps its own (it stopped at x = 3.5999999999999996
+/// before the edge x = 3.6, and in session 2 at y = 8.999999999999998 under y = 9).
+#[test]
+fn axis_parallel_motion_contact_on_an_axis_parallel_edge_is_exact() {
+    let (p, q) = (p2(0.8237607454888738, -2.378640315929929), p2(18.66371923788196, -2.378640315929929));
+    let s = rect_scene(p2(3.6, -10.0), p2(6.6, 10.0), p);
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(q), Stop::Contact(_)));
+    assert_eq!(w.position(), p2(3.6, p.y));
+    no_penetration(&s, &w);
+    // The same, vertical, far from the origin.
+    let (p, q) = (p2(1e8 + 0.5, 1e8 + 0.1), p2(1e8 + 0.5, 1e8 + 7.3));
+    let s = rect_scene(p2(1e8, 1e8 + 3.3), p2(1e8 + 2.0, 1e8 + 5.0), p);
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(q), Stop::Contact(_)));
+    assert_eq!(w.position(), p2(p.x, 1e8 + 3.3));
+}
+
+/// An oblique motion meeting an axis-parallel edge stops exactly on the edge's line (it stopped
+/// at x = 3.0999999999999996 before the edge x = 3.1), the other coordinate the rounded
+/// crossing within the edge's span.
+#[test]
+fn oblique_motion_contact_on_an_axis_parallel_edge_is_on_the_edge_line() {
+    let (p, q) = (p2(-0.4630803916049866, -0.7008991759213381), p2(12.565529139655535, 0.6406247899317621));
+    let s = rect_scene(p2(3.1, -10.0), p2(6.1, 10.0), p);
+    let mut w = world(&s, SensorKind::Tactile);
+    assert!(matches!(w.move_to(q), Stop::Contact(_)));
+    let x = w.position();
+    assert_eq!(x.x, 3.1);
+    let y = p.y + (3.1 - p.x) * (q.y - p.y) / (q.x - p.x);
+    assert!((x.y - y).abs() < 1e-12, "{x:?} vs {y}");
+    no_penetration(&s, &w);
+}
