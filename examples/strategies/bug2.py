@@ -37,7 +37,7 @@ class Bug2:
     params = [Param.choice("turn", ["left", "right"], "left", help="which hand keeps the obstacle")]
 
     def __init__(self, turn="left"):
-        self.side = turn
+        self.turn = turn  # (kept under its declared name: a run of an instance records it)
 
     def navigate(self, robot, rng):
         s = robot.position
@@ -61,7 +61,7 @@ class Bug2:
             dh = dist(h, t)
             until = [Until.point(h), line]
             while True:
-                stop = robot.follow(self.side, until)
+                stop = robot.follow(self.turn, until)
                 if stop.kind == "target":
                     return "reached"
                 if stop.kind == "budget":

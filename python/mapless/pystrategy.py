@@ -112,7 +112,11 @@ def _specs(cls: type) -> list:
 def info(ref: str) -> Dict[str, Any]:
     """What ``mapless.strategies()`` says of a registered strategy, for a reference: name,
     summary, citation, sensors, params (the core's shape), plus module, class and version."""
-    cls = load(ref)
+    return describe(load(ref), ref)
+
+
+def describe(cls: type, name: str) -> Dict[str, Any]:
+    """:func:`info` of a strategy class, recorded under ``name``."""
     doc = (inspect.getdoc(cls) or "").strip().splitlines()
     src = None
     try:
@@ -124,27 +128,27 @@ def info(ref: str) -> Dict[str, Any]:
         pass
     sensors = list(getattr(cls, "sensors", ("vision", "tactile")))
     return {
-        "name": ref,
+        "name": name,
         "label": str(getattr(cls, "name", cls.__name__)),
         "summary": str(getattr(cls, "summary", None) or (doc[0] if doc else "")),
         "citation": str(getattr(cls, "citation", "")),
         "sensors": sensors,
         "params": _specs(cls),
-        "module": ref.rsplit(":", 1)[0],
+        "module": name.rsplit(":", 1)[0] if is_ref(name) else cls.__module__,
         "class": cls.__name__,
         "version": getattr(cls, "version", None),
         "source_sha256": src,
     }
 
 
-def resolve(ref: str, params: Dict[str, Any]) -> Dict[str, Any]:
+def resolve(cls: type, name: str, params: Dict[str, Any]) -> Dict[str, Any]:
     """Check ``params`` against the class's declarations with the core's rules (names, types,
     ranges); fill defaults. Raises ConfigError naming the strategy and the parameter."""
     try:
         given = dumps(params, allow_nan=False)
     except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {ref}: parameters must be JSON numbers, strings or booleans ({e})") from None
-    return _core.resolve_params(f"strategy {ref}", json.dumps(_specs(load(ref))), given)
+        raise ConfigError(f"strategy {name}: parameters must be JSON numbers, strings or booleans ({e})") from None
+    return _core.resolve_params(f"strategy {name}", dumps(_specs(cls)), given)
 
 
 def known(name: str, registered) -> bool:
@@ -164,7 +168,7 @@ def run(scene_json: str, strategy: str, sensor: str = "tactile", params_json: st
     from .world import run_strategy
 
     world = _core.World(scene_json, sensor, int(seed), max_distance, max_motions)
-    return run_strategy(world, strategy, json.loads(params_json or "{}"), sensor, int(seed), optimum)
+    return run_strategy(world, load(strategy), strategy, json.loads(params_json or "{}"), sensor, int(seed), optimum)
 
 
 def run_adversary(name: str, n: float, strategy: str, sensor: str = "tactile", params_json: str = "{}", seed: int = 0,
@@ -176,7 +180,7 @@ def run_adversary(name: str, n: float, strategy: str, sensor: str = "tactile", p
     from .world import run_strategy
 
     world = _core.World.adversary(name, float(n), sensor, int(seed), max_distance, max_motions)
-    return run_strategy(world, strategy, json.loads(params_json or "{}"), sensor, int(seed), optimum)
+    return run_strategy(world, load(strategy), strategy, json.loads(params_json or "{}"), sensor, int(seed), optimum)
 
 
 def spec_entry(entry: Dict[str, Any], registry: Dict[str, Any], base_dir: Optional[str]) -> Dict[str, Any]:

@@ -159,19 +159,23 @@ def _drive(world: "_core.World", strategy: Any, seed: int) -> Outcome:
         return Outcome("budget", str(e))
 
 
-def run_strategy(world: "_core.World", ref: str, params: Dict[str, Any], sensor: str, seed: int,
-                 optimum: bool = True) -> Dict[str, Any]:
-    """Run the strategy ``ref`` names (``module:Class``) in ``world``: the mapless/run@1 dict,
-    recording the reference, the class's name, module, version and source hash."""
+def run_strategy(world: "_core.World", cls: type, name: str, params: Dict[str, Any], sensor: str, seed: int,
+                 optimum: bool = True, instance: Any = None) -> Dict[str, Any]:
+    """Run strategy class ``cls`` (or the given ``instance`` of it) in ``world``, recorded as
+    ``name`` (its ``module:Class`` reference): the mapless/run@1 dict, with the class's label,
+    module, version and source hash under ``python``."""
     from . import pystrategy
 
-    meta = pystrategy.info(ref)
+    meta = pystrategy.describe(cls, name)
     if sensor not in meta["sensors"]:
-        raise ConfigError(f"strategy {ref} does not support the {sensor} sensor")
-    resolved = pystrategy.resolve(ref, params)
-    strategy = _instantiate(pystrategy.load(ref), resolved)
-    out = _drive(world, strategy, seed)
-    d = world.finish(ref, json.dumps(resolved), out.kind, out.why, bool(optimum))
+        raise ConfigError(f"strategy {name} does not support the {sensor} sensor")
+    if instance is None:
+        resolved = pystrategy.resolve(cls, name, params)
+        instance = _instantiate(cls, resolved)
+    else:
+        resolved = {p["name"]: getattr(instance, p["name"], p["default"]) for p in meta["params"]}
+    out = _drive(world, instance, seed)
+    d = world.finish(name, dumps(resolved), out.kind, out.why, bool(optimum))
     d["python"] = {k: meta[k] for k in ("label", "module", "class", "version", "source_sha256")}
     return d
 
@@ -220,7 +224,8 @@ class World:
 
     def run(self, strategy: Any, optimum: bool = True, **params: Any):
         """Run ``strategy`` (a class, an instance, or a ``module:Class`` reference; parameters as
-        keyword arguments for a class or reference) and return the :class:`mapless.RunResult`."""
+        keyword arguments for a class or reference) and return the :class:`mapless.RunResult`.
+        An instance's declared parameters are recorded from its attributes of the same name."""
         from . import pystrategy
         from .result import RunResult
 
@@ -228,23 +233,16 @@ class World:
             if not pystrategy.is_ref(strategy):
                 raise ConfigError(f"strategy {strategy!r}: World.run takes a Python strategy (module:Class); "
                                   "mapless.run runs the registered ones")
-            return RunResult(run_strategy(self._w, strategy, params, self._sensor, self._seed, optimum))
-        if isinstance(strategy, type):
-            specs = [p.to_dict() if hasattr(p, "to_dict") else dict(p) for p in getattr(strategy, "params", None) or []]
-            resolved = _core.resolve_params(f"strategy {strategy.__name__}", dumps(specs), dumps(params))
-            inst = _instantiate(strategy, resolved)
+            cls, name, inst = pystrategy.load(strategy), strategy, None
+        elif isinstance(strategy, type):
+            cls, inst = strategy, None
+            name = f"{cls.__module__}:{cls.__qualname__}"
         else:
             if params:
                 raise ConfigError("parameters go to the class, not to an instance")
-            inst = strategy
-            resolved = {p.name: getattr(inst, p.name, p.default) for p in getattr(inst, "params", None) or []
-                        if hasattr(p, "name")}
-        out = _drive(self._w, inst, self._seed)
-        label = str(getattr(inst, "name", type(inst).__name__))
-        d = self._w.finish(label, dumps(resolved), out.kind, out.why, bool(optimum))
-        d["python"] = {"label": label, "module": type(inst).__module__, "class": type(inst).__name__,
-                       "version": getattr(inst, "version", None), "source_sha256": None}
-        return RunResult(d)
+            cls, inst = type(strategy), strategy
+            name = f"{cls.__module__}:{cls.__qualname__}"
+        return RunResult(run_strategy(self._w, cls, name, params, self._sensor, self._seed, optimum, inst))
 
     def finish(self, strategy: str = "by-hand", outcome: Any = None, optimum: bool = True):
         """End a run driven by hand (``robot = world.robot(); robot.move_to(...)``): the world's

@@ -391,3 +391,29 @@ def test_split_spec_keeps_the_reference_whole():
     assert split_spec("examples/strategies/bug2.py:Bug2") == ("examples/strategies/bug2.py:Bug2", "")
     assert split_spec("examples/strategies/bug2.py:Bug2:turn=right") == ("examples/strategies/bug2.py:Bug2", "turn=right")
     assert split_spec("pkg.mod:Cls:a=1,b=2") == ("pkg.mod:Cls", "a=1,b=2")
+
+
+def test_world_run_takes_a_class_an_instance_or_a_reference_and_checks_the_sensor():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bug2_example", BUG2.rsplit(":", 1)[0])
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rust = mapless.run(ROOM, "bug2", turn="right")
+    by_class = World(ROOM).run(mod.Bug2, turn="right")
+    by_instance = World(ROOM).run(mod.Bug2(turn="right"))
+    by_ref = World(ROOM).run(BUG2, turn="right")
+    for r in (by_class, by_ref, by_instance):  # an instance's parameters are read from its attributes
+        assert np.array_equal(r.trace, rust.trace) and r.params == {"turn": "right"}
+    assert by_class.strategy == "bug2_example:Bug2" and by_class.get("python")["label"] == "bug2-py"
+
+    class TouchOnly:
+        sensors = ["tactile"]
+
+        def navigate(self, robot, rng):
+            pass
+
+    with pytest.raises(ConfigError, match="does not support the vision sensor"):
+        World(ROOM, sensor="vision").run(TouchOnly)
+    with pytest.raises(ConfigError, match="World.run takes a Python strategy"):
+        World(ROOM).run("bug2")
