@@ -31,7 +31,10 @@ Habitat's success radius, but walked). Wall targets need no radius: crossing the
 - vision only, ``rays`` (n_rays,): the distance along n_rays rays (angle 2*pi*i/n_rays from +x)
   to the nearest boundary the robot *knows* (obstacles its vision revealed and the room's
   walls), capped at ``max_range`` (default 4·max_step), computed in the Rust core from the known
-  obstacles only (``Robot.ray_distances``). A tactile robot gets no rays: it knows no outlines.
+  obstacles only (``Robot.ray_distances``). A tactile robot gets no rays: it knows no outlines;
+- vision with ``patch`` = P > 0, also ``patch`` (P, P): a local occupancy patch of cells of side
+  ``patch_cell`` (default max_step / 4) centred on the robot, row 0 lowest; 1.0 where the robot
+  knows solid (a revealed obstacle, beyond the room's walls), else 0.0 (``Robot.occupancy``).
 
 **Reward**: minus the distance walked in the step, plus ``reach_bonus`` (default 100) on the
 step that reaches the target. **terminated**: the world says the target is reached.
@@ -83,6 +86,8 @@ class NavigateEnv(gymnasium.Env):
         max_step: Optional[float] = None,
         n_headings: int = 8,
         n_rays: int = 16,
+        patch: int = 0,
+        patch_cell: Optional[float] = None,
         max_range: Optional[float] = None,
         max_steps: int = 1000,
         goal_radius: Optional[float] = None,
@@ -110,6 +115,8 @@ class NavigateEnv(gymnasium.Env):
         self.n_headings, self.n_rays = int(n_headings), int(n_rays)
         self.max_range = float(max_range) if max_range else 4.0 * self.max_step
         self.goal_radius = float(goal_radius) if goal_radius is not None else self.max_step / 2.0
+        self.patch = int(patch)
+        self.patch_cell = float(patch_cell) if patch_cell else self.max_step / 4.0
         self.max_steps, self.max_distance, self.reach_bonus = int(max_steps), max_distance, float(reach_bonus)
         self.render_mode = render_mode
 
@@ -127,6 +134,8 @@ class NavigateEnv(gymnasium.Env):
         }
         if sensor == "vision":
             obs["rays"] = spaces.Box(0.0, self.max_range, (self.n_rays,), np.float64)
+            if self.patch > 0:
+                obs["patch"] = spaces.Box(0.0, 1.0, (self.patch, self.patch), np.float64)
         self.observation_space = spaces.Dict(obs)
 
         self.scene: Optional[Scene] = None
@@ -215,6 +224,8 @@ class NavigateEnv(gymnasium.Env):
         }
         if self.sensor == "vision":
             obs["rays"] = r.ray_distances(self.n_rays, self.max_range)
+            if self.patch > 0:
+                obs["patch"] = r.occupancy(self.patch, self.patch_cell)
         self._last_obs = obs
         return obs
 

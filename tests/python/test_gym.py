@@ -26,7 +26,8 @@ BLOCK = {"format": "mapless/scene@1", "start": [0, 0], "target": {"kind": "point
 @pytest.mark.parametrize("action", ["continuous", "discrete"])
 @pytest.mark.parametrize("render_mode", [None, "rgb_array"])
 def test_check_env_passes(sensor, action, render_mode):
-    env = gymnasium.make("mapless/Navigate-v0", sensor=sensor, action=action, render_mode=render_mode)
+    env = gymnasium.make("mapless/Navigate-v0", sensor=sensor, action=action, render_mode=render_mode,
+                         patch=5 if render_mode else 0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # unbounded position boxes, a heading in radians: advice only
         check_env(env.unwrapped)
@@ -35,8 +36,8 @@ def test_check_env_passes(sensor, action, render_mode):
 
 @pytest.mark.parametrize("sensor", ["tactile", "vision"])
 def test_observations_have_the_documented_fixed_shapes(sensor):
-    env = mapless.gym.NavigateEnv(sensor=sensor, n=[16, 32], n_rays=12)
-    keys = {"position", "target", "contact", "contact_point", "normal"} | ({"rays"} if sensor == "vision" else set())
+    env = mapless.gym.NavigateEnv(sensor=sensor, n=[16, 32], n_rays=12, patch=7)
+    keys = {"position", "target", "contact", "contact_point", "normal"} | ({"rays", "patch"} if sensor == "vision" else set())
     assert set(env.observation_space.spaces) == keys
     for seed in range(3):
         obs, info = env.reset(seed=seed)
@@ -68,6 +69,21 @@ def test_contact_observation_and_a_blocked_step():
     obs, reward, term, trunc, info = env.step(np.array([0.0, 8.0]))
     assert info["stop"] == "contact" and reward == -4.0 and not (term or trunc)
     assert obs["contact"][0] == 1.0 and obs["contact_point"].tolist() == [4.0, 0.0] and obs["normal"].tolist() == [-1.0, 0.0]
+
+
+def test_the_vision_patch_shows_the_known_rect_only():
+    env = mapless.gym.NavigateEnv(scene=BLOCK, sensor="vision", patch=5, patch_cell=2.0)
+    obs, _ = env.reset(seed=0)
+    # Cells of 2 centred at x, y in {-4, -2, 0, 2, 4}: centre (4, 0) lies on the rect's edge, (6, ...) is
+    # outside the patch; nothing is strictly inside: all free. Step next to the rect: (5, 0) is inside.
+    assert obs["patch"].sum() == 0.0
+    env = mapless.gym.NavigateEnv(scene=BLOCK, sensor="vision", patch=3, patch_cell=1.0, max_step=8.0)
+    obs, *_ = env.reset(seed=0)
+    obs, *_ = env.step(np.array([0.0, 3.0]))   # to (3, 0): the cell centred at (4, 0)... on the edge; (4, 1) too
+    assert obs["position"].tolist() == [3.0, 0.0] and obs["patch"].sum() == 0.0
+    obs, *_ = env.step(np.array([0.0, 0.5]))   # to (3.5, 0): centres (4.5, 0) and (4.5, 1) are inside the
+    # rect; (4.5, -1) lies on its bottom edge (row 0 is the lowest)
+    assert obs["patch"][:, 2].tolist() == [0.0, 1.0, 1.0] and obs["patch"][:, :2].sum() == 0.0
 
 
 def test_tactile_rays_are_absent_and_nothing_unsensed_shows():

@@ -183,7 +183,7 @@ def test_the_world_keeps_no_scene_attribute():
     public = {n for n in dir(world.robot()) if not n.startswith("__")}
     assert public == {"position", "target", "target_point", "bounds", "sensor", "walked", "contacts", "motions",
                       "reached", "budget_exhausted", "distance_left", "trace", "move_to", "follow", "free_toward",
-                      "into_touched", "in_contact", "touch", "look", "known", "ray_distances"}
+                      "into_touched", "in_contact", "touch", "look", "known", "ray_distances", "occupancy"}
 
 
 # -- outcomes, budgets, parameters --------------------------------------------------------------

@@ -91,6 +91,42 @@ fn strictly_inside(v: &[P2], c: P2) -> bool {
     inside
 }
 
+/// A local occupancy patch of `p` × `p` cells of side `cell`, centred on the robot (row-major;
+/// cell (i, j) is centred at position + ((j − h)·cell, (i − h)·cell), h = (p − 1)/2, so row 0 is
+/// the lowest): 1.0 where the robot knows solid there, else 0.0. Known solid: the cell's centre is
+/// strictly inside a revealed polygon or outside the room's walls, or a revealed zero-width wall
+/// passes through the cell. Read from `Robot::known` and `Robot::bounds` only.
+pub fn occupancy(robot: &Robot, p: usize, cell: f64) -> Vec<f64> {
+    let o = robot.position();
+    let h = (p as f64 - 1.0) / 2.0;
+    let centre = |i: usize, j: usize| p2(o.x + (j as f64 - h) * cell, o.y + (i as f64 - h) * cell);
+    let mut out = vec![0.0; p * p];
+    let bounds = robot.bounds();
+    for i in 0..p {
+        for j in 0..p {
+            let c = centre(i, j);
+            let outside = bounds.is_some_and(|b| c.x < b.min.x || c.x > b.max.x || c.y < b.min.y || c.y > b.max.y);
+            if outside || robot.known().iter().any(|k| !(k.is_segment || k.outline.len() == 2) && strictly_inside(&k.outline, c)) {
+                out[i * p + j] = 1.0;
+            }
+        }
+    }
+    // Zero-width walls: every cell the segment passes through (sampled at a quarter cell).
+    let lo = p2(o.x - (h + 0.5) * cell, o.y - (h + 0.5) * cell);
+    for k in robot.known().iter().filter(|k| k.is_segment || k.outline.len() == 2) {
+        let (a, b) = (k.outline[0], k.outline[1]);
+        let steps = (a.dist(b) / (0.25 * cell)).ceil().max(1.0) as usize;
+        for s in 0..=steps {
+            let q = a.lerp(b, s as f64 / steps as f64);
+            let (fj, fi) = ((q.x - lo.x) / cell, (q.y - lo.y) / cell);
+            if fi >= 0.0 && fj >= 0.0 && (fi as usize) < p && (fj as usize) < p {
+                out[fi as usize * p + fj as usize] = 1.0;
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -134,5 +170,21 @@ mod tests {
         // goes into the rect.
         assert_eq!(ray_distances(&r, 4, 100.0), vec![10.0 - 2.0, 9.0, 12.0, 11.0]);
         assert_eq!(ray_distances(&r, 8, 100.0)[7], 0.0);
+    }
+
+    #[test]
+    fn occupancy_marks_the_known_rect_and_the_outside_of_the_room() {
+        let mut s = Session::new(&room(), SensorKind::Vision, 0, None, None).unwrap();
+        let mut r = s.robot();
+        // 5 × 5 cells of 1 around (0, 0): the rect [2, 3] × [-1, 1] has no cell centre strictly inside
+        // (centres at x = 2 lie on its edge); cells of 0.5 put centres at x = 2.5, y in {-0.5, 0, 0.5}.
+        assert!(occupancy(&r, 5, 1.0).iter().all(|&v| v == 0.0));
+        let g = occupancy(&r, 11, 0.5);
+        let on: Vec<(usize, usize)> = (0..11).flat_map(|i| (0..11).map(move |j| (i, j))).filter(|&(i, j)| g[i * 11 + j] == 1.0).collect();
+        assert_eq!(on, vec![(4, 10), (5, 10), (6, 10)]);
+        // Near the room's corner the cells beyond the walls are solid.
+        r.move_to(p2(-9.5, -9.5));
+        let g = occupancy(&r, 3, 1.0);
+        assert_eq!(g, vec![1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
     }
 }

@@ -347,6 +347,14 @@ impl PyRobot {
         Ok(PyArray1::from_vec_bound(py, d).into_py(py))
     }
 
+    /// A `p` × `p` occupancy patch of cells of side `cell` centred on the robot ((p, p) numpy
+    /// array, row 0 lowest): 1.0 where the robot knows solid (revealed obstacles, beyond the
+    /// room's walls), else 0.0. Computed from what the robot knows only.
+    fn occupancy(&self, py: Python<'_>, p: usize, cell: f64) -> PyResult<PyObject> {
+        let g = self.with(py, |r| mapless_core::percept::occupancy(r, p, cell))?;
+        Ok(PyArray1::from_vec_bound(py, g).reshape([p, p])?.into_py(py))
+    }
+
     fn __repr__(&self) -> String {
         let inner = self.inner.borrow();
         if inner.finished {
