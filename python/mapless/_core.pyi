@@ -46,7 +46,7 @@ def adversaries() -> List[str]: ...
 def adversary_sensors(name: str) -> List[str]: ...
 def resolve_params(owner: str, specs_json: str, given_json: str) -> Dict[str, Any]:
     """Check parameters against declarations written in Python (the core's ParamSpec shape)."""
-def property_scene(seed: int) -> Dict[str, Any]:
+def property_scene(seed: int, grid: Optional[bool] = None) -> Dict[str, Any]:
     """The core property tests' seeded random scene ``seed`` (for cross-language tests)."""
 
 class World:

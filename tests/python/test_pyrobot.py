@@ -41,6 +41,39 @@ def test_python_bug2_walks_the_rust_bug2_path_on_the_property_scenes(sensor):
     assert runs == 660
 
 
+@pytest.mark.parametrize("sensor", ["vision", "tactile"])
+def test_python_bug2_walks_the_rust_path_on_sealed_grids_and_proves_the_same_targets_unreachable(sensor):
+    # The sealed-grid property test's scenes (grid rects only, touching: sealed), where pockets wall
+    # targets off: Bug2's "unreachable" (back at the hit point) must come out of the Python one too.
+    # The rings of four touching rects round the start or the target are world_property.rs's.
+    def overlap(o, q):
+        return all(max(o["min"][k], q["min"][k]) < min(o["max"][k], q["max"][k]) for k in (0, 1))
+
+    reasons = set()
+    for seed in range(300):
+        d = _core.property_scene(10_000 + seed, True)
+        d["obstacles"] = [o for o in d["obstacles"] if o["kind"] == "rect"]
+        if seed % 2 == 0:
+            cx, cy = d["start"] if seed % 4 == 0 else d["target"]["at"]
+            cx, cy, r = float(round(cx)), float(round(cy)), 2.0 + seed % 3
+            gap = 1.0 if seed % 3 == 0 else 0.0
+            ring = [((cx - r, cy - r), (cx + r, cy - r + 1)), ((cx - r, cy + r - 1), (cx + r - gap, cy + r)),
+                    ((cx - r, cy - r + 1), (cx - r + 1, cy + r - 1)), ((cx + r - 1, cy - r + 1), (cx + r, cy + r - 1))]
+            ring = [{"kind": "rect", "min": list(a), "max": list(b)} for a, b in ring]
+            d["obstacles"] = [o for o in d["obstacles"] if not any(overlap(o, q) for q in ring)] + ring
+        d["touching"] = "sealed"
+        try:
+            scene = mapless.Scene.from_dict(d)
+        except mapless.SceneError:
+            continue
+        a = mapless.run(scene, "bug2", sensor=sensor, optimum=False)
+        b = mapless.run(scene, BUG2, sensor=sensor, optimum=False)
+        assert (b.reason, b.walked, b.trace.shape) == (a.reason, a.walked, a.trace.shape), f"seed {seed}"
+        assert np.array_equal(a.trace, b.trace), f"seed {seed}"
+        reasons.add(a.reason.split(":")[0])
+    assert reasons == {"reached", "unreachable"}
+
+
 def test_python_bug2_against_the_adversary_walks_the_rust_path():
     a = mapless.run_adversary("py-wall", 64, "bug2")
     b = mapless.run_adversary("py-wall", 64, BUG2)

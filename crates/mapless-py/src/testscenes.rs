@@ -10,10 +10,16 @@ mod common;
 use pyo3::prelude::*;
 
 /// The property tests' seeded random scene `seed` (rects, some on a grid and touching, convex and
-/// non-convex polygons, segments, some with bounds) as a mapless/scene@1 dict.
+/// non-convex polygons, segments, some with bounds) as a mapless/scene@1 dict: `random_scene(seed)`,
+/// or `random_scene_with(seed, grid)` when `grid` is given (the sealed-grid test's generator).
 #[pyfunction]
-pub fn property_scene(py: Python<'_>, seed: u64) -> PyResult<PyObject> {
-    crate::convert::to_py(py, &common::scenes::random_scene(seed).to_value())
+#[pyo3(signature = (seed, grid=None))]
+pub fn property_scene(py: Python<'_>, seed: u64, grid: Option<bool>) -> PyResult<PyObject> {
+    let s = match grid {
+        None => common::scenes::random_scene(seed),
+        Some(g) => common::scenes::random_scene_with(seed, g),
+    };
+    crate::convert::to_py(py, &s.to_value())
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
