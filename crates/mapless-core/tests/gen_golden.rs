@@ -1,0 +1,133 @@
+//! Generated scenes are a pure function of (family, n, seed, params): these digests pin them,
+//! so a refactor of the generators that changes a single coordinate bit fails here. If a
+//! generator is changed on purpose, print the new digests (`PRINT_DIGESTS=1 cargo test --test
+//! gen_golden -- --nocapture`) and update the table in the same commit, saying why.
+
+use mapless_core::gen::{families, generate};
+use mapless_core::optimum::random_rects;
+use serde_json::{json, Map, Value};
+
+/// FNV-1a over the scene's JSON text (coordinates written shortest-round-trip, so every bit
+/// of every coordinate is in the text).
+fn digest(v: &Value) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for b in v.to_string().bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
+    let mut out = vec![];
+    let p = |v: Value| v.as_object().unwrap().clone();
+    for f in families() {
+        for &n in &[10.0, 37.5, 100.0] {
+            for seed in [0u64, 7] {
+                out.push((f.name.to_string(), n, seed, Map::new()));
+            }
+        }
+    }
+    for (fam, params) in [
+        ("rects-wall", json!({"angle": 30.0, "density": 0.4})),
+        ("rects-room", json!({"start": "boundary", "ratio": 2.0})),
+        ("rects-room", json!({"start": "inside"})),
+        ("rects-point", json!({"direction": "ne", "aspect_max": 2.0})),
+        ("room-comb", json!({"spread": 0.8})),
+        ("bricks", json!({"target": "point", "brick_h": 3.0})),
+        ("staircase", json!({"target": "point", "step": 2.0})),
+        ("lopsided", json!({"ratio": 3.0})),
+        ("long-thin", json!({"count": 5.0})),
+    ] {
+        out.push((fam.to_string(), 50.0, 3, p(params)));
+    }
+    out
+}
+
+#[test]
+fn generated_scenes_are_pinned() {
+    let print = std::env::var("PRINT_DIGESTS").is_ok();
+    let mut got = vec![];
+    for (fam, n, seed, params) in cases() {
+        let s = generate(&fam, n, seed, &params).unwrap();
+        got.push((format!("{fam} n={n} seed={seed} {}", Value::Object(params)), digest(&s.to_value())));
+    }
+    for (n, cov, seed) in [(50usize, 0.25, 0u64), (300, 0.25, 1), (200, 0.4, 2)] {
+        got.push((format!("random_rects {n} {cov} {seed}"), digest(&random_rects(n, cov, seed).to_value())));
+    }
+    if print {
+        for (k, d) in &got {
+            println!("    (r#\"{k}\"#, {d:#018x}),");
+        }
+    }
+    let want: Vec<(String, u64)> = PINNED.iter().map(|(k, d)| (k.to_string(), *d)).collect();
+    for ((k, d), (wk, wd)) in got.iter().zip(&want) {
+        assert_eq!(k, wk, "case list changed");
+        assert_eq!(d, wd, "{k}: the generated scene changed");
+    }
+    assert_eq!(got.len(), want.len(), "case list changed (a family added or removed?)");
+}
+
+/// Digests recorded before the generators moved into one file per family (gen/).
+const PINNED: &[(&str, u64)] = &[
+    (r#"rects-wall n=10 seed=0 {}"#, 0x8151d4cedc884ac7),
+    (r#"rects-wall n=10 seed=7 {}"#, 0x00a8c5a478a8decc),
+    (r#"rects-wall n=37.5 seed=0 {}"#, 0xe55b46577016029d),
+    (r#"rects-wall n=37.5 seed=7 {}"#, 0x713934774fc2c7e2),
+    (r#"rects-wall n=100 seed=0 {}"#, 0x98c6f8fc37c0f57b),
+    (r#"rects-wall n=100 seed=7 {}"#, 0x20459bdd9d827038),
+    (r#"rects-room n=10 seed=0 {}"#, 0x4a6d2df167c231a6),
+    (r#"rects-room n=10 seed=7 {}"#, 0x6bcf4920190a5ed9),
+    (r#"rects-room n=37.5 seed=0 {}"#, 0xc82ab7921eecd335),
+    (r#"rects-room n=37.5 seed=7 {}"#, 0x1a145d91954d8f14),
+    (r#"rects-room n=100 seed=0 {}"#, 0x43c43ad399b5ca1b),
+    (r#"rects-room n=100 seed=7 {}"#, 0xdde208d6d02faf8b),
+    (r#"room-comb n=10 seed=0 {}"#, 0x19d81ff34afbe806),
+    (r#"room-comb n=10 seed=7 {}"#, 0x1e9dabd873e2b50d),
+    (r#"room-comb n=37.5 seed=0 {}"#, 0x9a959dbc739263d3),
+    (r#"room-comb n=37.5 seed=7 {}"#, 0x25a1c70feecf18f2),
+    (r#"room-comb n=100 seed=0 {}"#, 0x8cee04ea5ec48b1e),
+    (r#"room-comb n=100 seed=7 {}"#, 0x995e85c15ac1c6c3),
+    (r#"rects-point n=10 seed=0 {}"#, 0x775fbcbd5f06f41b),
+    (r#"rects-point n=10 seed=7 {}"#, 0x0c2ca3dd4af19cc1),
+    (r#"rects-point n=37.5 seed=0 {}"#, 0xd3ea6426c9b86176),
+    (r#"rects-point n=37.5 seed=7 {}"#, 0x97845eeccd76d1cc),
+    (r#"rects-point n=100 seed=0 {}"#, 0x7caa3672d1589468),
+    (r#"rects-point n=100 seed=7 {}"#, 0x6f5811a83a507766),
+    (r#"bricks n=10 seed=0 {}"#, 0x1ca38e945e8d7fcf),
+    (r#"bricks n=10 seed=7 {}"#, 0xfc77cf0888dc19be),
+    (r#"bricks n=37.5 seed=0 {}"#, 0x19fcaa4c0a2d0ccf),
+    (r#"bricks n=37.5 seed=7 {}"#, 0x2820be5a51e3a63b),
+    (r#"bricks n=100 seed=0 {}"#, 0x975adaded5bd2060),
+    (r#"bricks n=100 seed=7 {}"#, 0xf48e6ac7fadb68c3),
+    (r#"staircase n=10 seed=0 {}"#, 0x2cc95369ea43ef09),
+    (r#"staircase n=10 seed=7 {}"#, 0x14941aba749015de),
+    (r#"staircase n=37.5 seed=0 {}"#, 0x3338375c8eaa85e7),
+    (r#"staircase n=37.5 seed=7 {}"#, 0x2eb241ae4715a246),
+    (r#"staircase n=100 seed=0 {}"#, 0xd78c5bb6d23e5ded),
+    (r#"staircase n=100 seed=7 {}"#, 0xc26ca55fd9495e94),
+    (r#"lopsided n=10 seed=0 {}"#, 0x9680de40947e9698),
+    (r#"lopsided n=10 seed=7 {}"#, 0xbb95067b32c13ae5),
+    (r#"lopsided n=37.5 seed=0 {}"#, 0x08e3f91e9d8cb3e2),
+    (r#"lopsided n=37.5 seed=7 {}"#, 0x62449f1c767c17f4),
+    (r#"lopsided n=100 seed=0 {}"#, 0x0fe17b4601ab5c69),
+    (r#"lopsided n=100 seed=7 {}"#, 0xb38bbef93686a5c6),
+    (r#"long-thin n=10 seed=0 {}"#, 0xb3861752dc427c73),
+    (r#"long-thin n=10 seed=7 {}"#, 0x1c70b12b3bf46beb),
+    (r#"long-thin n=37.5 seed=0 {}"#, 0x42033e2bb6ceb8e7),
+    (r#"long-thin n=37.5 seed=7 {}"#, 0xeff4380cd4f54a16),
+    (r#"long-thin n=100 seed=0 {}"#, 0xa3b2a62071277c2e),
+    (r#"long-thin n=100 seed=7 {}"#, 0x5676a20247c6561b),
+    (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
+    (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
+    (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
+    (r#"rects-point n=50 seed=3 {"direction":"ne","aspect_max":2.0}"#, 0x9d9276bb9e7e4222),
+    (r#"room-comb n=50 seed=3 {"spread":0.8}"#, 0xdbccdeff1c3558cb),
+    (r#"bricks n=50 seed=3 {"target":"point","brick_h":3.0}"#, 0xd677e31b1c668fe3),
+    (r#"staircase n=50 seed=3 {"target":"point","step":2.0}"#, 0x665a1e01d56c21d3),
+    (r#"lopsided n=50 seed=3 {"ratio":3.0}"#, 0x5d06ad7c7901a631),
+    (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
+    (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
+    (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
+    (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),
+];
