@@ -1,5 +1,5 @@
 //! Benchmark of the exact optimum on seeded random rectangles at 25% coverage
-//! (`mapless_core::optimum::random_rects`). A plain main (harness = false) that prints a
+//! (`mapless_core::gen::random_rects`). A plain main (harness = false) that prints a
 //! Markdown table:
 //!
 //!     cargo bench -p mapless-core --bench optimum            # N = 100, 400, 1000, 10^4, 10^5
@@ -8,7 +8,8 @@
 //! Times are wall-clock for `optimum(&scene)` alone (scene generation excluded), the
 //! median over seeds 0..k (k = 5 up to N = 1000, 3 for 10^4, 1 for 10^5).
 
-use mapless_core::optimum::{optimum, random_rects, OptimumKind};
+use mapless_core::gen::random_rects;
+use mapless_core::optimum::{optimum, OptimumKind};
 use std::time::Instant;
 
 fn main() {

@@ -4,7 +4,7 @@
 //!
 //! Writes OUTDIR/rects-N-s{seed}.json for seeds 0..3 (coverage 25%).
 
-use mapless_core::optimum::random_rects;
+use mapless_core::gen::random_rects;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -6,7 +6,8 @@
 //!
 //! Prints one JSON object per scene: name, obstacles, seconds, optimum, kind, path.
 
-use mapless_core::optimum::{optimum_with, random_rects, OptimumOptions};
+use mapless_core::gen::random_rects;
+use mapless_core::optimum::{optimum_with, OptimumOptions};
 use mapless_core::Scene;
 use std::time::Instant;
 

@@ -1,9 +1,9 @@
 //! `cargo run --release --example time_run -- N STRATEGY SENSOR`: time one run on
-//! `optimum::random_rects(N, 0.25, 1)`.
+//! `gen::random_rects(N, 0.25, 1)`.
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let n: usize = a[1].parse().unwrap();
-    let scene = mapless_core::optimum::random_rects(n, 0.25, 1);
+    let scene = mapless_core::gen::random_rects(n, 0.25, 1);
     let sensor = mapless_core::SensorKind::parse(&a[3]).unwrap();
     let t0 = std::time::Instant::now();
     let r = mapless_core::run(&scene, &mapless_core::RunConfig::new(&a[2], sensor)).unwrap();

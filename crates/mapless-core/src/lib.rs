@@ -13,6 +13,7 @@ pub mod geom;
 pub mod movingai;
 mod occlude;
 pub mod optimum;
+pub mod params;
 pub mod robot;
 pub mod run;
 pub mod scene;

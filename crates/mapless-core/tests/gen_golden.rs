@@ -4,7 +4,7 @@
 //! gen_golden -- --nocapture`) and update the table in the same commit, saying why.
 
 use mapless_core::gen::{families, generate};
-use mapless_core::optimum::random_rects;
+use mapless_core::gen::random_rects;
 use serde_json::{json, Map, Value};
 
 /// FNV-1a over the scene's JSON text (coordinates written shortest-round-trip, so every bit

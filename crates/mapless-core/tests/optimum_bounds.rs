@@ -2,7 +2,8 @@
 //! upper path is a real path (checked by asking for the exact optimum again with the
 //! path's vertices... here: its length is at least the exact value and its ends are right).
 
-use mapless_core::optimum::{optimum, optimum_with, random_rects, OptimumKind, OptimumOptions};
+use mapless_core::gen::random_rects;
+use mapless_core::optimum::{optimum, optimum_with, OptimumKind, OptimumOptions};
 use mapless_core::Scene;
 use serde_json::json;
 

@@ -113,7 +113,7 @@ fn pruned_look_with_solids_committed_during_the_run() {
     LOOK_CHECK.store(true, Ordering::SeqCst);
     let (mut runs, mut motions) = (0, 0);
     for seed in 0..6u64 {
-        let scene = optimum::random_rects(200, 0.25, seed);
+        let scene = gen::random_rects(200, 0.25, seed);
         let xmax = scene.obstacles.iter().flat_map(|o| o.outline()).map(|v| v.x).fold(0.0, f64::max);
         let ymin = scene.obstacles.iter().flat_map(|o| o.outline()).map(|v| v.y).fold(0.0, f64::min);
         for strat in ["bug2", "greedy"] {

@@ -1,7 +1,7 @@
 //! Scene generators for the benchmark runner (`mapless.bench`).
 //!
 //! `random_rects(n, coverage, seed)`: the core's seeded scene of `n` random axis-parallel
-//! rectangles (`mapless_core::optimum::random_rects`), as a normalised `mapless/scene@1` dict.
+//! rectangles (`mapless_core::gen::random_rects`), as a normalised `mapless/scene@1` dict.
 //! `families()` and `generate(family, n, seed, params_json)`: the core's seeded scene families
 //! (`mapless_core::gen`), which the benchmark runner and `mapless gen` use.
 
@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 #[pyfunction]
 #[pyo3(signature = (n, coverage=0.25, seed=0))]
 pub fn random_rects(py: Python<'_>, n: usize, coverage: f64, seed: u64) -> PyResult<PyObject> {
-    let scene = py.allow_threads(|| mapless_core::optimum::random_rects(n, coverage, seed));
+    let scene = py.allow_threads(|| mapless_core::gen::random_rects(n, coverage, seed));
     convert::to_py(py, &scene.to_value())
 }
 

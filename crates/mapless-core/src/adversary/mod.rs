@@ -1,147 +1,86 @@
 //! Online adversaries: scenes built while the robot moves, never contradicting what it has
-//! sensed. After the run the committed obstacles form a plain scene (`RunResult::final_scene`,
-//! `World::committed`), so d(S) is computed offline and the run can be replayed.
+//! sensed, one file each, and their registry. After the run the committed obstacles form a
+//! plain scene (`RunResult::final_scene`, `World::committed`), so d(S) is computed offline and
+//! the run can be replayed.
+//!
+//! To add one: write `adversary/NAME.rs` with a type implementing [`Adversary`] and a
+//! `pub fn info() -> AdversaryInfo`, then add one line to [`registry`].
 //!
 //! [`PyWall`]: the lower bound for the wall problem of Papadimitriou and Yannakakis ([26] in
 //! the paper, §1.3: every deterministic strategy has ratio Ω(√n) for oriented rectangles and a
 //! wall at distance n).
 
+mod py_wall;
+
+pub use py_wall::PyWall;
+
 use crate::error::{Error, Result};
-use crate::geom::{p2, P2};
+use crate::params::{resolve_params, specs_value, ParamSpec, Params};
 use crate::run::{run_adversary, RunConfig, RunResult};
-use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
+use crate::scene::Scene;
 use crate::sensor::SensorKind;
-use crate::world::{Adversary, Budget, SolidSet};
-use serde_json::{Map, Value};
+use crate::world::{Adversary, Budget};
+use serde_json::{json, Map, Value};
 
-/// The PY wall adversary. The wall is x = x_s + n; the obstacle columns are the strips
-/// x ∈ [x_s + 2k + 1, x_s + 2k + 2], k = 0, 1, … (columns at x = 1, 3, 5, … from the start),
-/// each holding at most one obstacle, 1 wide and 2√n tall. The first time a straight motion
-/// would enter a strip (crossing its west side), the adversary commits that strip's obstacle
-/// centred on the y where the motion enters, so the robot is stopped at the middle of its west
-/// face: √n from either corner, which it pays (at least) to pass the column. Offline, some
-/// horizontal line crosses few of the obstacles, so d(S) stays O(n) while the robot pays
-/// Ω(√n) per column: ratio Ω(√n).
-///
-/// **Soundness (tactile only).** The robot's trace never entered an unvisited strip's interior
-/// (every entry from the west commits the strip, and boundary following only runs along
-/// committed obstacles, inside their own strip), so a new obstacle there overlaps nothing the
-/// robot has walked or touched, nor any other obstacle (strips are disjoint).
-///
-/// **Why not vision.** Under vision (§1.1) the robot sees every obstacle in its line of sight:
-/// an empty strip in view *is* information (there is nothing there), and committing an obstacle
-/// into it later would contradict what the robot saw. PY's vision construction needs a
-/// different, more delicate scene; this adversary refuses vision with an error instead of being
-/// unsound.
-pub struct PyWall {
-    start: P2,
-    n: f64,
-    half: f64,
-    placed: std::collections::BTreeSet<i64>,
+/// Every adversary, in a stable order.
+pub fn registry() -> Vec<AdversaryInfo> {
+    vec![py_wall::info()]
 }
 
-impl PyWall {
-    pub fn new(start: P2, n: f64, sensor: SensorKind) -> Result<PyWall> {
-        if sensor == SensorKind::Vision {
-            return Err(Error::Unsupported(
-                "the PY wall adversary is sound only for a tactile robot: under vision the robot sees the empty \
-                 columns ahead, and placing an obstacle there later would contradict what it saw"
-                    .into(),
-            ));
-        }
-        if !(n.is_finite() && n >= 4.0) {
-            return Err(Error::Config(format!("adversary py-wall: n must be at least 4, got {n}")));
-        }
-        Ok(PyWall { start, n, half: n.sqrt(), placed: Default::default() })
-    }
+/// A registered adversary: what it is, its parameters, the sensors it is sound for, and how
+/// to build it at the paper's n (the scene the robot starts in, and the adversary itself).
+pub struct AdversaryInfo {
+    pub name: &'static str,
+    pub summary: &'static str,
+    pub params: Vec<ParamSpec>,
+    pub sensors: &'static [SensorKind],
+    pub build: fn(n: f64, params: &Params, sensor: SensorKind) -> Result<(Scene, Box<dyn Adversary>)>,
+}
 
-    /// The number of columns between the start and the wall.
-    pub fn columns(&self) -> i64 {
-        ((self.n - 2.0) / 2.0).floor() as i64 + 1
-    }
-
-    /// The scene the robot starts in: empty, the wall at distance n to the east.
-    pub fn scene(&self) -> Scene {
-        Scene {
-            name: format!("adversary:py-wall-n{}", self.n),
-            dim: 2,
-            start: vec![self.start.x, self.start.y],
-            target: Target::Wall { point: vec![self.start.x + self.n, self.start.y], normal: vec![1.0, 0.0] },
-            bounds: None,
-            obstacles: vec![],
-            touching: Touching::Squeeze,
-            extra: Map::new(),
-        }
+impl AdversaryInfo {
+    pub fn to_value(&self) -> Value {
+        json!({
+            "name": self.name,
+            "summary": self.summary,
+            "sensors": self.sensors.iter().map(|s| s.name()).collect::<Vec<_>>(),
+            "params": specs_value(&self.params),
+        })
     }
 }
 
-impl Adversary for PyWall {
-    fn before_motion(&mut self, from: P2, to: P2, set: &mut SolidSet, committed: &mut Vec<Obstacle>) {
-        if to.x <= from.x {
-            return;
-        }
-        let x0 = self.start.x;
-        // Strips whose west side x_w = x0 + 2k + 1 the motion crosses (from.x ≤ x_w < to.x).
-        let kmin = (((from.x - x0 - 1.0) / 2.0).ceil() as i64).max(0);
-        let kmax = self.columns() - 1;
-        for k in kmin..=kmax {
-            let xw = x0 + 2.0 * k as f64 + 1.0;
-            if xw >= to.x {
-                break;
-            }
-            if xw < from.x {
-                continue;
-            }
-            if self.placed.contains(&k) {
-                continue;
-            }
-            // First unvisited strip the motion enters: commit its obstacle, centred on the entry.
-            let t = (xw - from.x) / (to.x - from.x);
-            let y = from.y + (to.y - from.y) * t;
-            let ob = Obstacle::new(Shape::Rect { min: p2(xw, y - self.half), max: p2(xw + 1.0, y + self.half) });
-            let idx = committed.len();
-            committed.push(ob.clone());
-            set.push(&ob, idx);
-            self.placed.insert(k);
-            break;
-        }
-    }
+/// The registered adversary `name` (with or without the `adversary:` prefix), or a config
+/// error listing the known ones.
+pub fn find(name: &str) -> Result<AdversaryInfo> {
+    let name = name.strip_prefix("adversary:").unwrap_or(name);
+    registry()
+        .into_iter()
+        .find(|a| a.name == name)
+        .ok_or_else(|| Error::Config(format!("unknown adversary {name:?} (known: {})", names().join(", "))))
 }
 
 /// The sensors adversary `name` can be run with (py-wall: tactile only, see [`PyWall`]).
 pub fn sensors(name: &str) -> Result<Vec<SensorKind>> {
-    match name.strip_prefix("adversary:").unwrap_or(name) {
-        "py-wall" => Ok(vec![SensorKind::Tactile]),
-        other => Err(Error::Config(format!("unknown adversary {other:?} (known: {})", names().join(", ")))),
-    }
+    Ok(find(name)?.sensors.to_vec())
 }
 
 /// Adversary names, as used with the `adversary:` prefix.
 pub fn names() -> Vec<&'static str> {
-    vec!["py-wall"]
+    registry().iter().map(|a| a.name).collect()
 }
 
 /// Run `cfg` against the adversary `name` (e.g. "py-wall") with the paper's n. The default
 /// budget allows the O(n^{3/2}) a sweep pays here.
 pub fn run(name: &str, n: f64, params: &Map<String, Value>, cfg: &RunConfig) -> Result<RunResult> {
-    let name = name.strip_prefix("adversary:").unwrap_or(name);
-    if let Some(k) = params.keys().next() {
-        return Err(Error::Config(format!("adversary {name} takes no parameters (got {k:?})")));
+    let info = find(name)?;
+    let given = params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+    let p = resolve_params(&format!("adversary {}", info.name), &info.params, &given)?;
+    let (scene, adversary) = (info.build)(n, &p, cfg.sensor)?;
+    let mut cfg = cfg.clone();
+    if cfg.budget.is_none() {
+        cfg.budget = Some(default_budget(n));
     }
-    match name {
-        "py-wall" => {
-            let a = PyWall::new(p2(0.0, 0.0), n, cfg.sensor)?;
-            let scene = a.scene();
-            let mut cfg = cfg.clone();
-            if cfg.budget.is_none() {
-                cfg.budget = Some(default_budget(n));
-            }
-            run_adversary(&scene, &cfg, Box::new(a))
-        }
-        _ => Err(Error::Config(format!("unknown adversary {name:?} (known: {})", names().join(", ")))),
-    }
+    run_adversary(&scene, &cfg, adversary)
 }
-
 
 /// The budget of a run against an adversary when none is given: enough for the O(n^{3/2}) a
 /// sweep pays against the PY wall.

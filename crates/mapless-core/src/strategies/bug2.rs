@@ -11,7 +11,9 @@
 use super::blocks::goal_point;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{no_theorem, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use crate::world::{Side, Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
@@ -26,6 +28,7 @@ pub fn info() -> StrategyInfo {
         citation: "Lumelsky & Stepanov 1987 ([21] in the paper, §1.3)",
         sensors: &[SensorKind::Vision, SensorKind::Tactile],
         params: vec![ParamSpec::choice("turn", &["left", "right"], "left", "which hand keeps the obstacle")],
+        theorem: no_theorem,
         build: |p: &Params| {
             Box::new(Bug2 { side: if p.str("turn") == "left" { Side::Left } else { Side::Right } })
         },

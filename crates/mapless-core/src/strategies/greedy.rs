@@ -10,7 +10,9 @@
 use super::blocks::{goal_heading, goal_point, shorter_side, tactile_side};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{no_theorem, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use crate::world::{Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
@@ -25,6 +27,7 @@ pub fn info() -> StrategyInfo {
         citation: "baseline (§1.3: the simple heuristics the paper's strategies improve on)",
         sensors: &[SensorKind::Vision, SensorKind::Tactile],
         params: vec![ParamSpec::int("max_hits", 100000, Some(1.0), None, "give up after this many contacts")],
+        theorem: no_theorem,
         build: |p: &Params| Box::new(Greedy { max_hits: p.i64("max_hits") }),
     }
 }

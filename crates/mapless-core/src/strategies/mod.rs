@@ -1,9 +1,12 @@
-//! The strategies, one file each, named for the paper's (or the baseline's) name.
+//! The strategies, one file each, named for the paper's (or the baseline's) name, and their
+//! registry.
 //!
 //! To add one: write `strategies/NAME.rs` with a type implementing
-//! [`crate::strategy::Strategy`] and a `pub fn info() -> StrategyInfo`, then list it in
-//! [`all`]. Shared building blocks (greedy paths, going round an obstacle, doubling walks) live
-//! in [`blocks`] and are written once.
+//! [`crate::strategy::Strategy`] and a `pub fn info() -> StrategyInfo`, then add one line to
+//! [`registry`]. Shared building blocks (greedy paths, going round an obstacle, doubling walks)
+//! live in [`blocks`] and are written once. Families ([`crate::gen`]) and adversaries
+//! ([`crate::adversary`]) are registered the same way, with the same parameter type
+//! ([`crate::params`]).
 
 pub mod blocks;
 pub mod bug2;
@@ -12,9 +15,112 @@ pub mod point_to_point;
 pub mod room_find;
 pub mod wall_sweep;
 
-use crate::strategy::StrategyInfo;
+use crate::error::{Error, Result};
+use crate::params::{resolve_params, specs_value, ParamSpec, Params};
+use crate::sensor::SensorKind;
+use crate::strategy::Strategy;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
 
 /// Every registered strategy, in a stable order.
-pub fn all() -> Vec<StrategyInfo> {
+pub fn registry() -> Vec<StrategyInfo> {
     vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
+}
+
+/// A registered strategy: what it is, where the paper defines it, what it needs.
+pub struct StrategyInfo {
+    pub name: &'static str,
+    pub summary: &'static str,
+    /// Section and theorem of the paper, or the reference for a baseline.
+    pub citation: &'static str,
+    pub sensors: &'static [SensorKind],
+    pub params: Vec<ParamSpec>,
+    pub build: fn(&Params) -> Box<dyn Strategy>,
+    /// The theorem's bound on the competitive ratio for these (resolved) parameters, as a
+    /// function of the paper's n; [`no_theorem`] for a baseline.
+    pub theorem: fn(&Params) -> Option<RatioBound>,
+}
+
+/// A theorem's bound on the ratio as a function of n (up to its constant), with its label.
+#[derive(Clone, Copy, Debug)]
+pub struct RatioBound {
+    pub label: &'static str,
+    pub f: fn(f64) -> f64,
+}
+
+/// √n: Corollary 2.3 (wall), Theorem 3.1 with m = √n (room, non-recursive), Theorem 4.1
+/// (point to point).
+pub const SQRT_N: RatioBound = RatioBound { label: "sqrt(n)", f: f64::sqrt };
+
+/// 2^√(3 log n): Theorem 3.2 (room, recursive); n clamped to at least 2 so that log n ≥ 1.
+pub const TWO_SQRT_3_LOG_N: RatioBound =
+    RatioBound { label: "2^sqrt(3 log n)", f: |n| 2.0f64.powf((3.0 * n.max(2.0).log2()).sqrt()) };
+
+/// The `theorem` of a baseline: none.
+pub fn no_theorem(_: &Params) -> Option<RatioBound> {
+    None
+}
+
+impl StrategyInfo {
+    /// Check user parameters against the declarations; fill defaults.
+    pub fn resolve(&self, given: &BTreeMap<String, Value>) -> Result<Params> {
+        resolve_params(&format!("strategy {}", self.name), &self.params, given)
+    }
+
+    pub fn to_value(&self) -> Value {
+        json!({
+            "name": self.name,
+            "summary": self.summary,
+            "citation": self.citation,
+            "sensors": self.sensors.iter().map(|s| s.name()).collect::<Vec<_>>(),
+            "params": specs_value(&self.params),
+        })
+    }
+}
+
+/// The registered strategy `name`, or a config error listing the known ones.
+pub fn find(name: &str) -> Result<StrategyInfo> {
+    let all = registry();
+    let joined = all.iter().map(|s| s.name).collect::<Vec<_>>().join(", ");
+    all.into_iter()
+        .find(|s| s.name == name)
+        .ok_or_else(|| Error::Config(format!("unknown strategy {name:?} (known: {joined})")))
+}
+
+/// The theorem's curve for `strategy` with parameters `given` at each n: `(label, values)`, or
+/// None for a strategy with no theorem. Unknown strategy or bad parameters: a config error.
+pub fn theorem_curve(strategy: &str, given: &BTreeMap<String, Value>, ns: &[f64]) -> Result<Option<(&'static str, Vec<f64>)>> {
+    let info = find(strategy)?;
+    let params = info.resolve(given)?;
+    Ok((info.theorem)(&params).map(|b| (b.label, ns.iter().map(|&n| (b.f)(n)).collect())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn theorem_curves_by_strategy_and_version() {
+        let none = BTreeMap::new();
+        let ns = [1.0, 2.0, 16.0, 1000.0];
+        for s in ["wall-sweep", "point-to-point"] {
+            let (l, v) = theorem_curve(s, &none, &ns).unwrap().unwrap();
+            assert_eq!(l, "sqrt(n)");
+            assert_eq!(v, vec![1.0, 2f64.sqrt(), 4.0, 1000f64.sqrt()]);
+        }
+        let (l, v) = theorem_curve("room-find", &none, &ns).unwrap().unwrap();
+        assert_eq!(l, "2^sqrt(3 log n)");
+        // log2 clamped at n = 2: 2^√3 at n ≤ 2; n = 16: 2^√12.
+        assert_eq!(v[0], 2f64.powf(3f64.sqrt()));
+        assert_eq!(v[1], v[0]);
+        assert_eq!(v[2], 2f64.powf(12f64.sqrt()));
+        let nonrec: BTreeMap<String, Value> = [("version".to_string(), json!("nonrecursive"))].into();
+        assert_eq!(theorem_curve("room-find", &nonrec, &[16.0]).unwrap().unwrap(), ("sqrt(n)", vec![4.0]));
+        for s in ["greedy", "bug2"] {
+            assert!(theorem_curve(s, &none, &ns).unwrap().is_none());
+        }
+        assert!(matches!(theorem_curve("nope", &none, &ns), Err(Error::Config(_))));
+        let bad: BTreeMap<String, Value> = [("version".to_string(), json!("sideways"))].into();
+        assert!(matches!(theorem_curve("room-find", &bad, &ns), Err(Error::Config(_))));
+    }
 }

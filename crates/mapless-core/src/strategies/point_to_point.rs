@@ -21,7 +21,9 @@ use super::wall_sweep::{sweep, SweepGoal, SweepStats};
 use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 
 pub struct PointToPoint {
@@ -40,6 +42,7 @@ pub fn info() -> StrategyInfo {
             "recursive",
             "the room algorithm's version (§3)",
         )],
+        theorem: |_| Some(SQRT_N),
         build: |p: &Params| Box::new(PointToPoint { version: Version::parse(p.str("version")) }),
     }
 }

@@ -38,7 +38,9 @@ use super::blocks::{
 use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, TWO_SQRT_3_LOG_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use crate::world::Side;
 use rand_chacha::ChaCha8Rng;
 
@@ -78,6 +80,7 @@ pub fn info() -> StrategyInfo {
             ),
             ParamSpec::float("n", 0.0, Some(0.0), None, "the paper's n for m (0: the room's smaller half-side)"),
         ],
+        theorem: |p: &Params| Some(if p.str("version") == "nonrecursive" { SQRT_N } else { TWO_SQRT_3_LOG_N }),
         build: |p: &Params| Box::new(RoomFind { version: Version::parse(p.str("version")), n: p.f64("n") }),
     }
 }

@@ -45,7 +45,9 @@ use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use crate::world::Until;
 use rand_chacha::ChaCha8Rng;
 
@@ -66,6 +68,7 @@ pub fn info() -> StrategyInfo {
             None,
             "the paper's n (0: the distance from the start to the wall)",
         )],
+        theorem: |_| Some(SQRT_N),
         build: |p: &Params| Box::new(WallSweep { n: p.f64("n") }),
     }
 }
