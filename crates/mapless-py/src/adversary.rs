@@ -56,6 +56,13 @@ pub fn adversaries() -> Vec<&'static str> {
     mapless_core::adversary::names()
 }
 
+/// Every registered adversary: name, summary, sensors and declared parameters (the same
+/// parameter dicts as `strategies()`).
+#[pyfunction]
+pub fn adversary_infos(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    mapless_core::adversary::registry().iter().map(|a| crate::convert::to_py(py, &a.to_value())).collect()
+}
+
 /// The sensors an adversary can be run with ("tactile", "vision").
 #[pyfunction]
 pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static str>> {
@@ -66,6 +73,7 @@ pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static st
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_adversary, m)?)?;
     m.add_function(wrap_pyfunction!(adversaries, m)?)?;
+    m.add_function(wrap_pyfunction!(adversary_infos, m)?)?;
     m.add_function(wrap_pyfunction!(adversary_sensors, m)?)?;
     Ok(())
 }

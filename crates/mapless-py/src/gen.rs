@@ -23,20 +23,11 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The core's scene families: name, summary and declared parameters of each.
+/// The core's scene families: name, summary and declared parameters of each (the same
+/// parameter dicts as `strategies()`).
 #[pyfunction]
 pub fn families(py: Python<'_>) -> PyResult<Vec<PyObject>> {
-    mapless_core::gen::families()
-        .iter()
-        .map(|f| {
-            let v = serde_json::json!({
-                "name": f.name,
-                "summary": f.summary,
-                "params": f.params.iter().map(|p| p.to_value()).collect::<Vec<_>>(),
-            });
-            convert::to_py(py, &v)
-        })
-        .collect()
+    mapless_core::gen::families().iter().map(|f| convert::to_py(py, &f.to_value())).collect()
 }
 
 /// A seeded scene of a core family at size n (the paper's n: the distance from s to t).

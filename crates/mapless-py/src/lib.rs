@@ -124,7 +124,31 @@ pub(crate) fn result_to_py(py: Python<'_>, result: &mapless_core::RunResult) -> 
 /// Every registered strategy: name, summary, citation, sensors and declared parameters.
 #[pyfunction]
 fn strategies(py: Python<'_>) -> PyResult<Vec<PyObject>> {
-    mapless_core::strategy::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+    mapless_core::strategies::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+}
+
+/// The theorem's bound on the ratio of `strategy` with `params` at each n in `ns`:
+/// `(label, values)`, e.g. `("sqrt(n)", [...])`, or None for a strategy with no theorem
+/// (the baselines). `ConfigError` for an unknown strategy or a bad parameter.
+#[pyfunction]
+#[pyo3(signature = (strategy, params, ns))]
+fn theorem_curve(
+    py: Python<'_>,
+    strategy: &str,
+    params: Option<&Bound<'_, PyDict>>,
+    ns: Vec<f64>,
+) -> PyResult<Option<(&'static str, Vec<f64>)>> {
+    let mut given = BTreeMap::new();
+    for (k, v) in params.into_iter().flat_map(|d| d.iter()) {
+        let key: String = k.extract().map_err(|_| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter names must be strings, got {k}")))
+        })?;
+        let val = convert::from_py(&v).ok_or_else(|| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter {key}: unsupported value {v}")))
+        })?;
+        given.insert(key, val);
+    }
+    mapless_core::strategies::theorem_curve(strategy, &given, &ns).map_err(errors::err(py))
 }
 
 /// The core library's version.
@@ -141,6 +165,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
     adversary::register(m)?;
