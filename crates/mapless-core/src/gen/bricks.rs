@@ -1,4 +1,4 @@
-//! The family `bricks`: columns of touching bricks (the robot squeezes through the joints), staggered.
+//! The scene family `bricks` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, common_params, Placer, rect, wall_or_point};
 use super::FamilyInfo;
@@ -16,7 +16,12 @@ pub fn info() -> FamilyInfo {
         ParamSpec::float("brick_h", 0.0, Some(0.0), None, "brick height (0: √n)"),
         ParamSpec::float("period", 3.0, Some(1.0), None, "distance between columns"),
     ]);
-    FamilyInfo { name: "bricks", summary: "columns of touching bricks (the robot squeezes through the joints), staggered", params, generate }
+    FamilyInfo {
+        name: "bricks",
+        summary: "columns of touching bricks (the robot squeezes through the joints), staggered",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

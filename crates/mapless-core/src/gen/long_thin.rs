@@ -1,4 +1,4 @@
-//! The family `long-thin`: long walls 1 wide (length n/4..n), random positions, mostly vertical.
+//! The scene family `long-thin` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, common_params, Placer, rect, wall_or_point};
 use super::FamilyInfo;
@@ -12,7 +12,12 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("count", 0.0, Some(0.0), None, "number of walls (0: n/4)"));
-    FamilyInfo { name: "long-thin", summary: "long walls 1 wide (length n/4..n), random positions, mostly vertical", params, generate }
+    FamilyInfo {
+        name: "long-thin",
+        summary: "long walls 1 wide (length n/4..n), random positions, mostly vertical",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

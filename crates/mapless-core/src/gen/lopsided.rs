@@ -1,4 +1,4 @@
-//! The family `lopsided`: walls far longer on one side of the robot's line than the other.
+//! The scene family `lopsided` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, common_params, Placer, rect, wall_or_point};
 use super::FamilyInfo;
@@ -12,7 +12,12 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("ratio", 10.0, Some(1.0), None, "long side / short side of each wall"));
-    FamilyInfo { name: "lopsided", summary: "walls far longer on one side of the robot's line than the other", params, generate }
+    FamilyInfo {
+        name: "lopsided",
+        summary: "walls far longer on one side of the robot's line than the other",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

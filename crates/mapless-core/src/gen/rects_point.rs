@@ -1,4 +1,4 @@
-//! The family `rects-point`: random oriented rectangles around s and a point t at distance n (§4).
+//! The scene family `rects-point` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, Placer, rect_params, scatter};
 use super::FamilyInfo;
@@ -12,7 +12,12 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = rect_params(0.25);
     params.push(ParamSpec::choice("direction", &["random", "ne", "e"], "random", "where t lies from s (at distance n)"));
-    FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params, generate }
+    FamilyInfo {
+        name: "rects-point",
+        summary: "random oriented rectangles around s and a point t at distance n (§4)",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

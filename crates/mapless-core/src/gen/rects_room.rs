@@ -1,4 +1,4 @@
-//! The family `rects-room`: random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3).
+//! The scene family `rects-room` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, Placer, q, rect, rect_params, scatter};
 use super::FamilyInfo;
@@ -13,7 +13,12 @@ pub fn info() -> FamilyInfo {
     let mut params = rect_params(0.3);
     params.push(ParamSpec::choice("start", &["corner", "boundary", "inside"], "corner", "where s is"));
     params.push(ParamSpec::float("ratio", 1.0, Some(1.0), None, "rectangular room: [0, 2·ratio·n] × [0, 2n], t = (ratio·n, n) (§3, r = N/n)"));
-    FamilyInfo { name: "rects-room", summary: "random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3)", params, generate }
+    FamilyInfo {
+        name: "rects-room",
+        summary: "random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3)",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

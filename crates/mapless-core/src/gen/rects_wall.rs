@@ -1,4 +1,4 @@
-//! The family `rects-wall`: random oriented rectangles between the start and a wall at x = n (§2).
+//! The scene family `rects-wall` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, Placer, rect, rect_params, scatter};
 use super::FamilyInfo;
@@ -18,7 +18,12 @@ pub fn info() -> FamilyInfo {
         Some(360.0),
         "direction of the wall's normal in degrees (0: the wall x = n; others tilt it, Theorem 2.4)",
     ));
-    FamilyInfo { name: "rects-wall", summary: "random oriented rectangles between the start and a wall at x = n (§2)", params, generate }
+    FamilyInfo {
+        name: "rects-wall",
+        summary: "random oriented rectangles between the start and a wall at x = n (§2)",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

@@ -1,4 +1,4 @@
-//! The family `room-comb`: a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case).
+//! The scene family `room-comb` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, Placer, rect};
 use super::FamilyInfo;
@@ -20,7 +20,13 @@ pub fn info() -> FamilyInfo {
             "bar bottoms uniform in [0.5, 1.5 + spread·n] (0: all within 1 of the floor, the worst case; 0.8: bottoms spread over the room)",
         ),
     ];
-    FamilyInfo { name: "room-comb", summary: "a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case)", params, generate }
+    FamilyInfo {
+        name: "room-comb",
+        summary: "a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: \
+                  every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case)",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {

@@ -1,4 +1,4 @@
-//! The family `staircase`: thin walls each reaching a step further south than the last: Rule 3's worst case.
+//! The scene family `staircase` (what it is for: its `summary` in [`info`]).
 
 use super::place::{build, common_params, Placer, rect, wall_or_point};
 use super::FamilyInfo;
@@ -12,7 +12,12 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("step", 0.0, Some(0.0), None, "how much further south each step reaches (0: √n)"));
-    FamilyInfo { name: "staircase", summary: "thin walls each reaching a step further south than the last: Rule 3's worst case", params, generate }
+    FamilyInfo {
+        name: "staircase",
+        summary: "thin walls each reaching a step further south than the last: Rule 3's worst case",
+        params,
+        generate,
+    }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
