@@ -2,7 +2,7 @@
 
 use crate::errors;
 use mapless_core::run::RunConfig;
-use mapless_core::{Error, SensorKind};
+use mapless_core::SensorKind;
 use pyo3::prelude::*;
 
 /// Run `strategy` against adversary `name` (e.g. "py-wall" or "adversary:py-wall") with the
@@ -24,11 +24,10 @@ pub fn run_adversary(
     max_motions: Option<u64>,
 ) -> PyResult<PyObject> {
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
-    let params: std::collections::BTreeMap<String, serde_json::Value> = match serde_json::from_str(params_json) {
-        Ok(serde_json::Value::Object(o)) => o.into_iter().collect(),
-        _ if params_json.trim().is_empty() => Default::default(),
-        _ => return Err(errors::to_py(py, Error::Config("parameters must be a JSON object".into()))),
-    };
+    let params = crate::parse_params(&format!("strategy {strategy}"), params_json)
+        .map_err(errors::err(py))?
+        .into_iter()
+        .collect();
     // A budget given in part: the adversary's default for the rest (see adversary::run).
     let budget = match (max_distance, max_motions) {
         (None, None) => None,

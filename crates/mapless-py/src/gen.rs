@@ -34,19 +34,7 @@ pub fn families(py: Python<'_>) -> PyResult<Vec<PyObject>> {
 #[pyfunction]
 #[pyo3(signature = (family, n, seed=0, params_json="{}"))]
 pub fn generate(py: Python<'_>, family: &str, n: f64, seed: u64, params_json: &str) -> PyResult<PyObject> {
-    let params: serde_json::Map<String, serde_json::Value> = if params_json.trim().is_empty() {
-        serde_json::Map::new()
-    } else {
-        match serde_json::from_str::<serde_json::Value>(params_json) {
-            Ok(serde_json::Value::Object(m)) => m,
-            _ => {
-                return Err(crate::errors::to_py(
-                    py,
-                    mapless_core::Error::Config(format!("family {family}: parameters must be a JSON object")),
-                ))
-            }
-        }
-    };
+    let params = crate::parse_params(&format!("family {family}"), params_json).map_err(crate::errors::err(py))?;
     let scene = py
         .allow_threads(|| mapless_core::gen::generate(family, n, seed, &params))
         .map_err(crate::errors::err(py))?;

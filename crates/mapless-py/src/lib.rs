@@ -23,15 +23,18 @@ fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
     py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
 }
 
-fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
+/// A `params_json` argument: empty, or a JSON object. `owner` ("strategy bug2", "family
+/// bricks") names whose parameters they are in the error. One parser for every binding
+/// function; the values are checked by the core's `params::resolve_params`.
+pub(crate) fn parse_params(owner: &str, text: &str) -> Result<serde_json::Map<String, Value>, Error> {
     if text.trim().is_empty() {
-        return Ok(BTreeMap::new());
+        return Ok(serde_json::Map::new());
     }
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| Error::Config(format!("parameters are not valid JSON ({e})")))?;
+    let v: Value = serde_json::from_str(text)
+        .map_err(|e| Error::Config(format!("{owner}: parameters are not valid JSON ({e})")))?;
     match v {
-        Value::Object(o) => Ok(o.into_iter().collect()),
-        other => Err(Error::Config(format!("parameters must be a JSON object, got {other}"))),
+        Value::Object(o) => Ok(o),
+        other => Err(Error::Config(format!("{owner}: parameters must be a JSON object, got {other}"))),
     }
 }
 
@@ -77,7 +80,8 @@ fn run(
 ) -> PyResult<PyObject> {
     let scene = parse_scene(py, scene_json)?;
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
-    let params = parse_params(params_json).map_err(errors::err(py))?;
+    let params: BTreeMap<String, Value> =
+        parse_params(&format!("strategy {strategy}"), params_json).map_err(errors::err(py))?.into_iter().collect();
     if let Some(d) = max_distance {
         if !(d.is_finite() && d > 0.0) {
             return Err(errors::to_py(py, Error::Config(format!("max_distance must be a positive number, got {d}"))));
