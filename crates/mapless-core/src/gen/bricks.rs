@@ -16,12 +16,7 @@ pub fn info() -> FamilyInfo {
         ParamSpec::float("brick_h", 0.0, Some(0.0), None, "brick height (0: √n)"),
         ParamSpec::float("period", 3.0, Some(1.0), None, "distance between columns"),
     ]);
-    FamilyInfo {
-        name: "bricks",
-        summary: "columns of touching bricks (the robot squeezes through the joints), staggered",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "bricks", summary: "columns of touching bricks (the robot squeezes through the joints), staggered", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
@@ -34,7 +29,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     };
     let period = p.f64("period").max(bw);
     let height = 2.0 * n;
-    let mut pl = Placer::new((n / 8.0).max(2.0), free);
+    let mut pl = Placer::for_n(n, free);
     let mut x = 1.0 + rng.gen_range(0.0..period.min(2.0));
     let mut col = 0;
     while x + bw <= n - 0.5 {

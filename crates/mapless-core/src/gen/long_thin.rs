@@ -12,12 +12,7 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("count", 0.0, Some(0.0), None, "number of walls (0: n/4)"));
-    FamilyInfo {
-        name: "long-thin",
-        summary: "long walls 1 wide (length n/4..n), random positions, mostly vertical",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "long-thin", summary: "long walls 1 wide (length n/4..n), random positions, mostly vertical", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
@@ -26,7 +21,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         let v = p.f64("count");
         if v > 0.0 { v as usize } else { (n / 4.0).ceil() as usize }
     };
-    let mut pl = Placer::new((n / 8.0).max(2.0), free);
+    let mut pl = Placer::for_n(n, free);
     let mut placed = 0;
     let mut tries = 0;
     while placed < count && tries < 50 * count + 100 {

@@ -12,19 +12,14 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("ratio", 10.0, Some(1.0), None, "long side / short side of each wall"));
-    FamilyInfo {
-        name: "lopsided",
-        summary: "walls far longer on one side of the robot's line than the other",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "lopsided", summary: "walls far longer on one side of the robot's line than the other", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
     let sq = n.sqrt();
     let (target, free) = wall_or_point(p, n);
     let ratio = p.f64("ratio").max(1.0);
-    let mut pl = Placer::new((n / 8.0).max(2.0), free);
+    let mut pl = Placer::for_n(n, free);
     let mut x = 1.0 + rng.gen_range(0.0..2.0);
     while x + 1.0 <= n - 0.5 {
         let short = rng.gen_range(1.0..(sq + 1.0));

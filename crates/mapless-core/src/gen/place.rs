@@ -38,8 +38,12 @@ pub(super) struct Placer {
 }
 
 impl Placer {
-    pub(super) fn new(cell: f64, keep_free: Vec<P2>) -> Placer {
+    fn new(cell: f64, keep_free: Vec<P2>) -> Placer {
         Placer { rects: vec![], keep_free, cell: cell.max(1.0), grid: Default::default() }
+    }
+    /// The placer every family uses: bucket cells of n/8 (at least 2).
+    pub(super) fn for_n(n: f64, keep_free: Vec<P2>) -> Placer {
+        Placer::new((n / 8.0).max(2.0), keep_free)
     }
     fn cells(&self, b: &Aabb) -> impl Iterator<Item = (i64, i64)> {
         let c = self.cell;

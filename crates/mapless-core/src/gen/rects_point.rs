@@ -12,12 +12,7 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = rect_params(0.25);
     params.push(ParamSpec::choice("direction", &["random", "ne", "e"], "random", "where t lies from s (at distance n)"));
-    FamilyInfo {
-        name: "rects-point",
-        summary: "random oriented rectangles around s and a point t at distance n (§4)",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "rects-point", summary: "random oriented rectangles around s and a point t at distance n (§4)", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
@@ -30,7 +25,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let s = p2(0.0, 0.0);
     let lo = p2(s.x.min(t.x) - n / 2.0, s.y.min(t.y) - n / 2.0);
     let hi = p2(s.x.max(t.x) + n / 2.0, s.y.max(t.y) + n / 2.0);
-    let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
+    let mut pl = Placer::for_n(n, vec![s, t]);
     scatter(rng, &mut pl, Aabb::new(lo, hi), p, n, 0.25);
     build(name, s, Target::Point(vec![t.x, t.y]), None, &pl.rects)
 }

@@ -13,12 +13,7 @@ pub fn info() -> FamilyInfo {
     let mut params = rect_params(0.3);
     params.push(ParamSpec::choice("start", &["corner", "boundary", "inside"], "corner", "where s is"));
     params.push(ParamSpec::float("ratio", 1.0, Some(1.0), None, "rectangular room: [0, 2·ratio·n] × [0, 2n], t = (ratio·n, n) (§3, r = N/n)"));
-    FamilyInfo {
-        name: "rects-room",
-        summary: "random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3)",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "rects-room", summary: "random oriented rectangles in the room [0,2n]², s at a corner, t = (n, n) (§3)", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
@@ -43,7 +38,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         "inside" => p2(rng.gen_range(0.0..2.0 * big), rng.gen_range(0.0..2.0 * n)),
         _ => p2(0.0, 0.0),
     };
-    let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
+    let mut pl = Placer::for_n(n, vec![s, t]);
     // Obstacles do not touch the walls (§3).
     scatter(rng, &mut pl, rect(0.5, 0.5, 2.0 * big - 0.5, 2.0 * n - 0.5), p, n, 0.25);
     build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)

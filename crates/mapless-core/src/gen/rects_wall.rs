@@ -18,18 +18,13 @@ pub fn info() -> FamilyInfo {
         Some(360.0),
         "direction of the wall's normal in degrees (0: the wall x = n; others tilt it, Theorem 2.4)",
     ));
-    FamilyInfo {
-        name: "rects-wall",
-        summary: "random oriented rectangles between the start and a wall at x = n (§2)",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "rects-wall", summary: "random oriented rectangles between the start and a wall at x = n (§2)", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
     let span = p.f64("span") * n;
     let angle = p.f64("angle");
-    let mut pl = Placer::new((n / 8.0).max(2.0), vec![p2(0.0, 0.0)]);
+    let mut pl = Placer::for_n(n, vec![p2(0.0, 0.0)]);
     if angle == 0.0 {
         scatter(rng, &mut pl, rect(0.5, -span, n - 0.5, span), p, n, 0.25);
         let wall = Target::Wall { point: vec![n, 0.0], normal: vec![1.0, 0.0] };

@@ -20,20 +20,15 @@ pub fn info() -> FamilyInfo {
             "bar bottoms uniform in [0.5, 1.5 + spread·n] (0: all within 1 of the floor, the worst case; 0.8: bottoms spread over the room)",
         ),
     ];
-    FamilyInfo {
-        name: "room-comb",
-        summary: "a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: \
-                  every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case)",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "room-comb", summary: "a room crossed by tall vertical bars 1 wide, 2 apart, all reaching past y = n, bottoms near the floor: \
+                  every iteration of Oriented-Room-Find gains only m + O(1) and costs Θ(n) (§3's worst case)", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
     let b = Aabb::new(p2(0.0, 0.0), p2(2.0 * n, 2.0 * n));
     let (s, t) = (p2(0.0, 0.0), p2(n, n));
     let hgt = p.f64("height") * n;
-    let mut pl = Placer::new((n / 8.0).max(2.0), vec![s, t]);
+    let mut pl = Placer::for_n(n, vec![s, t]);
     let mut x = 1.0;
     while x + 1.0 <= 2.0 * n - 0.5 {
         // Bottoms near the floor (spread 0): Step 3's greedy ⟨+x,−y⟩ path runs down

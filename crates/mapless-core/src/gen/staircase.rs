@@ -12,12 +12,7 @@ use rand_chacha::ChaCha8Rng;
 pub fn info() -> FamilyInfo {
     let mut params = common_params("wall");
     params.push(ParamSpec::float("step", 0.0, Some(0.0), None, "how much further south each step reaches (0: √n)"));
-    FamilyInfo {
-        name: "staircase",
-        summary: "thin walls each reaching a step further south than the last: Rule 3's worst case",
-        params,
-        generate,
-    }
+    FamilyInfo { name: "staircase", summary: "thin walls each reaching a step further south than the last: Rule 3's worst case", params, generate }
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
@@ -27,7 +22,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         let v = p.f64("step");
         if v > 0.0 { v } else { sq.max(1.0) }
     };
-    let mut pl = Placer::new((n / 8.0).max(2.0), free);
+    let mut pl = Placer::for_n(n, free);
     let mut x = 1.0;
     let mut i = 0.0;
     let top = rng.gen_range(2.0..(2.0 + step));
