@@ -1,7 +1,7 @@
 //! Scene generators for the benchmark runner (`mapless.bench`).
 //!
 //! `random_rects(n, coverage, seed)`: the core's seeded scene of `n` random axis-parallel
-//! rectangles (`mapless_core::optimum::random_rects`), as a normalised `mapless/scene@1` dict.
+//! rectangles (`mapless_core::gen::random_rects`), as a normalised `mapless/scene@1` dict.
 //! `families()` and `generate(family, n, seed, params_json)`: the core's seeded scene families
 //! (`mapless_core::gen`), which the benchmark runner and `mapless gen` use.
 
@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 #[pyfunction]
 #[pyo3(signature = (n, coverage=0.25, seed=0))]
 pub fn random_rects(py: Python<'_>, n: usize, coverage: f64, seed: u64) -> PyResult<PyObject> {
-    let scene = py.allow_threads(|| mapless_core::optimum::random_rects(n, coverage, seed));
+    let scene = py.allow_threads(|| mapless_core::gen::random_rects(n, coverage, seed));
     convert::to_py(py, &scene.to_value())
 }
 
@@ -23,39 +23,18 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// The core's scene families: name, summary and declared parameters of each.
+/// The core's scene families: name, summary and declared parameters of each (the same
+/// parameter dicts as `strategies()`).
 #[pyfunction]
 pub fn families(py: Python<'_>) -> PyResult<Vec<PyObject>> {
-    mapless_core::gen::families()
-        .iter()
-        .map(|f| {
-            let v = serde_json::json!({
-                "name": f.name,
-                "summary": f.summary,
-                "params": f.params.iter().map(|p| p.to_value()).collect::<Vec<_>>(),
-            });
-            convert::to_py(py, &v)
-        })
-        .collect()
+    mapless_core::gen::families().iter().map(|f| convert::to_py(py, &f.to_value())).collect()
 }
 
 /// A seeded scene of a core family at size n (the paper's n: the distance from s to t).
 #[pyfunction]
 #[pyo3(signature = (family, n, seed=0, params_json="{}"))]
 pub fn generate(py: Python<'_>, family: &str, n: f64, seed: u64, params_json: &str) -> PyResult<PyObject> {
-    let params: serde_json::Map<String, serde_json::Value> = if params_json.trim().is_empty() {
-        serde_json::Map::new()
-    } else {
-        match serde_json::from_str::<serde_json::Value>(params_json) {
-            Ok(serde_json::Value::Object(m)) => m,
-            _ => {
-                return Err(crate::errors::to_py(
-                    py,
-                    mapless_core::Error::Config(format!("family {family}: parameters must be a JSON object")),
-                ))
-            }
-        }
-    };
+    let params = crate::parse_params(&format!("family {family}"), params_json).map_err(crate::errors::err(py))?;
     let scene = py
         .allow_threads(|| mapless_core::gen::generate(family, n, seed, &params))
         .map_err(crate::errors::err(py))?;

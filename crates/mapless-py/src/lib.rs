@@ -23,15 +23,18 @@ fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
     py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
 }
 
-fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
+/// A `params_json` argument: empty, or a JSON object. `owner` ("strategy bug2", "family
+/// bricks") names whose parameters they are in the error. One parser for every binding
+/// function; the values are checked by the core's `params::resolve_params`.
+pub(crate) fn parse_params(owner: &str, text: &str) -> Result<serde_json::Map<String, Value>, Error> {
     if text.trim().is_empty() {
-        return Ok(BTreeMap::new());
+        return Ok(serde_json::Map::new());
     }
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| Error::Config(format!("parameters are not valid JSON ({e})")))?;
+    let v: Value = serde_json::from_str(text)
+        .map_err(|e| Error::Config(format!("{owner}: parameters are not valid JSON ({e})")))?;
     match v {
-        Value::Object(o) => Ok(o.into_iter().collect()),
-        other => Err(Error::Config(format!("parameters must be a JSON object, got {other}"))),
+        Value::Object(o) => Ok(o),
+        other => Err(Error::Config(format!("{owner}: parameters must be a JSON object, got {other}"))),
     }
 }
 
@@ -77,7 +80,8 @@ fn run(
 ) -> PyResult<PyObject> {
     let scene = parse_scene(py, scene_json)?;
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
-    let params = parse_params(params_json).map_err(errors::err(py))?;
+    let params: BTreeMap<String, Value> =
+        parse_params(&format!("strategy {strategy}"), params_json).map_err(errors::err(py))?.into_iter().collect();
     if let Some(d) = max_distance {
         if !(d.is_finite() && d > 0.0) {
             return Err(errors::to_py(py, Error::Config(format!("max_distance must be a positive number, got {d}"))));
@@ -124,7 +128,31 @@ pub(crate) fn result_to_py(py: Python<'_>, result: &mapless_core::RunResult) -> 
 /// Every registered strategy: name, summary, citation, sensors and declared parameters.
 #[pyfunction]
 fn strategies(py: Python<'_>) -> PyResult<Vec<PyObject>> {
-    mapless_core::strategy::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+    mapless_core::strategies::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+}
+
+/// The theorem's bound on the ratio of `strategy` with `params` at each n in `ns`:
+/// `(label, values)`, e.g. `("sqrt(n)", [...])`, or None for a strategy with no theorem
+/// (the baselines). `ConfigError` for an unknown strategy or a bad parameter.
+#[pyfunction]
+#[pyo3(signature = (strategy, params, ns))]
+fn theorem_curve(
+    py: Python<'_>,
+    strategy: &str,
+    params: Option<&Bound<'_, PyDict>>,
+    ns: Vec<f64>,
+) -> PyResult<Option<(&'static str, Vec<f64>)>> {
+    let mut given = BTreeMap::new();
+    for (k, v) in params.into_iter().flat_map(|d| d.iter()) {
+        let key: String = k.extract().map_err(|_| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter names must be strings, got {k}")))
+        })?;
+        let val = convert::from_py(&v).ok_or_else(|| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter {key}: unsupported value {v}")))
+        })?;
+        given.insert(key, val);
+    }
+    mapless_core::strategies::theorem_curve(strategy, &given, &ns).map_err(errors::err(py))
 }
 
 /// The core library's version.
@@ -141,6 +169,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
     adversary::register(m)?;
