@@ -101,7 +101,8 @@ impl PyWorld {
     fn adversary(py: Python<'_>, name: &str, n: f64, sensor: &str, seed: u64, max_distance: Option<f64>, max_motions: Option<u64>) -> PyResult<Self> {
         let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
         let budget = budget_of(py, mapless_core::adversary::default_budget(n), max_distance, max_motions)?;
-        let session = mapless_core::adversary::session(name, n, sensor, seed, budget).map_err(errors::err(py))?;
+        let session = mapless_core::adversary::session(name, n, &serde_json::Map::new(), sensor, seed, budget)
+            .map_err(errors::err(py))?;
         Ok(PyWorld { inner: shared(session) })
     }
 
@@ -569,13 +570,13 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 #[pyfunction]
 pub fn resolve_params(py: Python<'_>, owner: &str, specs_json: &str, given_json: &str) -> PyResult<PyObject> {
     let specs = params::specs_of(owner, specs_json).map_err(errors::err(py))?;
-    let given = crate::parse_params(given_json).map_err(errors::err(py))?;
-    let resolved = mapless_core::strategy::resolve_params(owner, &specs, &given).map_err(errors::err(py))?;
+    let given = crate::parse_params(owner, given_json).map_err(errors::err(py))?.into_iter().collect();
+    let resolved = mapless_core::params::resolve_params(owner, &specs, &given).map_err(errors::err(py))?;
     convert::to_py(py, &resolved.to_value())
 }
 
 mod params {
-    use mapless_core::strategy::{ParamKind, ParamSpec};
+    use mapless_core::params::{ParamKind, ParamSpec};
     use mapless_core::Error;
     use serde_json::Value;
     use std::collections::HashMap;
@@ -646,7 +647,7 @@ mod params {
             // The default must pass the declaration's own check.
             let mut one = std::collections::BTreeMap::new();
             one.insert(name.to_string(), spec.default.clone());
-            mapless_core::strategy::resolve_params(owner, std::slice::from_ref(&spec), &one)
+            mapless_core::params::resolve_params(owner, std::slice::from_ref(&spec), &one)
                 .map_err(|e| bad(i, format!("default: {e}")))?;
             out.push(spec);
         }
