@@ -122,7 +122,8 @@ impl PyWorld {
     }
 
     /// End the run: the world's verdict and the `mapless/run@1` record as a dict (`trace` an
-    /// (N, 2) numpy array). `kind` is what the strategy answered: "reached", "unreachable",
+    /// (N, 2) numpy array; for an adversary's world also `final_scene`, the obstacles it
+    /// committed, which the strategy can no longer use: the robot is dead from here on). `kind` is what the strategy answered: "reached", "unreachable",
     /// "failed" or "budget", with `why`. With `optimum`, d(S) of the scene as it ended is
     /// attached (`optimum`, its kind and bounds, `ratio`, `spl`). After this the robot is dead.
     #[pyo3(signature = (strategy, params_json="{}", kind="reached", why="", optimum=true))]
@@ -472,10 +473,10 @@ impl PyStop {
 
 #[pymethods]
 impl PyStop {
-    fn __repr__(&self, py: Python<'_>) -> String {
+    fn __repr__(&self) -> String {
         match (&self.until, &self.touch) {
             (Some(u), _) => format!("Stop(met {} {})", self.index.unwrap_or(0), u.__repr__()),
-            (_, Some(t)) => format!("Stop(contact at {:?})", t.get().point_xy(py)),
+            (_, Some(t)) => format!("Stop(contact at ({}, {}))", t.get().xy.x, t.get().xy.y),
             _ => format!("Stop({})", self.kind),
         }
     }
@@ -512,9 +513,6 @@ impl PyTouch {
             obstacle: t.obstacle.as_ref().and_then(|k| PyKnown::of(py, k).ok()).and_then(|k| Py::new(py, k).ok()),
             xy: t.point,
         }
-    }
-    fn point_xy(&self, _py: Python<'_>) -> (f64, f64) {
-        (self.xy.x, self.xy.y)
     }
 }
 
