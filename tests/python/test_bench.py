@@ -14,7 +14,8 @@ import warnings
 import pytest
 
 import mapless
-from mapless.bench import families, load_spec, parse_spec
+from mapless.bench import load_spec, parse_spec
+from mapless.experiments import families
 from mapless.bench.report import fit_exponent
 from mapless.bench.runner import run_bench
 from mapless.bench.spec import SpecError, default_spec_path
@@ -42,11 +43,11 @@ SMALL = textwrap.dedent(f"""
     optional = true
 
     [[families]]
-    name = "random-rects"
+    name = "rects-point"
     n = [4, 16, 64]
 
     [[families]]
-    name = "wall-rects"
+    name = "rects-wall"
     n = [8, 16, 32]
     seeds = [3]
 
@@ -54,7 +55,7 @@ SMALL = textwrap.dedent(f"""
     path = {json.dumps(os.path.join(EXAMPLES, "wall.json"))}
     """)
 
-# bug2 x 2 params + greedy x 2 sensors = 4 cells; random-rects 3 n x 2 seeds, wall-rects 3 n x 1 seed,
+# bug2 x 2 params + greedy x 2 sensors = 4 cells; rects-point 3 n x 2 seeds, rects-wall 3 n x 1 seed,
 # one scene file x 2 seeds: (6 + 3 + 2) x 4
 SMALL_RUNS = (6 + 3 + 2) * 4
 
@@ -92,33 +93,35 @@ def test_small_spec_expands_to_every_combination(tmp_path):
     assert any("no-such-strategy-yet" in str(x.message) for x in w)
     assert len(spec.tasks) == SMALL_RUNS
     assert len({t["key"] for t in spec.tasks}) == SMALL_RUNS
-    t = next(t for t in spec.tasks if t["family"] == "wall-rects")
+    t = next(t for t in spec.tasks if t["family"] == "rects-wall")
     assert t["seed"] == 3 and t["family_params"] == {}
     assert {t["sensor"] for t in spec.tasks if t["strategy"] == "bug2"} == {"tactile"}
 
 
 @pytest.mark.parametrize("body, expected", [
-    ('[[strategies]]\nname = "foo"\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('[[strategies]]\nname = "foo"\n[[families]]\nname = "rects-point"\nn = [4]\n',
      'strategies[0].name: unknown strategy "foo" (known: '),
-    ('[[strategies]]\nname = "bug2"\n[[strategies]]\nname = "foo"\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('[[strategies]]\nname = "bug2"\n[[strategies]]\nname = "foo"\n[[families]]\nname = "rects-point"\nn = [4]\n',
      'strategies[1].name: unknown strategy "foo"'),
-    ('[[strategies]]\nname = "bug2"\nparams = { turn = ["up"] }\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('[[strategies]]\nname = "bug2"\nparams = { turn = ["up"] }\n[[families]]\nname = "rects-point"\nn = [4]\n',
      'strategies[0].params.turn: expected one of left, right, got "up"'),
-    ('[[strategies]]\nname = "bug2"\nparams = { speed = 2 }\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('[[strategies]]\nname = "bug2"\nparams = { speed = 2 }\n[[families]]\nname = "rects-point"\nn = [4]\n',
      'strategies[0].params.speed: strategy bug2 has no parameter "speed"'),
-    ('sensors = ["sonar"]\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('sensors = ["sonar"]\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "rects-point"\nn = [4]\n',
      'sensors[0]: unknown sensor "sonar" (known: vision, tactile)'),
-    ('seeds = -1\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('seeds = -1\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "rects-point"\nn = [4]\n',
      "seeds: a seed count must be in 1..1000000, got -1"),
     ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "mazes"\nn = [4]\n',
      'families[0].name: unknown scene family "mazes" (known: '),
-    ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "random-rects"\nn = [4, 0]\n',
+    ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "rects-point"\nn = [4, 0]\n',
      "families[0].n[1]: n must be a positive integer, got 0"),
-    ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "random-rects"\nn = [4]\nparams = { coverage = 2.0 }\n',
-     "families[0].params.coverage: 2.0 is out of range [0.01, 0.6]"),
+    ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "rects-point"\nn = [4]\nparams = { density = 2.0 }\n',
+     "families[0].params.density: 2.0 is out of range [0, 0.9]"),
+    ('[[strategies]]\nname = "bug2"\n[[families]]\nname = "wall-rects"\nn = [4]\n',
+     'families[0].name: family "wall-rects" is now called "rects-wall"'),
     ('[[strategies]]\nname = "bug2"\n[[scenes]]\npath = "nowhere/"\n',
      'scenes[0].path: no such file or folder: "nowhere/"'),
-    ('budget = { max_distance = -5 }\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "random-rects"\nn = [4]\n',
+    ('budget = { max_distance = -5 }\n[[strategies]]\nname = "bug2"\n[[families]]\nname = "rects-point"\nn = [4]\n',
      "budget.max_distance: expected a positive number, got -5"),
     ('strategy = "bug2"\n', "strategy: unknown key (known: "),
     ('[[strategies]]\nname = "bug2"\n', "families: the spec names no scenes"),
@@ -145,8 +148,8 @@ def test_default_spec_is_shipped_and_valid():
             assert any(s in m for m in spec.skipped)
 
 
-def test_builtin_families_are_deterministic_and_valid():
-    for name in ("random-rects", "wall-rects", "room-rects"):
+def test_families_are_deterministic_and_valid():
+    for name in ("rects-point", "rects-wall", "rects-room"):
         f = families.get(name)
         a = f.generate(32, 5, {})
         assert a == f.generate(32, 5, {})
@@ -193,7 +196,7 @@ def test_end_to_end_small_spec(tmp_path, capsys):
     # a stored run is the same as running it again here
     s = Store(db, readonly=True)
     r = next(s.rows(["id", "family", "n", "seed", "strategy", "sensor", "params", "walked", "scene_hash"],
-                    "WHERE r.family = 'random-rects' AND r.n = 16"))
+                    "WHERE r.family = 'rects-point' AND r.n = 16"))
     scene = mapless.Scene(s.scene(r["scene_hash"]))
     again = mapless.run(scene, r["strategy"], sensor=r["sensor"], seed=r["seed"], **json.loads(r["params"]))
     assert again.walked == r["walked"]
@@ -231,7 +234,7 @@ def test_end_to_end_small_spec(tmp_path, capsys):
     assert html.count("data:image/png;base64,") >= 2 * 2 + 4  # growth + boxes per family, worst runs
     assert "src=\"http" not in html and "<link" not in html  # self-contained
     for text in (html, md):
-        assert "random-rects" in text and "wall-rects" in text and "scene files" in text
+        assert "rects-point" in text and "rects-wall" in text and "scene files" in text
         assert "bug2/tactile turn=left" in text and "greedy/vision" in text
         assert "Theorem 2.4" in text and "fitted exponent" in text.lower()
     assert "| strategy | n | runs | reached |" in md

@@ -25,7 +25,7 @@ SPEC = textwrap.dedent("""
     name = "greedy"
 
     [[families]]
-    name = "random-rects"
+    name = "rects-point"
     n = [64, 256]
     """)
 

@@ -21,56 +21,28 @@ import io
 import json
 import math
 import statistics
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
+from ..experiments.fit import fit_points
+from ..experiments.theorem import theorem_curve
 from .spec import label
 from .store import Store
 
 __all__ = ["write_report", "fit_exponent", "THEOREMS", "collect"]
 
-#: problem -> (curve name, f(n), citation)
-THEOREMS: Dict[str, Tuple[str, Callable[[float], float], str]] = {
-    "wall": ("√n", lambda n: math.sqrt(n), "Theorem 2.4 (wall problem, O(√n)); Ω(√n) for any deterministic robot [26]"),
-    "point": ("√n", lambda n: math.sqrt(n), "Theorem 4.1 (point to point, O(√n))"),
-    "room": ("2^√(3 log n)", lambda n: 2.0 ** math.sqrt(3.0 * math.log2(max(n, 1.0))),
-             "Theorem 3.1 (room problem, O(2^√(3 log n)))"),
+#: problem -> (the paper's strategy for it, whose theorem curve is drawn; citation)
+THEOREMS: Dict[str, Tuple[str, str]] = {
+    "wall": ("wall-sweep", "Theorem 2.4 (wall problem, O(√n)); Ω(√n) for any deterministic robot [26]"),
+    "point": ("point-to-point", "Theorem 4.1 (point to point, O(√n))"),
+    "room": ("room-find", "Theorem 3.1 (room problem, O(2^√(3 log n)))"),
 }
-
-# two-sided 95% t quantiles by degrees of freedom (normal beyond the table)
-_T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228,
-        12: 2.179, 15: 2.131, 20: 2.086, 25: 2.060, 30: 2.042, 40: 2.021, 60: 2.000, 120: 1.980}
-
-
-def _t95(dof: int) -> float:
-    if dof <= 0:
-        return float("inf")
-    best = 1.960
-    for k in sorted(_T95):
-        if dof <= k:
-            return _T95[k]
-    return best
 
 
 def fit_exponent(ns: List[float], ratios: List[float]) -> Optional[Dict[str, float]]:
     """Least squares of log(ratio) on log(n): ``{slope, lo, hi, intercept, points}`` (95% CI on
-    the slope), or None with fewer than two distinct n."""
-    pts = [(math.log(n), math.log(r)) for n, r in zip(ns, ratios) if n > 0 and r is not None and r > 0]
-    if len({x for x, _ in pts}) < 2:
-        return None
-    k = len(pts)
-    mx = sum(x for x, _ in pts) / k
-    my = sum(y for _, y in pts) / k
-    sxx = sum((x - mx) ** 2 for x, _ in pts)
-    sxy = sum((x - mx) * (y - my) for x, y in pts)
-    slope = sxy / sxx
-    icpt = my - slope * mx
-    if k > 2:
-        sse = sum((y - icpt - slope * x) ** 2 for x, y in pts)
-        se = math.sqrt(sse / (k - 2) / sxx)
-        half = _t95(k - 2) * se
-    else:
-        half = float("inf")
-    return {"slope": slope, "lo": slope - half, "hi": slope + half, "intercept": icpt, "points": k}
+    the slope; :func:`mapless.experiments.fit.fit_points`, as growth fits), or None with fewer
+    than two distinct n."""
+    return fit_points(ns, ratios, 0.95)
 
 
 # -- data ---------------------------------------------------------------------------------------
@@ -98,7 +70,7 @@ def _q(xs: List[float], q: float) -> float:
 
 
 def _problem(store: Store, rows: List[Dict[str, Any]]) -> Optional[str]:
-    from .families import problem_of
+    from ..experiments.families import problem_of
 
     for r in rows:
         if r["scene_hash"]:
@@ -187,11 +159,15 @@ def _growth_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]], fits: Dict[st
         plt.close(fig)
         return None
     if problem in THEOREMS and len(set(all_n)) >= 2:
-        name, f, cite = THEOREMS[problem]
+        strategy, cite = THEOREMS[problem]
         n0, n1 = min(all_n), max(all_n)
         xs = [n0 * (n1 / n0) ** (k / 40) for k in range(41)]
-        scale = statistics.median(first_medians) / f(n0)
-        ax.plot(xs, [scale * f(x) for x in xs], ls="--", color="#555", lw=1.2, label=f"{name} (shape, scaled): {cite.split(' (')[0]}")
+        curve = theorem_curve(strategy, None, xs)
+        if curve is not None:
+            name, vals = curve
+            scale = statistics.median(first_medians) / vals[0]
+            ax.plot(xs, [scale * v for v in vals], ls="--", color="#555", lw=1.2,
+                    label=f"{name} (shape, scaled): {cite.split(' (')[0]}")
     from matplotlib.ticker import NullFormatter, ScalarFormatter
 
     ax.set_xscale("log")
@@ -318,7 +294,7 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
         cells = data["families"][fam]
         head, body, fits = _cell_table(cells)
         problem = None if fam == "scene files" else _problem(store, [r for rs in cells.values() for r in rs])
-        theorem = THEOREMS[problem][2] if problem in THEOREMS else ""
+        theorem = THEOREMS[problem][1] if problem in THEOREMS else ""
         if fam != "scene files":
             for lab in sorted(cells):
                 f = fits.get(lab)

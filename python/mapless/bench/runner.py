@@ -10,10 +10,10 @@ import time
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, TextIO
 
-from .executors import make_executor
+from ..experiments.executors import make_executor
 from .spec import Spec, label
 from .store import Store
-from .worker import git_commit
+from ..experiments.worker import git_commit
 
 __all__ = ["BenchError", "BenchResult", "run_bench", "summary_rows"]
 

@@ -45,7 +45,9 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, List, Optional, Tuple
 
-from . import families as fam
+from ..experiments import families as fam
+from ..experiments.params import ParamError, check_params
+from ..experiments.runner import make_task, run_key
 
 __all__ = ["Spec", "SpecError", "load_spec", "parse_spec", "run_key", "default_spec_path", "SENSORS"]
 
@@ -88,14 +90,6 @@ def _j(v: Any) -> str:
         return json.dumps(v)
     except (TypeError, ValueError):
         return repr(v)
-
-
-def run_key(task: Dict[str, Any]) -> str:
-    """The hash of what determines a run's result (not the version: see the store's docs)."""
-    ident = {k: task.get(k) for k in ("strategy", "params", "sensor", "family", "family_params", "scene_id", "n",
-                                      "seed", "budget")}
-    text = json.dumps(ident, sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
 @dataclass
@@ -204,30 +198,11 @@ def _grid(params: Any, at: str) -> List[Dict[str, Any]]:
 
 
 def _check_strategy_params(info: Dict[str, Any], grid: List[Dict[str, Any]], at: str) -> None:
-    decl = {p["name"]: p for p in info["params"]}
     for combo in grid:
-        for k, v in combo.items():
-            if k not in decl:
-                raise SpecError(f"{at}.{k}", f"strategy {info['name']} has no parameter {_j(k)} "
-                                             f"(known: {', '.join(decl) or 'none'})")
-            p = decl[k]
-            t = p["type"]
-            bad = None
-            if t == "int" and (isinstance(v, bool) or not isinstance(v, int)):
-                bad = "an integer"
-            elif t == "float" and (isinstance(v, bool) or not isinstance(v, (int, float))):
-                bad = "a number"
-            elif t == "bool" and not isinstance(v, bool):
-                bad = "true or false"
-            elif t == "choice" and v not in (p.get("choices") or []):
-                bad = f"one of {', '.join(p.get('choices') or [])}"
-            if bad:
-                raise SpecError(f"{at}.{k}", f"expected {bad}, got {_j(v)}")
-            if isinstance(v, (int, float)) and not isinstance(v, bool):
-                lo, hi = p.get("min"), p.get("max")
-                if (lo is not None and v < lo) or (hi is not None and v > hi):
-                    raise SpecError(f"{at}.{k}", f"{_j(v)} is out of range [{'-inf' if lo is None else f'{lo:g}'}, "
-                                                 f"{'inf' if hi is None else f'{hi:g}'}]")
+        try:
+            check_params(f"strategy {info['name']}", info["params"], combo)
+        except ParamError as e:
+            raise SpecError(f"{at}.{e.key}", e.message) from None
 
 
 def _sensors(v: Any, at: str) -> List[str]:
@@ -250,6 +225,8 @@ def _named(entry: Any, keys: Any, at: str, known: Any, noun: str, desc: str, sta
         raise SpecError(f"{at}.name", f"expected a {noun} name, got {_j(name)}")
     optional = _optional(entry, at)
     if name not in known:
+        if noun == "family" and fam.renamed(name):
+            raise SpecError(f"{at}.name", fam.renamed(name))
         if optional:
             warn(f"{at}: {desc} {_j(name)} is not {state} yet: skipped")
             return None
@@ -448,9 +425,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
                                        f"(it takes: {', '.join(fam_sensors) or 'none'}): those runs are skipped")
                                 warn(msg)
                             continue
-                        t = dict(base_task, strategy=sname, params=params, sensor=sensor, budget=budget)
-                        t["key"] = run_key(t)
-                        tasks.append(t)
+                        tasks.append(make_task(sname, params, sensor, budget=budget, **base_task))
 
     for fname, combo, n, seed, budgets, _at, fsens in fam_entries:
         add({"family": fname, "family_params": combo, "scene": None, "scene_id": None, "scene_json": None,

@@ -7,7 +7,8 @@ import os
 import sys
 import warnings
 
-from ..cli import EXIT_FAIL, EXIT_OK, CliError, command
+from . import command
+from .common import EXIT_FAIL, EXIT_OK, CliError
 
 
 def _bench_args(p: argparse.ArgumentParser) -> None:
@@ -27,7 +28,7 @@ def _bench_args(p: argparse.ArgumentParser) -> None:
 
 
 def _load(path: str):
-    from .spec import SpecError, load_spec
+    from ..bench.spec import SpecError, load_spec
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -46,10 +47,10 @@ def _load(path: str):
 
 @command("bench", "run an experiment spec (strategies x scenes x seeds) into a SQLite store", _bench_args)
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .executors import ExecutorError
-    from .runner import BenchError, run_bench
-    from .spec import default_spec_path
-    from .store import StoreError
+    from ..experiments.executors import ExecutorError
+    from ..bench.runner import BenchError, run_bench
+    from ..bench.spec import default_spec_path
+    from ..bench.store import StoreError
 
     if args.print_default:
         with open(default_spec_path(), encoding="utf-8") as f:
@@ -81,7 +82,7 @@ def _export_args(p: argparse.ArgumentParser) -> None:
 
 
 def _open(db: str):
-    from .store import Store, StoreError
+    from ..bench.store import Store, StoreError
 
     try:
         return Store(db, readonly=True)
@@ -93,7 +94,7 @@ def _open(db: str):
 
 @command("export", "write a results store's runs as CSV or Parquet", _export_args)
 def cmd_export(args: argparse.Namespace) -> int:
-    from .store import StoreError
+    from ..bench.store import StoreError
 
     out = args.csv or args.parquet
     with _open(args.db) as store:
@@ -117,7 +118,7 @@ def _report_args(p: argparse.ArgumentParser) -> None:
 
 
 def _write_report(db: str, out: str, fmt: str) -> None:
-    from .report import write_report
+    from ..bench.report import write_report
 
     with _open(db) as store:
         try:

@@ -6,8 +6,9 @@ import argparse
 import json
 import os
 
-from .cli import CliError, command, load_scene
-from .errors import MaplessError
+from . import command
+from .common import CliError, load_scene
+from ..errors import MaplessError
 
 
 def _optimum_args(p: argparse.ArgumentParser) -> None:
@@ -17,7 +18,7 @@ def _optimum_args(p: argparse.ArgumentParser) -> None:
 
 @command("optimum", "compute d(S), the shortest obstacle-free path length, exactly", _optimum_args)
 def cmd_optimum(args: argparse.Namespace) -> int:
-    from .api import optimum
+    from ..api import optimum
 
     scene = load_scene(args.scene)
     try:
@@ -49,7 +50,7 @@ def _import_args(p: argparse.ArgumentParser) -> None:
 
 @command("import", "turn a MovingAI grid map and its queries into scene files", _import_args)
 def cmd_import(args: argparse.Namespace) -> int:
-    from .movingai import load_movingai
+    from ..movingai import load_movingai
 
     try:
         scenes = load_movingai(args.map, args.scen, None if args.all else args.query)

@@ -18,7 +18,7 @@ import zlib
 from collections import OrderedDict
 from typing import Any, Dict, List, Optional, Tuple
 
-__all__ = ["execute", "execute_many", "git_commit", "scene_for"]
+__all__ = ["execute", "execute_many", "git_commit", "scene_for", "ratio_spl"]
 
 _OPT_CACHE: "OrderedDict[str, Tuple[Dict[str, Any], float]]" = OrderedDict()
 _OPT_CACHE_SIZE = 32
@@ -54,6 +54,17 @@ def scene_for(task: Dict[str, Any]) -> Dict[str, Any]:
     if task.get("family"):
         return families.get(task["family"]).generate(task["n"], task["seed"], task.get("family_params") or {})
     return _core.load_scene(task["scene_json"])
+
+
+def ratio_spl(walked: float, d: Optional[float], reached: bool) -> Tuple[Optional[float], Optional[float]]:
+    """(ratio, SPL) of a run that walked ``walked`` on a scene whose optimum is ``d`` (None when
+    unknown): the core's definitions (``RunResult::to_value`` in crates/mapless-core/src/run.rs),
+    for runs whose optimum is computed once per scene here instead of once per run there."""
+    if d is None:
+        return None, None
+    ratio = walked / d if (reached and d > 0) else None
+    spl = (d / max(d, walked) if reached else 0.0) if (d > 0 or reached) else 0.0
+    return ratio, spl
 
 
 def _adversary_of(task: Dict[str, Any]) -> Optional[str]:
@@ -96,6 +107,8 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         "optimum_seconds": None, "version": __version__, "git_commit": git_commit(),
         "worker": f"{socket.gethostname()}:{os.getpid()}", "scene_hash": None, "scene_blob": None, "run_blob": None,
     }
+    if "tag" in task:  # the caller's label for the task (compare: which entry on which scene)
+        row["tag"] = task["tag"]
     try:
         adv = _adversary_of(task)
         r = None
@@ -113,7 +126,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         scene_json = json.dumps(scene, separators=(",", ":"))
         shash = hashlib.sha256(scene_json.encode()).hexdigest()[:24]
         row["scene_hash"] = shash
-        row["scene_blob"] = zlib.compress(scene_json.encode(), 6)
+        row["scene_blob"] = zlib.compress(scene_json.encode(), 6) if task.get("blobs", True) else None
         row["n_obstacles"] = len(scene.get("obstacles", []))
         if row["scene"] is None:
             row["scene"] = scene.get("name") or f"{task['family']}-{task['n']}-{task['seed']}"
@@ -123,8 +136,10 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
             r = _core.run(scene_json, task["strategy"], task["sensor"], json.dumps(task.get("params") or {}),
                           int(task["seed"]), budget.get("max_distance"), budget.get("max_motions"), False)
             row["cpu_seconds"] = time.process_time() - t0
+        keep = task.get("blobs", True)  # growth and compare keep no blobs: nothing stores them
         trace = r.pop("trace")
-        r["trace"] = trace.tolist()
+        if keep:
+            r["trace"] = trace.tolist()
         final = r.get("final_scene")  # an adversary's committed scene: d(S) is measured on it
         if final is not None:
             fj = json.dumps(final, separators=(",", ":"))
@@ -138,9 +153,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         walked = float(r.get("walked", 0.0))
         row.update(walked=walked, optimum=d, optimum_kind=opt.get("optimum_kind"), reached=int(reached),
                    reason=str(r.get("reason", "")), contacts=int(r.get("contacts", 0)), motions=int(r.get("motions", 0)))
-        if d is not None:
-            row["ratio"] = walked / d if (reached and d > 0) else None
-            row["spl"] = (d / max(d, walked) if reached else 0.0) if (d > 0 or reached) else 0.0
+        row["ratio"], row["spl"] = ratio_spl(walked, d, reached)
         for k in ("optimum", "optimum_kind", "optimum_lower", "optimum_upper"):
             if k in opt:
                 r[k] = opt[k]
@@ -148,13 +161,15 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
             r["ratio"] = row["ratio"]
         if row["spl"] is not None:
             r["spl"] = row["spl"]
-        row["run_blob"] = zlib.compress(json.dumps(r, separators=(",", ":")).encode(), 6)
+        if keep:
+            row["run_blob"] = zlib.compress(json.dumps(r, separators=(",", ":")).encode(), 6)
     except (KeyboardInterrupt, SystemExit):
         raise
     except BaseException as e:  # MaplessError, a Rust panic (PanicException), a bug: recorded, not fatal
         msg = " ".join(str(e).split()) or type(e).__name__
         row["reached"] = 0
         row["reason"] = f"error: {type(e).__name__}: {msg}"[:2000]
+        row["error"] = msg  # not stored: growth and compare name it in their messages
     row["wall_seconds"] = time.time() - wall0
     return row
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from .cli import CliError, _write_text, command, parse_params
-from .errors import MaplessError
+from . import command
+from .common import CliError, parse_params, write_text
+from ..errors import MaplessError
 
 
 def _gen_args(p: argparse.ArgumentParser) -> None:
@@ -18,14 +19,14 @@ def _gen_args(p: argparse.ArgumentParser) -> None:
 
 @command("gen", "write a seeded scene of a family", _gen_args)
 def cmd_gen(args: argparse.Namespace) -> int:
-    from .api import generate
+    from ..api import generate
 
     params = parse_params(args.param)
     try:
         scene = generate(args.family, args.n, args.seed, **params)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
-    _write_text(args.out, scene.to_json())
+    write_text(args.out, scene.to_json())
     print(f"{args.out}: {args.family} n={args.n:g} seed={args.seed}, {len(scene.obstacles)} obstacles")
     return 0
 
@@ -36,7 +37,7 @@ def _families_args(p: argparse.ArgumentParser) -> None:
 
 @command("families", "list the scene families and their parameters", _families_args)
 def cmd_families(args: argparse.Namespace) -> int:
-    from .api import families
+    from ..api import families
 
     for f in families():
         print(f"{f['name']}: {f['summary']}")

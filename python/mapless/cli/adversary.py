@@ -6,8 +6,9 @@ from __future__ import annotations
 
 import argparse
 
-from .cli import EXIT_FAIL, EXIT_OK, CliError, _save_plot, _write_text, command, optimum_path, parse_params
-from .errors import MaplessError
+from . import command
+from .common import EXIT_FAIL, EXIT_OK, CliError, optimum_path, parse_params, save_plot, write_text
+from ..errors import MaplessError
 
 
 def _adversary_args(p: argparse.ArgumentParser) -> None:
@@ -24,7 +25,7 @@ def _adversary_args(p: argparse.ArgumentParser) -> None:
 
 @command("adversary", "run a strategy against an online adversary; save the scene it committed", _adversary_args)
 def cmd_adversary(args: argparse.Namespace) -> int:
-    from .api import adversaries, run_adversary
+    from ..api import adversaries, run_adversary
 
     known = adversaries()
     name = args.name[len("adversary:"):] if args.name.startswith("adversary:") else args.name
@@ -40,13 +41,13 @@ def cmd_adversary(args: argparse.Namespace) -> int:
     label = f"adversary:{name} n={args.n:g}"
     line = r.summary(label=label)
     if args.scene_out and r.scene is not None:
-        _write_text(args.scene_out, r.scene.to_json() + "\n")
+        write_text(args.scene_out, r.scene.to_json() + "\n")
         line += f"; committed scene -> {args.scene_out}"
     if args.out:
-        _write_text(args.out, r.to_json() + "\n")
+        write_text(args.out, r.to_json() + "\n")
         line += f"; run -> {args.out}"
     if args.plot and r.scene is not None:
-        _save_plot(r.scene, args.plot, r, optimum_path(r.scene, label))
+        save_plot(r.scene, args.plot, r, optimum_path(r.scene, label))
         line += f"; plot -> {args.plot}"
     print(line)
     return EXIT_OK if r.reached else EXIT_FAIL

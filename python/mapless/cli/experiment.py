@@ -1,4 +1,4 @@
-"""Subcommand ``mapless experiment growth`` (registered in cli.py): fit how a strategy's ratio
+"""Subcommand ``mapless experiment growth`` (registered in mapless.cli): fit how a strategy's ratio
 grows with n, with a confidence interval, and draw it beside the theorem's curve."""
 
 from __future__ import annotations
@@ -7,8 +7,9 @@ import argparse
 import json
 import math
 
-from .cli import EXIT_FAIL, CliError, _write_text, command, parse_params
-from .errors import MaplessError
+from . import command
+from .common import EXIT_FAIL, CliError, parse_params, write_text
+from ..errors import MaplessError
 
 
 def _experiment_args(p: argparse.ArgumentParser) -> None:
@@ -34,7 +35,7 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
 
 @command("experiment", "growth: fit the exponent of ratio against n, plot it beside the theorem", _experiment_args)
 def cmd_experiment(args: argparse.Namespace) -> int:
-    from . import experiment
+    from .. import experiments as experiment
 
     try:
         ns = experiment.parse_ns(args.n, args.per_octave)
@@ -42,7 +43,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         raise CliError("--n", str(e)) from None
     if len(set(ns)) < 2:
         raise CliError("--n", f"an exponent needs at least two values of n, got {args.n}")
-    from .api import strategies
+    from ..api import strategies
 
     known = [s["name"] for s in strategies()]
     if args.strategy not in known:
@@ -81,7 +82,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
 
 
 def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> int:
-    from . import experiment
+    from .. import experiments as experiment
 
     entries = [experiment.Entry(args.strategy, params)]
     for spec in args.versus:
@@ -125,51 +126,54 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
     return _report_failures(cmp.failures, code)
 
 
-#: A tiny room: strategy parameters are checked by building the strategy on it, before any run.
-_PROBE = json.dumps({"format": "mapless/scene@1", "start": [0, 0], "target": {"kind": "point", "at": [4, 4]},
-                     "bounds": {"min": [0, 0], "max": [8, 8]}, "obstacles": []})
-
-
 def _check_family(family: str, ns, fparams) -> None:
-    """A bad family or family parameter fails here, before any run (the smallest scene)."""
-    from . import _core
+    """A bad family or family parameter fails here, before any run: its declared parameters,
+    then the smallest scene."""
+    from ..experiments import families
 
-    if family.startswith("adversary:"):
-        if family[len("adversary:"):] not in _core.adversaries():
-            raise CliError(family, f"unknown adversary (known: {', '.join(_core.adversaries())})")
-        return
     try:
-        _core.generate(family, float(min(ns)), 0, json.dumps(fparams))
+        fam = families.get(family)
+        if not fam.adversary:
+            fam.generate(float(min(ns)), 0, fparams)
+    except families.FamilyError as e:
+        raise CliError(family, e.line) from None
     except MaplessError as e:
         raise CliError(family, str(e)) from None
 
 
 def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
-    """Every entry's parameters (built on a tiny room), and that it can run on the family at all:
-    a strategy that refuses the smallest scene without moving (e.g. wall-sweep on a point
-    target) is bad input, not a run that failed."""
-    from . import _core
-    from .errors import ConfigError
+    """Every entry's parameters against the strategy's declarations, and that it can run on the
+    family at all: a strategy that refuses the smallest scene without moving (e.g. wall-sweep on
+    a point target) is bad input, not a run that failed."""
+    from .. import _core
+    from ..api import strategies
+    from ..experiments import ParamError, check_params
 
+    infos = {s["name"]: s for s in strategies()}
     small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
     for k, e in enumerate(entries):
         opt = "--param" if k == 0 else "--versus"
+        info = infos[e.strategy]
         try:
-            _core.run(_PROBE, e.strategy, sensor, json.dumps(e.params), 0, None, 1, False)
-            if small is not None:
+            check_params(f"strategy {e.strategy}", info["params"], e.params)
+        except ParamError as err:
+            raise CliError(opt, err.line()) from None
+        if sensor not in info["sensors"]:
+            raise CliError(opt if k else "--strategy", f"strategy {e.strategy} does not take the {sensor} sensor "
+                                                       f"(it takes: {', '.join(info['sensors'])})")
+        if small is not None:
+            try:
                 r = _core.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
-                if not r.get("reached") and r.get("motions", 0) == 0:
-                    raise CliError(opt if k else "--strategy", f"{e.label} cannot run on {family}: {r.get('reason')}")
-        except ConfigError as err:
-            raise CliError(opt, str(err)) from None
-        except MaplessError as err:  # e.g. unsupported sensor
-            raise CliError(opt if k else "--strategy", str(err)) from None
+            except MaplessError as err:
+                raise CliError(opt if k else "--strategy", str(err)) from None
+            if not r.get("reached") and r.get("motions", 0) == 0:
+                raise CliError(opt if k else "--strategy", f"{e.label} cannot run on {family}: {r.get('reason')}")
 
 
 def _save(args: argparse.Namespace, data, draw, drawable: bool = True) -> int:
     """--json and -o of both modes (no plot when too few runs reached to fit anything)."""
     if args.json_out:
-        _write_text(args.json_out, json.dumps(data, indent=2))
+        write_text(args.json_out, json.dumps(data, indent=2))
     if args.out and not drawable:
         print(f"no plot ({args.out}): too few runs reached the target to fit")
     elif args.out:
