@@ -17,7 +17,7 @@ import time
 import warnings
 
 from mapless.bench import parse_spec
-from mapless.bench.executors import LocalExecutor
+from mapless.experiments.executors import LocalExecutor
 from mapless.bench.runner import run_bench
 from mapless.bench.store import Store
 
@@ -33,11 +33,11 @@ name = "greedy"
 name = "bug2"
 
 [[families]]
-name = "random-rects"
+name = "rects-point"
 n = [16, 64, 256]
 
 [[families]]
-name = "room-rects"
+name = "rects-room"
 n = [16, 32, 64]
 """
 

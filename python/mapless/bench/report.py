@@ -5,8 +5,10 @@ For each scene family and each strategy cell (strategy/sensor/params):
 
 - ratio against n on log-log axes (median per n, quartiles as error bars), the fitted exponent
   (least squares of log ratio on log n over every reached run, with a 95% confidence interval
-  from the t distribution), and the theorem's curve for the family's problem, scaled to the data
-  (wall and point-to-point: sqrt(n), Theorems 2.4 and 4.1; room: 2^sqrt(3 log2 n), Theorem 3.1);
+  from the t distribution; :mod:`mapless.experiments.fit`, as growth fits), and the theorem's curve
+  for the family's problem (that of the paper's strategy for it, from
+  :func:`mapless.experiments.theorem_curve`), scaled to the data (wall and point-to-point: sqrt(n),
+  Theorems 2.4 and 4.1; room: 2^sqrt(3 log2 n), Theorem 3.1);
 - box plots of the ratio per n;
 - the worst run (a run that did not reach, else the largest ratio) drawn on its scene.
 

@@ -12,13 +12,13 @@ parameter grid and n values) and scene files or folders, seeds and budgets::
     name = "bug2"
     params = { turn = ["left", "right"] }   # a list is swept (grid), a scalar is fixed
     # sensors = ["tactile"]                 # override the top-level sensors
-    # families = ["room-rects"]             # run only on these families (default: all)
+    # families = ["rects-room"]             # run only on these families (default: all)
     # optional = true                       # not registered yet: skip with a warning
 
     [[families]]
-    name = "random-rects"
+    name = "rects-point"             # a core family (`mapless families`)
     n = [16, 64, 256]
-    params = { coverage = 0.25 }     # a grid too
+    params = { density = 0.25 }      # a grid too
     # seeds = 5                      # override the top-level seeds
     # sensors = ["tactile"]          # run this family's scenes with these sensors only
 
@@ -453,7 +453,7 @@ def load_spec(path: str, **kw: Any) -> Spec:
 
 
 def describe(task: Dict[str, Any]) -> str:
-    """``bug2/tactile turn=left on random-rects n=64 seed 3`` (for messages)."""
+    """``bug2/tactile turn=left on rects-point n=64 seed 3`` (for messages)."""
     params = ",".join(f"{k}={v}" for k, v in sorted((task.get("params") or {}).items()))
     where = task["family"] if task.get("family") else task.get("scene")
     return f"{task['strategy']}/{task['sensor']}{' ' + params if params else ''} on {where} n={task['n']} seed {task['seed']}"

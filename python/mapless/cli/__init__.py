@@ -35,10 +35,12 @@ from dataclasses import dataclass
 from typing import Callable, Dict, List, Optional, Sequence
 
 from ..errors import MaplessError
-from .common import EXIT_FAIL, EXIT_OK, EXIT_USAGE, CliError, load_run, load_scene, os_message, where
+from .common import (EXIT_FAIL, EXIT_OK, EXIT_USAGE, CliError, do_run, load_run, load_scene, optimum_path, os_message,
+                     parse_params, save_plot, where, write_text)
 
-__all__ = ["main", "command", "build_parser", "COMMANDS", "COMMAND_MODULES", "CliError", "load_scene", "load_run",
-           "EXIT_OK", "EXIT_FAIL", "EXIT_USAGE"]
+__all__ = ["main", "command", "build_parser", "COMMANDS", "COMMAND_MODULES", "CliError", "EXIT_OK", "EXIT_FAIL",
+           "EXIT_USAGE", "load_scene", "load_run", "parse_params", "write_text", "save_plot", "do_run", "optimum_path",
+           "where", "os_message"]
 
 
 @dataclass

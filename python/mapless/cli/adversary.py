@@ -1,4 +1,4 @@
-"""Subcommand ``mapless adversary`` (registered in cli.py): run a strategy against an online
+"""Subcommand ``mapless adversary`` (registered in mapless.cli): run a strategy against an online
 adversary, save the scene it committed (so d(S) is computed offline and the run replays as a
 static scene), and optionally the run and a picture."""
 

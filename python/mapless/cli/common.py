@@ -3,7 +3,6 @@ loading scenes and runs, writing files and plots with errors that name the file.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 from typing import Any, Dict, Optional, Sequence

@@ -10,6 +10,7 @@ import math
 from . import command
 from .common import EXIT_FAIL, CliError, parse_params, write_text
 from ..errors import MaplessError
+from ..experiments.executors import ExecutorError
 
 
 def _experiment_args(p: argparse.ArgumentParser) -> None:
@@ -65,7 +66,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
                                 params=params, family_params=fparams, level=args.level, budget=budget or None)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
-    except RuntimeError as e:  # the native module lacks a runner (runs that fail are kept in fit.failures)
+    except ExecutorError as e:  # a worker process died (runs that fail are kept in fit.failures)
         print(f"mapless: {e}")
         return EXIT_FAIL
     print(fit.summary())
@@ -107,7 +108,7 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
                                  budget=budget or None)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
-    except RuntimeError as e:
+    except ExecutorError as e:
         print(f"mapless: {e}")
         return EXIT_FAIL
     print(cmp.summary())

@@ -1,4 +1,4 @@
-"""Subcommands ``mapless gen`` and ``mapless families`` (registered in cli.py)."""
+"""Subcommands ``mapless gen`` and ``mapless families`` (registered in mapless.cli)."""
 
 from __future__ import annotations
 
@@ -21,7 +21,11 @@ def _gen_args(p: argparse.ArgumentParser) -> None:
 def cmd_gen(args: argparse.Namespace) -> int:
     from ..api import generate
 
+    from ..experiments.families import renamed
+
     params = parse_params(args.param)
+    if renamed(args.family):
+        raise CliError(args.family, renamed(args.family))
     try:
         scene = generate(args.family, args.n, args.seed, **params)
     except MaplessError as e:

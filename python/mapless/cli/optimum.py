@@ -1,4 +1,4 @@
-"""Subcommands ``mapless optimum`` and ``mapless import movingai`` (registered in cli.py)."""
+"""Subcommands ``mapless optimum`` and ``mapless import movingai`` (registered in mapless.cli)."""
 
 from __future__ import annotations
 

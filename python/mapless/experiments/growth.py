@@ -187,8 +187,6 @@ def growth(
             for seed in range(k):
                 try:
                     walked, d = runner(strategy, family, n, seed, sensor, params, family_params)
-                except NotImplementedError:
-                    raise  # the runner cannot run this: nothing to fit
                 except RuntimeError as e:  # did not reach: left out of the fit, reported
                     failures.append(str(e))
                     continue
@@ -198,10 +196,10 @@ def growth(
             ratios.append(rs)
     else:
         tasks = [_task(strategy, params, sensor, family, family_params, n, seed, budget) for n in ns for seed in range(k)]
-        rows = list(run_tasks(tasks, jobs=1))
-        for i, n in enumerate(ns):
+        rows = run_tasks(tasks, jobs=1)  # in order, one at a time: an error stops here
+        for n in ns:
             rs = []
-            for row in rows[i * k:(i + 1) * k]:
+            for row in (next(rows) for _ in range(k)):
                 if row["reason"].startswith("error:"):
                     raise MaplessError(row["error"])
                 if not row["reached"]:

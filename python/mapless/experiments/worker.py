@@ -2,8 +2,9 @@
 the task apart from the timings and the worker's identity.
 
 The row carries the compressed scene (zlib of its JSON) and the compressed mapless/run@1
-result (with its trace) for the report's drawings. The parent writes rows; workers never touch
-the database.
+result (with its trace) for the report's drawings, unless the task says ``blobs = False``
+(growth and compare store nothing). A task's ``tag``, if any, is copied into its row. The parent
+writes rows; workers never touch the database.
 """
 
 from __future__ import annotations
