@@ -96,3 +96,16 @@ def test_every_command_module_registers_through_the_one_registry():
             "gen", "experiment", "adversary"} <= set(cli.COMMANDS)
     for c in cli.COMMANDS.values():
         assert c.run.__module__ in cli.COMMAND_MODULES or c.run.__module__.startswith("test"), c.name
+
+
+def test_the_docs_example_spec_is_valid():
+    import os
+    import re
+
+    from mapless.bench import parse_spec
+
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    text = open(os.path.join(repo, "docs", "experiments.md"), encoding="utf-8").read()
+    block = re.search(r"```toml\n(.*?)```", text, re.S).group(1)
+    spec = parse_spec(block, path=os.path.join(repo, "spec.toml"))  # its scene path is relative to the repo
+    assert {t["family"] for t in spec.tasks} >= {"rects-wall", "adversary:py-wall"}
