@@ -56,7 +56,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
               progress: Optional[bool] = None, out: Optional[TextIO] = None, err: Optional[TextIO] = None,
               limit: Optional[int] = None, dask_timeout: float = 30.0, executor: Any = None) -> BenchResult:
     """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests);
-    ``executor`` (an :class:`~mapless.bench.executors.Executor`, closed here) overrides
+    ``executor`` (an :class:`~mapless.experiments.executors.Executor`, closed here) overrides
     ``jobs``/``dask``."""
     from rich.console import Console
 

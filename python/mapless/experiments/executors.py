@@ -1,6 +1,6 @@
 """Where tasks run: local processes (the default) or a Dask cluster. Both yield rows as runs
 finish, keeping a bounded number of tasks in flight (so that an interrupted experiment loses at
-most those), and both call the same function, :func:`mapless.bench.worker.execute`."""
+most those), and both call the same function, :func:`mapless.experiments.worker.execute`."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Scene families for the runner: the core's seeded generators (``_core.families()``, each with
 its declared parameters; ``_core.generate(family, n, seed, params_json)``) and the core's online
-adversaries as ``adversary:NAME`` (``_core.adversaries()``, ``_core.run_adversary``).
+adversaries as ``adversary:NAME`` (``_core.adversary_infos()``, ``_core.run_adversary``).
 
 Each family's name is the core's. The runner's own generators of earlier versions are gone; their
 names give an error naming the core family that replaces them (:data:`RENAMED`). Each scene says
@@ -88,16 +88,16 @@ _CACHE: Optional[Dict[str, Family]] = None
 
 def families() -> Dict[str, Family]:
     """Every family by name: the core's generators, then ``adversary:NAME`` for each of the
-    core's online adversaries, with the sensors it accepts (py-wall: tactile only)."""
+    core's online adversaries (``_core.adversary_infos()``), with the sensors and parameters it
+    declares (py-wall: tactile only, no parameters)."""
     global _CACHE
     if _CACHE is None:
         out = {f["name"]: Family(f["name"], f.get("summary", ""), list(f.get("params") or []))
                for f in _core.families()}
-        for name in _core.adversaries():
-            key = f"adversary:{name}"
-            out[key] = Family(key, f"online adversary {name}: places obstacles as the robot moves", [],
-                              source="adversary", sensors=list(_core.adversary_sensors(name)),
-                              problem=_ADVERSARY_PROBLEM.get(name, ""))
+        for a in _core.adversary_infos():
+            key = f"adversary:{a['name']}"
+            out[key] = Family(key, a.get("summary", ""), list(a.get("params") or []), source="adversary",
+                              sensors=list(a["sensors"]), problem=_ADVERSARY_PROBLEM.get(a["name"], ""))
         _CACHE = out
     return _CACHE
 
