@@ -4,7 +4,8 @@
 //! `cargo bench -p mapless-core --bench world` prints a Markdown table:
 //! N, build time, µs per first-contact query (random segments of length 10 cells), µs per
 //! boundary-following step (squeeze and sealed), and the per-query growth relative to N = 100.
-use mapless_core::world::{Budget, Side, Stop, Until, World};
+use mapless_core::motion::{Budget, Side, Stop, Until};
+use mapless_core::world::World;
 use mapless_core::*;
 use std::time::Instant;
 

@@ -86,10 +86,60 @@ impl P2 {
     }
 }
 
-/// Sign of the orientation of (a, b, c): `Greater` when c is strictly left of a→b
-/// (counter-clockwise), `Less` when strictly right, `Equal` when collinear. Exact.
+/// The orientation of three points: which way a→b→c turns. The one orientation type of the
+/// crate; every decision is [`orient`] (exact). `Ccw` when c is strictly left of a→b
+/// (counter-clockwise), `Cw` when strictly right, `Collinear` otherwise. As an integer
+/// ([`Orientation::sign`], `as i32`) it is +1, -1, 0, so that products of signs compare sides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(i8)]
+pub enum Orientation {
+    Cw = -1,
+    Collinear = 0,
+    Ccw = 1,
+}
+
+impl Orientation {
+    /// +1 (counter-clockwise), -1 (clockwise), 0 (collinear).
+    #[inline]
+    pub fn sign(self) -> i32 {
+        self as i32
+    }
+    #[inline]
+    pub fn is_ccw(self) -> bool {
+        self == Orientation::Ccw
+    }
+    #[inline]
+    pub fn is_cw(self) -> bool {
+        self == Orientation::Cw
+    }
+    #[inline]
+    pub fn is_collinear(self) -> bool {
+        self == Orientation::Collinear
+    }
+    /// The orientation of the mirrored triple (c and b swapped).
+    #[inline]
+    pub fn reverse(self) -> Orientation {
+        match self {
+            Orientation::Cw => Orientation::Ccw,
+            Orientation::Collinear => Orientation::Collinear,
+            Orientation::Ccw => Orientation::Cw,
+        }
+    }
+}
+
+/// `Ccw` compares equal to `Ordering::Greater`, `Cw` to `Less`, `Collinear` to `Equal` (the
+/// sign convention of [`std::cmp::Ordering`] of the signed area against zero).
+impl PartialEq<Ordering> for Orientation {
+    #[inline]
+    fn eq(&self, o: &Ordering) -> bool {
+        (*self as i8) == (*o as i8)
+    }
+}
+
+/// The orientation of (a, b, c): `Ccw` when c is strictly left of a→b, `Cw` when strictly
+/// right, `Collinear` when collinear. Exact.
 #[inline]
-pub fn orient(a: P2, b: P2, c: P2) -> Ordering {
+pub fn orient(a: P2, b: P2, c: P2) -> Orientation {
     let d = robust::orient2d(
         robust::Coord { x: a.x, y: a.y },
         robust::Coord { x: b.x, y: b.y },
@@ -97,28 +147,48 @@ pub fn orient(a: P2, b: P2, c: P2) -> Ordering {
     );
     // robust::orient2d is positive for counter-clockwise.
     if d > 0.0 {
-        Ordering::Greater
+        Orientation::Ccw
     } else if d < 0.0 {
-        Ordering::Less
+        Orientation::Cw
     } else {
-        Ordering::Equal
+        Orientation::Collinear
     }
 }
 
-/// +1, 0, -1 version of [`orient`].
+/// [`orient`] as its sign, +1, 0, -1 ([`Orientation::sign`]): for products of sides.
 #[inline]
 pub fn orient_i(a: P2, b: P2, c: P2) -> i32 {
-    match orient(a, b, c) {
-        Ordering::Greater => 1,
-        Ordering::Less => -1,
-        Ordering::Equal => 0,
-    }
+    orient(a, b, c).sign()
+}
+
+/// Do x→a and x→b point the same way? Exact: collinear by [`orient`], and [`same_way`].
+/// x→a must be non-zero.
+#[inline]
+pub fn same_dir(x: P2, a: P2, b: P2) -> bool {
+    orient(x, a, b) == Orientation::Collinear && same_way(x, a, b)
+}
+
+/// For b collinear with x→a (x→a non-zero): does x→b point the same way as x→a? The same sign
+/// of each coordinate difference (exact comparisons of input coordinates); false for b = x.
+#[inline]
+pub fn same_way(x: P2, a: P2, b: P2) -> bool {
+    let sgn = |u: f64, v: f64| (u > v) as i8 - (u < v) as i8;
+    sgn(a.x, x.x) == sgn(b.x, x.x) && sgn(a.y, x.y) == sgn(b.y, x.y)
+}
+
+/// Squared distance from x to the closed segment [a, b] (floating point; for radii only).
+#[inline]
+pub fn seg_d2(a: P2, b: P2, x: P2) -> f64 {
+    let d = b.sub(a);
+    let l = d.dot(d);
+    let t = if l > 0.0 { (x.sub(a).dot(d) / l).clamp(0.0, 1.0) } else { 0.0 };
+    a.add(d.scale(t)).dist_2(x)
 }
 
 /// Is c on the closed segment [a, b]? Exact (collinearity by [`orient`], betweenness by
 /// coordinate comparison, which is exact for collinear points).
 pub fn on_segment(a: P2, b: P2, c: P2) -> bool {
-    orient(a, b, c) == Ordering::Equal && between(a, b, c)
+    orient(a, b, c) == Orientation::Collinear && between(a, b, c)
 }
 
 /// For c collinear with a, b: is c within the closed box of a and b?
@@ -189,9 +259,9 @@ pub fn cmp_angle(o: P2, a: P2, b: P2) -> Ordering {
     }
     // Same half-plane: a before b iff b is left of o→a.
     match orient(o, a, b) {
-        Ordering::Greater => Ordering::Less,
-        Ordering::Less => Ordering::Greater,
-        Ordering::Equal => Ordering::Equal,
+        Orientation::Ccw => Ordering::Less,
+        Orientation::Cw => Ordering::Greater,
+        Orientation::Collinear => Ordering::Equal,
     }
 }
 
@@ -312,10 +382,10 @@ pub fn point_in_polygon(pts: &[P2], c: P2) -> Option<bool> {
             return None;
         }
         if a.y <= c.y {
-            if b.y > c.y && orient(a, b, c) == Ordering::Greater {
+            if b.y > c.y && orient(a, b, c) == Orientation::Ccw {
                 wn += 1;
             }
-        } else if b.y <= c.y && orient(a, b, c) == Ordering::Less {
+        } else if b.y <= c.y && orient(a, b, c) == Orientation::Cw {
             wn -= 1;
         }
     }
@@ -412,33 +482,3 @@ mod tests {
 }
 
 
-/// The part of the polyline `chain` within distance √r2 of x, as its first and last points:
-/// `((first, exact), (last, exact))`, `exact` when the point is a vertex of the chain rather
-/// than a computed crossing of the circle (floating point). None when no point of the chain is
-/// within √r2. Used by the occlusion bookkeeping of the optimum and of vision (the distance
-/// along a convex chain seen from outside is unimodal, so the part within √r2 is one piece).
-pub fn chain_within(x: P2, chain: &[P2], r2: f64) -> Option<((P2, bool), (P2, bool))> {
-    let mut ends: Option<((P2, bool), (P2, bool))> = None;
-    for k in 0..chain.len().saturating_sub(1) {
-        let (a, b) = (chain[k], chain[k + 1]);
-        let d = b.sub(a);
-        let f = a.sub(x);
-        let aa = d.dot(d);
-        let bb = f.dot(d);
-        let disc = bb * bb - aa * (f.dot(f) - r2);
-        if aa <= 0.0 || disc < 0.0 {
-            continue;
-        }
-        let sq = disc.sqrt();
-        let (t0, t1) = ((-bb - sq) / aa, (-bb + sq) / aa);
-        if t1 < 0.0 || t0 > 1.0 {
-            continue;
-        }
-        let e = if t1 >= 1.0 { (b, true) } else { (a.add(d.scale(t1)), false) };
-        ends = Some(match ends {
-            None => (if t0 <= 0.0 { (a, true) } else { (a.add(d.scale(t0)), false) }, e),
-            Some((s, _)) => (s, e),
-        });
-    }
-    ends
-}

@@ -2,21 +2,22 @@
 //!
 //! Blum, Raghavan and Schieber, *Navigating in Unfamiliar Geometric Terrain* (SIAM J. Comput.
 //! 26(1), 1997). The flow is one-way: [`scene::Scene`] (data, validated) → [`world::World`]
-//! (hidden truth, motions, sensors, odometer, budget) → [`robot::Robot`] (the only door a
-//! strategy gets) → [`strategy::Strategy`] → [`run::RunResult`].
+//! (hidden truth, motions, sensors, odometer, budget; its free-space rules in [`space`], shared
+//! with [`optimum`]) → [`robot::Robot`] (the only door a strategy gets; its vocabulary in
+//! [`motion`]) → [`strategy::Strategy`] → [`run::RunResult`].
 
 pub mod adversary;
-mod bvh;
 pub mod error;
 pub mod gen;
 pub mod geom;
+pub mod motion;
 pub mod movingai;
-mod occlude;
 pub mod optimum;
 pub mod robot;
 pub mod run;
 pub mod scene;
 pub mod sensor;
+pub mod space;
 pub mod strategies;
 pub mod strategy;
 pub mod world;

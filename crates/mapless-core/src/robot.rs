@@ -7,7 +7,8 @@
 use crate::geom::{Aabb, P2};
 use crate::scene::Target;
 use crate::sensor::{KnownObstacle, SensorKind, Touch};
-use crate::world::{Side, Stop, Until, World};
+use crate::motion::{Side, Stop, Until};
+use crate::world::World;
 
 pub struct Robot<'w> {
     world: &'w mut World,

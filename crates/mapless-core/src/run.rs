@@ -6,7 +6,9 @@ use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::sensor::SensorKind;
 use crate::strategy::{find, Outcome};
-use crate::world::{Budget, Reveal, World};
+use crate::motion::Budget;
+use crate::world::{Adversary, LookCheck, Reveal, World, WorldOptions};
+use std::sync::Arc;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde_json::{json, Value};
@@ -122,18 +124,25 @@ impl RunResult {
 
 /// Run a strategy on a scene.
 pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
-    run_with(scene, cfg, None)
+    run_with(scene, cfg, None, WorldOptions::default())
 }
 
 /// Run a strategy on a scene that an online adversary builds while the robot moves (the
 /// lower-bound constructions, [`crate::adversary`]). The result carries the scene as it ended
 /// (`final_scene`: the committed obstacles), so d(S) is computed offline and the run replays as a
 /// static scene.
-pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn crate::world::Adversary>) -> Result<RunResult> {
-    run_with(scene, cfg, Some(adversary))
+pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn Adversary>) -> Result<RunResult> {
+    run_with(scene, cfg, Some(adversary), WorldOptions::default())
 }
 
-fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::world::Adversary>>) -> Result<RunResult> {
+/// Testing only: [`run`] or [`run_adversary`] with every look compared against the reference
+/// look, counted in `check` (the differential test `tests/world_look_diff.rs`).
+#[doc(hidden)]
+pub fn run_look_checked(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, check: Arc<LookCheck>) -> Result<RunResult> {
+    run_with(scene, cfg, adversary, WorldOptions { look_check: Some(check) })
+}
+
+fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, opts: WorldOptions) -> Result<RunResult> {
     let info = find(&cfg.strategy)?;
     if !info.sensors.contains(&cfg.sensor) {
         return Err(Error::Config(format!(
@@ -144,7 +153,7 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
     }
     let params = info.resolve(&cfg.params)?;
     let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
-    let mut world = World::new(scene, cfg.sensor, budget)?;
+    let mut world = World::with_options(scene, cfg.sensor, budget, opts)?;
     let adversarial = adversary.is_some();
     if let Some(a) = adversary {
         world = world.with_adversary(a);

@@ -4,7 +4,8 @@ mod common;
 use mapless_core::geom::p2;
 use mapless_core::robot::Robot;
 use mapless_core::strategies::blocks::{doubling_corner, greedy, is_monotone_se, Dir, Frame, Limits, Mv, Nav};
-use mapless_core::world::{Budget, World};
+use mapless_core::motion::Budget;
+use mapless_core::world::World;
 use mapless_core::*;
 
 fn one_rect(lo: f64, hi: f64) -> Scene {

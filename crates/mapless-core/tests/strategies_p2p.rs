@@ -5,7 +5,8 @@ mod common;
 use mapless_core::robot::Robot;
 use mapless_core::strategies::point_to_point::{navigate_stats, P2pStats};
 use mapless_core::strategies::room_find::Version;
-use mapless_core::world::{Budget, World};
+use mapless_core::motion::Budget;
+use mapless_core::world::World;
 use mapless_core::*;
 use serde_json::{json, Map, Value};
 

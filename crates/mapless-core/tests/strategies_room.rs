@@ -4,7 +4,8 @@
 mod common;
 use mapless_core::robot::Robot;
 use mapless_core::strategies::room_find::{m_of, navigate_stats, RoomStats, Version};
-use mapless_core::world::{Budget, World};
+use mapless_core::motion::Budget;
+use mapless_core::world::World;
 use mapless_core::*;
 use serde_json::{json, Map};
 

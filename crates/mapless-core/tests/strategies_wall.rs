@@ -5,7 +5,8 @@ mod common;
 use mapless_core::geom::p2;
 use mapless_core::robot::Robot;
 use mapless_core::strategies::wall_sweep::{navigate_stats, SweepStats};
-use mapless_core::world::{Budget, World};
+use mapless_core::motion::Budget;
+use mapless_core::world::World;
 use mapless_core::*;
 use serde_json::{json, Map, Value};
 

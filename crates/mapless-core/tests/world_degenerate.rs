@@ -1,6 +1,7 @@
 //! The world's motions in the degenerate cases, each test named for its case.
 mod common;
-use mapless_core::world::{Budget, Heading, Side, Stop, Until, World};
+use mapless_core::motion::{Budget, Heading, Side, Stop, Until};
+use mapless_core::world::World;
 use mapless_core::*;
 
 fn scene(obstacles: &str, start: [f64; 2], target: [f64; 2], extra: &str) -> Scene {

@@ -1,16 +1,17 @@
 //! Differential test of vision: at every look (the automatic one after each motion and the
 //! explicit ones), the occluder-pruned `look` must reveal exactly the obstacles the former
 //! implementation (horizon only, ray casts for every candidate) reveals. The world compares the
-//! two itself when `world::LOOK_CHECK` is set; this test drives vision robots over many
+//! two itself when built with a `world::LookCheck` (`run::run_look_checked`); this test drives vision robots over many
 //! seeded scenes (the generator families, comb scenes at several n up to 512, random polygons, segments
 //! and touching rects, bounded and sealed) and asserts that no look differed.
 mod common;
-use mapless_core::world::{LOOK_CHECK, LOOK_CHECKS, LOOK_MISMATCHES};
+use mapless_core::world::LookCheck;
 use mapless_core::*;
 use serde_json::Map;
 use std::sync::atomic::Ordering;
+use std::sync::Arc;
 
-fn run_all(scene: &Scene, strategies: &[(&str, Option<&str>)], seed: u64) -> usize {
+fn run_all(check: &Arc<LookCheck>, scene: &Scene, strategies: &[(&str, Option<&str>)], seed: u64) -> usize {
     let mut ran = 0;
     for &(strat, version) in strategies {
         let mut cfg = RunConfig::new(strat, SensorKind::Vision);
@@ -18,7 +19,7 @@ fn run_all(scene: &Scene, strategies: &[(&str, Option<&str>)], seed: u64) -> usi
         if let Some(v) = version {
             cfg.params.insert("version".into(), serde_json::Value::String(v.into()));
         }
-        if run(scene, &cfg).is_ok() {
+        if run::run_look_checked(scene, &cfg, None, check.clone()).is_ok() {
             ran += 1;
         }
     }
@@ -40,7 +41,7 @@ fn random_scene(seed: u64) -> Scene {
 
 #[test]
 fn pruned_look_reveals_exactly_what_the_reference_look_reveals() {
-    LOOK_CHECK.store(true, Ordering::SeqCst);
+    let check = Arc::new(LookCheck::default());
     let mut runs = 0;
     let all = [("bug2", None), ("greedy", None), ("point-to-point", None), ("wall-sweep", None), ("room-find", Some("recursive")), ("room-find", Some("nonrecursive"))];
     let fams: [(&str, &[f64]); 8] = [
@@ -57,7 +58,7 @@ fn pruned_look_reveals_exactly_what_the_reference_look_reveals() {
         for &n in ns {
             for seed in 0..8u64 {
                 let scene = gen::generate(fam, n, seed, &Map::new()).unwrap();
-                runs += run_all(&scene, &all, seed);
+                runs += run_all(&check, &scene, &all, seed);
             }
         }
     }
@@ -65,13 +66,13 @@ fn pruned_look_reveals_exactly_what_the_reference_look_reveals() {
     // reference look is quadratic there: n = 512 would add over a minute, bug2 alone ~20 s).
     let comb = [("room-find", Some("recursive")), ("room-find", Some("nonrecursive")), ("bug2", None)];
     let scene = gen::generate("room-comb", 256.0, 1, &Map::new()).unwrap();
-    runs += run_all(&scene, &comb, 1);
+    runs += run_all(&check, &scene, &comb, 1);
     for seed in 0..500u64 {
         let scene = random_scene(seed);
-        runs += run_all(&scene, &all[..4], seed);
+        runs += run_all(&check, &scene, &all[..4], seed);
     }
-    let checks = LOOK_CHECKS.load(Ordering::SeqCst);
-    let bad = LOOK_MISMATCHES.load(Ordering::SeqCst);
+    let checks = check.checks.load(Ordering::SeqCst);
+    let bad = check.mismatches.load(Ordering::SeqCst);
     eprintln!("{runs} runs, {checks} looks compared, {bad} differed");
     assert!(runs > 300, "too few runs: {runs}");
     assert!(checks > 10_000, "too few looks compared: {checks}");
@@ -88,7 +89,7 @@ struct Sprinkle {
 }
 
 impl mapless_core::world::Adversary for Sprinkle {
-    fn before_motion(&mut self, from: P2, _to: P2, set: &mut mapless_core::world::SolidSet, committed: &mut Vec<Obstacle>) {
+    fn before_motion(&mut self, from: P2, _to: P2, set: &mut mapless_core::space::SolidSet, committed: &mut Vec<Obstacle>) {
         for _ in 0..8 {
             if self.k >= 400 {
                 return;
@@ -110,7 +111,7 @@ impl mapless_core::world::Adversary for Sprinkle {
 
 #[test]
 fn pruned_look_with_solids_committed_during_the_run() {
-    LOOK_CHECK.store(true, Ordering::SeqCst);
+    let check = Arc::new(LookCheck::default());
     let (mut runs, mut motions) = (0, 0);
     for seed in 0..6u64 {
         let scene = optimum::random_rects(200, 0.25, seed);
@@ -120,13 +121,14 @@ fn pruned_look_with_solids_committed_during_the_run() {
             let mut cfg = RunConfig::new(strat, SensorKind::Vision);
             cfg.seed = seed;
             let adv = Box::new(Sprinkle { x0: xmax + 5.0, y0: ymin, k: 0 });
-            if let Ok(r) = run::run_adversary(&scene, &cfg, adv) {
+            if let Ok(r) = run::run_look_checked(&scene, &cfg, Some(adv), check.clone()) {
                 runs += 1;
                 motions += r.motions;
             }
         }
     }
-    let bad = LOOK_MISMATCHES.load(Ordering::SeqCst);
+    let bad = check.mismatches.load(Ordering::SeqCst);
+    assert!(check.checks.load(Ordering::SeqCst) > 300, "too few looks compared");
     eprintln!("{runs} adversarial runs, {motions} motions (a look after each), {bad} looks differed");
     assert!(runs >= 8, "too few runs: {runs}");
     assert!(motions > 300, "too few motions: {motions}");

@@ -154,7 +154,8 @@ fn vision_reveals_what_a_brute_force_sight_test_sees() {
     // an edge midpoint in clear sight (the world's probe points), tested here independently of
     // the world's index and horizon cut-off. Obstacles seen only by being in the way of their
     // own probe points are counted as seen by both.
-    use mapless_core::world::{Budget, World};
+    use mapless_core::motion::Budget;
+use mapless_core::world::World;
     let mut checked = 0;
     for seed in 0..150u64 {
         let scene = random_scene(seed);

@@ -34,7 +34,7 @@ pub fn run_adversary(
         (None, None) => None,
         (d, m) => {
             let def = mapless_core::adversary::default_budget(n);
-            Some(mapless_core::world::Budget { max_distance: d.unwrap_or(def.max_distance), max_motions: m.unwrap_or(def.max_motions) })
+            Some(mapless_core::motion::Budget { max_distance: d.unwrap_or(def.max_distance), max_motions: m.unwrap_or(def.max_motions) })
         }
     };
     let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget };

@@ -11,7 +11,9 @@ use crate::geom::{p2, P2};
 use crate::run::{run_adversary, RunConfig, RunResult};
 use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
 use crate::sensor::SensorKind;
-use crate::world::{Adversary, Budget, SolidSet};
+use crate::motion::Budget;
+use crate::space::SolidSet;
+use crate::world::Adversary;
 use serde_json::{Map, Value};
 
 /// The PY wall adversary. The wall is x = x_s + n; the obstacle columns are the strips

@@ -1,8 +1,10 @@
 //! Lazy A* over the tangent visibility graph (see the module docs of `optimum`).
 
 use super::visibility::{Domain, LegScratch, Node};
-use crate::bvh::{box_d2, Bvh};
-use crate::geom::{orient, p2, P2};
+use crate::geom::{orient, orient_i, p2, Orientation, P2};
+use crate::space::bvh::{best_first, box_arc, box_d2, Bvh, Entry, Event, Flow};
+use crate::space::occlusion::{chain_radius, chain_within, dir_arc, AngleSet, Piece, MARGIN, MARGIN_SUB, OPTIMUM_CHAIN_MAX, WHOLE};
+use crate::space::SolidKind;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
@@ -61,21 +63,12 @@ impl Ord for HeapItem {
     }
 }
 
-#[inline]
-fn oi(a: P2, b: P2, c: P2) -> i32 {
-    match orient(a, b, c) {
-        Ordering::Greater => 1,
-        Ordering::Less => -1,
-        Ordering::Equal => 0,
-    }
-}
-
 /// Tangency at a bend vertex w for an edge arriving from u: returns Some(true) for a
 /// counter-clockwise wrap, Some(false) clockwise, None when no taut continuation exists.
 #[inline]
 pub(crate) fn wrap_side(w: &Node, u: P2) -> Option<bool> {
-    let o1 = oi(w.p, u, w.b1);
-    let o2 = oi(w.p, u, w.b2);
+    let o1 = orient_i(w.p, u, w.b1);
+    let o2 = orient_i(w.p, u, w.b2);
     if o1 >= 0 && o2 > 0 {
         Some(true)
     } else if o1 < 0 && o2 <= 0 {
@@ -90,7 +83,7 @@ pub(crate) fn wrap_side(w: &Node, u: P2) -> Option<bool> {
 /// and for a segment end (S has no interior).
 #[inline]
 fn leaves_free(vn: &Node, f: P2) -> bool {
-    !vn.bend || vn.b1 == vn.b2 || !super::visibility::arc_contains(vn.p, vn.b1, vn.b2, f, true)
+    !vn.bend || vn.b1 == vn.b2 || !crate::space::local::arc_contains(vn.p, vn.b1, vn.b2, f, true)
 }
 
 /// The directions allowed after bending at v (arrived from u): a closed cone.
@@ -107,8 +100,8 @@ impl Cone {
     fn allows(&self, w: P2) -> bool {
         match *self {
             Cone::All => true,
-            Cone::Ccw { v, u, b } => oi(v, b, w) >= 0 && oi(v, u, w) >= 0,
-            Cone::Cw { v, u, b } => oi(v, b, w) <= 0 && oi(v, u, w) <= 0,
+            Cone::Ccw { v, u, b } => orient_i(v, b, w) >= 0 && orient_i(v, u, w) >= 0,
+            Cone::Cw { v, u, b } => orient_i(v, b, w) <= 0 && orient_i(v, u, w) <= 0,
         }
     }
     /// (start angle, width) in radians, counter-clockwise, for the occlusion bookkeeping.
@@ -157,13 +150,6 @@ pub(crate) struct Search<'a> {
     stats: (std::cell::Cell<usize>, std::cell::Cell<usize>),
 }
 
-const MARGIN: f64 = 1e-9;
-/// Margin for a piece's end at a computed (not input) point.
-const MARGIN_SUB: f64 = 1e-8;
-/// Longest facing chain (edges) that gets radius pieces.
-const CHAIN_MAX: usize = 8;
-/// `Pending::level` of the whole-obstacle piece.
-const WHOLE: u8 = 255;
 
 impl<'a> Search<'a> {
     pub fn new(dom: &'a Domain, start: P2, goal: Goal) -> Search<'a> {
@@ -179,7 +165,7 @@ impl<'a> Search<'a> {
                 // counter-clockwise polygon, the inside of the clockwise bounds frame), to both
                 // sides for a segment, by the least step that the exact predicate confirms
                 // (about 1e-13 relative: the end point may miss the wall by that much).
-                let add_edge = |c: P2, d: P2, kind: Option<super::visibility::ObKind>, pts: &mut Vec<P2>| {
+                let add_edge = |c: P2, d: P2, kind: Option<SolidKind>, pts: &mut Vec<P2>| {
                     let (sc, sd) = (side(c), side(d));
                     if sc == 0.0 {
                         pts.push(c);
@@ -204,7 +190,7 @@ impl<'a> Search<'a> {
                         };
                         match kind {
                             None => pts.push(q),
-                            Some(super::visibility::ObKind::Seg) => {
+                            Some(SolidKind::Segment) => {
                                 pts.extend(nudge(right, Ordering::Less));
                                 pts.extend(nudge(right.scale(-1.0), Ordering::Greater));
                             }
@@ -219,10 +205,9 @@ impl<'a> Search<'a> {
                     }
                 };
                 for ob in &dom.obs {
-                    let m = ob.pts.len();
-                    let ne = if ob.kind == super::visibility::ObKind::Seg { 1 } else { m };
-                    for k in 0..ne {
-                        add_edge(ob.pts[k], ob.pts[(k + 1) % m], Some(ob.kind), &mut pts);
+                    for k in 0..ob.n_edges() {
+                        let (c, d) = ob.edge(k);
+                        add_edge(c, d, Some(ob.kind), &mut pts);
                     }
                 }
                 if let Some(b) = dom.bounds {
@@ -248,14 +233,14 @@ impl<'a> Search<'a> {
             .obs
             .iter()
             .map(|ob| {
-                let bb = crate::geom::Aabb::of_points(&ob.pts);
+                let bb = crate::geom::Aabb::of_points(&ob.verts);
                 (bb.min, bb.max)
             })
             .collect();
         let occluding: Vec<u32> = (0..dom.obs.len() as u32)
             .filter(|&k| {
                 let ob = &dom.obs[k as usize];
-                ob.kind != super::visibility::ObKind::Frame && ob.convex
+                ob.kind != SolidKind::Outside && ob.convex
             })
             .collect();
         let otree = Bvh::build(occluding.iter().map(|&k| ob_box[k as usize]).collect(), occluding, 4);
@@ -299,8 +284,9 @@ impl<'a> Search<'a> {
         heap.push(HeapItem { f: weight * self.goal.h(start), g: 0.0, idx: 0 });
         let mut scratch = LegScratch::default();
         let mut hid = Hidden::default();
-        let mut pending: BinaryHeap<Pending> = BinaryHeap::new();
-        let mut trav: BinaryHeap<Trav> = BinaryHeap::new();
+        let mut pending: BinaryHeap<Piece> = BinaryHeap::new();
+        let mut trav: BinaryHeap<Entry> = BinaryHeap::new();
+        let mut chain: Vec<P2> = Vec::with_capacity(OPTIMUM_CHAIN_MAX + 1);
         let mut expanded = 0usize;
         let mut best_cone: Vec<(f64, u32)> = Vec::new();
         let mut ob_stamp = vec![0u32; self.dom.obs.len()];
@@ -353,7 +339,7 @@ impl<'a> Search<'a> {
             let up = if vn.bend { Some(self.nodes[parent[v] as usize].p) } else { None };
             let turn_ok = |w: P2| -> bool {
                 match up {
-                    Some(u) => vn.cross.iter().all(|&(c, d)| oi(c, d, u) * oi(c, d, w) >= 0),
+                    Some(u) => vn.cross.iter().all(|&(c, d)| orient_i(c, d, u) * orient_i(c, d, w) >= 0),
                     None => true,
                 }
             };
@@ -398,56 +384,51 @@ impl<'a> Search<'a> {
             // the cone is hidden by the occluders already met (those whose pieces lie
             // nearer than the box) holds no visible vertex (or no useful occluder) and is
             // skipped; everything else is opened, vertices go through `consider`.
-            for (t, tree) in [(0u8, &self.vtree), (1u8, &self.otree)] {
-                if !tree.nodes.is_empty() {
-                    trav.push(Trav { d2: tree.box_d2(0, vp), tree: t, node: 0 });
-                }
-            }
-            while let Some(Trav { d2, tree: t, node }) = trav.pop() {
-                if ncones > 0 && best_cone.iter().all(|b| b.0 * b.0 < d2) {
-                    break;
-                }
-                // Activate the occluder pieces that lie nearer than this box.
-                let thr = d2 * (1.0 - 2e-12);
-                while let Some(pp) = pending.peek() {
-                    if pp.far2 >= thr {
-                        break;
+            best_first(&[&self.vtree, &self.otree], vp, &mut trav, |ev, _| match ev {
+                Event::Node { tree: t, id, node: bn, d2 } => {
+                    if ncones > 0 && best_cone.iter().all(|b| b.0 * b.0 < d2) {
+                        return Flow::Stop;
                     }
-                    let pp = pending.pop().unwrap();
-                    self.activate(vp, pp, thr, a0, &mut hid, &mut pending);
-                }
-                let tree = if t == 0 { &self.vtree } else { &self.otree };
-                let bn = &tree.nodes[node as usize];
-                let keep = t == 0 && self.vtree_computed[node as usize];
-                if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
-                    continue;
-                }
-                if !bn.leaf {
-                    for ch in [bn.a, bn.b] {
-                        trav.push(Trav { d2: tree.box_d2(ch as usize, vp), tree: t, node: ch });
+                    // Activate the occluder pieces that lie nearer than this box.
+                    let thr = d2 * (1.0 - 2e-12);
+                    while let Some(pp) = pending.peek() {
+                        if pp.key >= thr {
+                            break;
+                        }
+                        let pp = pending.pop().unwrap();
+                        self.activate(vp, pp, thr, a0, &mut hid, &mut pending, &mut chain);
                     }
-                    continue;
-                }
-                for &it in &tree.items[bn.a as usize..bn.b as usize] {
-                    let it = tree.ext[it as usize];
-                    if t == 0 {
-                        self.stats.0.set(self.stats.0.get() + 1);
-                        self.consider(v, it as usize, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight, a0, &hid);
+                    let keep = t == 0 && self.vtree_computed[id as usize];
+                    if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
+                        Flow::Skip
                     } else {
-                        let o = it as usize;
-                        if ob_stamp[o] == stamp_id {
-                            continue;
-                        }
-                        ob_stamp[o] = stamp_id;
-                        let (bmin, bmax) = self.ob_box[o];
-                        let od2 = box_d2(bmin, bmax, vp);
-                        if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, &hid) {
-                            continue;
-                        }
-                        self.push_pieces(vp, o, &mut pending);
+                        Flow::Go
                     }
                 }
-            }
+                Event::Leaf { tree: t, bvh: tree, items } => {
+                    for &it in items {
+                        let it = tree.ext[it as usize];
+                        if t == 0 {
+                            self.stats.0.set(self.stats.0.get() + 1);
+                            self.consider(v, it as usize, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight, a0, &hid);
+                        } else {
+                            let o = it as usize;
+                            if ob_stamp[o] == stamp_id {
+                                continue;
+                            }
+                            ob_stamp[o] = stamp_id;
+                            let (bmin, bmax) = self.ob_box[o];
+                            let od2 = box_d2(bmin, bmax, vp);
+                            if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, &hid) {
+                                continue;
+                            }
+                            self.push_pieces(vp, o, &mut pending, &mut chain);
+                        }
+                    }
+                    Flow::Go
+                }
+                Event::Item { .. } => Flow::Go,
+            });
             if ncones > 0 {
                 for &(dw, w) in best_cone.iter() {
                     if w == u32::MAX {
@@ -512,7 +493,7 @@ impl<'a> Search<'a> {
             return;
         }
         let turn_ok = match up {
-            Some(u) => cross.iter().all(|&(c, d)| oi(c, d, u) * oi(c, d, wp) >= 0),
+            Some(u) => cross.iter().all(|&(c, d)| orient_i(c, d, u) * orient_i(c, d, wp) >= 0),
             None => true,
         };
         if !turn_ok {
@@ -522,13 +503,13 @@ impl<'a> Search<'a> {
         if ncones > 0 {
             let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
             let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
-            if best_cone[c].0 <= dw || (!computed && hid.hides_dir(vp, wp, a0)) || !self.dom.leg_ok(vp, wp, scratch) {
+            if best_cone[c].0 <= dw || (!computed && hides_dir(hid, vp, wp, a0)) || !self.dom.leg_ok(vp, wp, scratch) {
                 return;
             }
             best_cone[c] = (dw, w as u32);
             return;
         }
-        if !computed && hid.hides_dir(vp, wp, a0) {
+        if !computed && hides_dir(hid, vp, wp, a0) {
             return;
         }
         self.stats.1.set(self.stats.1.get() + 1);
@@ -545,46 +526,41 @@ impl<'a> Search<'a> {
     /// None when x is on or in its bounding box, or the interval is degenerate.
     fn occluder(&self, x: P2, i: usize) -> Option<Occ> {
         let ob = &self.dom.obs[i];
-        let bb = crate::geom::Aabb::of_points(&ob.pts);
+        let bb = crate::geom::Aabb::of_points(&ob.verts);
         if bb.contains(x) {
             return None;
         }
         // Extreme vertices by exact orientation (x is outside the convex obstacle, so its
         // vertices span less than 180° from x); among collinear ones, the nearest.
-        let (mut lo_pt, mut hi_pt, mut far) = (ob.pts[0], ob.pts[0], 0.0f64);
-        for &q in &ob.pts {
+        let (mut lo_pt, mut hi_pt, mut far) = (ob.verts[0], ob.verts[0], 0.0f64);
+        for &q in &ob.verts {
             match orient(x, lo_pt, q) {
-                Ordering::Less => lo_pt = q,
-                Ordering::Equal if q.dist_2(x) < lo_pt.dist_2(x) => lo_pt = q,
+                Orientation::Cw => lo_pt = q,
+                Orientation::Collinear if q.dist_2(x) < lo_pt.dist_2(x) => lo_pt = q,
                 _ => {}
             }
             match orient(x, hi_pt, q) {
-                Ordering::Greater => hi_pt = q,
-                Ordering::Equal if q.dist_2(x) < hi_pt.dist_2(x) => hi_pt = q,
+                Orientation::Ccw => hi_pt = q,
+                Orientation::Collinear if q.dist_2(x) < hi_pt.dist_2(x) => hi_pt = q,
                 _ => {}
             }
         }
         // Every ray strictly inside the interval enters the interior through an edge that
         // faces x, so beyond the farthest end of a facing edge the ray is inside or past.
-        let n = ob.pts.len();
-        if ob.kind == super::visibility::ObKind::Seg {
-            far = ob.pts[0].dist(x).max(ob.pts[1].dist(x));
+        if let Some((a, b)) = ob.as_segment() {
+            far = a.dist(x).max(b.dist(x));
         } else {
-            for k in 0..n {
-                let (a, b) = (ob.pts[k], ob.pts[(k + 1) % n]);
-                if orient(a, b, x) == Ordering::Less {
+            for k in 0..ob.n_edges() {
+                let (a, b) = ob.edge(k);
+                if orient(a, b, x) == Orientation::Cw {
                     far = far.max(a.dist(x)).max(b.dist(x));
                 }
             }
         }
-        if orient(x, lo_pt, hi_pt) != Ordering::Greater {
+        if orient(x, lo_pt, hi_pt) != Orientation::Ccw {
             return None;
         }
-        let lo = (lo_pt.y - x.y).atan2(lo_pt.x - x.x);
-        let mut hi = (hi_pt.y - x.y).atan2(hi_pt.x - x.x);
-        if hi < lo {
-            hi += 2.0 * PI;
-        }
+        let (lo, hi) = dir_arc(x, lo_pt, hi_pt);
         // A convex obstacle seen from outside spans less than π: a wider interval means the two
         // angles came out of atan2 in the wrong order (nearly equal directions); hide nothing.
         if hi - lo <= 4.0 * MARGIN || hi - lo >= PI {
@@ -598,100 +574,66 @@ impl<'a> Search<'a> {
     /// towards the part of its facing chain within radius R of x (beyond R), for R growing 4×
     /// from about twice the obstacle's distance; the latter are made lazily, one radius at a
     /// time (a long edge facing x hides the directions towards its near part long before
-    /// its far end is reached).
-    fn push_pieces(&self, x: P2, i: usize, pending: &mut BinaryHeap<Pending>) {
+    /// its far end is reached). Keys and radii are squared.
+    fn push_pieces(&self, x: P2, i: usize, pending: &mut BinaryHeap<Piece>, chain: &mut Vec<P2>) {
         let Some(occ) = self.occluder(x, i) else { return };
         let far2 = occ.far * occ.far;
-        pending.push(Pending { far2, ob: i as u32, level: WHOLE, r2: far2, far_max2: far2 });
-        let mut ch = [P2 { x: 0.0, y: 0.0 }; CHAIN_MAX + 1];
-        let m = self.chain(x, i, &mut ch);
-        if m < 2 {
+        pending.push(Piece { key: far2, slot: i as u32, level: WHOLE, r: far2, far: far2 });
+        let ch = self.chain(x, i, chain);
+        if ch.len() < 2 {
             return;
         }
-        let mut dmin2 = f64::INFINITY;
-        for k in 0..m - 1 {
-            dmin2 = dmin2.min(seg_d2(ch[k], ch[k + 1], x));
-        }
-        // Computed points on the chain are off by a few ulps of the coordinates: keep R well
-        // above that so that their directions are good to far better than the margin.
-        let scale = x.x.abs().max(x.y.abs()).max(ch[0].x.abs()).max(ch[0].y.abs()).max(1.0);
-        let r2 = (4.0 * dmin2).max((1e-5 * scale) * (1e-5 * scale));
+        let (dmin2, floor) = chain_radius(x, ch);
+        let r2 = (4.0 * dmin2).max(floor * floor);
         if r2 < 0.25 * far2 {
-            pending.push(Pending { far2: r2, ob: i as u32, level: 0, r2, far_max2: far2 });
+            pending.push(Piece { key: r2, slot: i as u32, level: 0, r: r2, far: far2 });
         }
     }
 
     /// The facing chain of obstacle i seen from x, counter-clockwise extreme first (so in
-    /// clockwise angular order seen from x); its length, 0 when none or too long.
-    fn chain(&self, x: P2, i: usize, out: &mut [P2; CHAIN_MAX + 1]) -> usize {
-        let ob = &self.dom.obs[i];
-        let n = ob.pts.len();
-        if ob.kind == super::visibility::ObKind::Seg {
-            let (a, b) = (ob.pts[0], ob.pts[1]);
-            match orient(x, a, b) {
-                Ordering::Less => {
-                    out[0] = a;
-                    out[1] = b;
-                }
-                Ordering::Greater => {
-                    out[0] = b;
-                    out[1] = a;
-                }
-                Ordering::Equal => return 0,
-            }
-            return 2;
+    /// clockwise angular order seen from x); empty when none or longer than
+    /// [`OPTIMUM_CHAIN_MAX`] edges.
+    fn chain<'c>(&self, x: P2, i: usize, out: &'c mut Vec<P2>) -> &'c [P2] {
+        out.clear();
+        if !self.dom.obs[i].facing_chain(x, out, OPTIMUM_CHAIN_MAX) {
+            out.clear();
         }
-        let facing = |k: usize| orient(ob.pts[k % n], ob.pts[(k + 1) % n], x) == Ordering::Less;
-        let Some(k0) = (0..n).find(|&k| facing(k) && !facing(k + n - 1)) else { return 0 };
-        let mut m = 0;
-        out[0] = ob.pts[k0];
-        while m < n && facing(k0 + m) {
-            if m == CHAIN_MAX {
-                return 0;
-            }
-            m += 1;
-            out[m] = ob.pts[(k0 + m) % n];
-        }
-        m + 1
+        out
     }
 
     /// Move a pending piece into the hidden set (or back to the queue when, computed, it
     /// reaches beyond `thr`), and queue the next radius.
-    fn activate(&self, x: P2, pp: Pending, thr: f64, a0: f64, hid: &mut Hidden, pending: &mut BinaryHeap<Pending>) {
-        let i = pp.ob as usize;
+    #[allow(clippy::too_many_arguments)]
+    fn activate(&self, x: P2, pp: Piece, thr: f64, a0: f64, hid: &mut Hidden, pending: &mut BinaryHeap<Piece>, chain: &mut Vec<P2>) {
+        let i = pp.slot as usize;
         if pp.level == WHOLE {
             if let Some(o) = self.occluder(x, i) {
                 self.hide(x, a0, hid, o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)));
             }
             return;
         }
-        let mut ch = [P2 { x: 0.0, y: 0.0 }; CHAIN_MAX + 1];
-        let m = self.chain(x, i, &mut ch);
+        let ch = self.chain(x, i, chain);
         // First and last chain points within radius sqrt(r2): the ccw and cw ends.
-        let ends = crate::geom::chain_within(x, &ch[..m], pp.r2);
+        let ends = chain_within(x, ch, pp.r);
         if let Some(((hp, hx), (lp, lx))) = ends {
             // The chain between the two ends is within the larger of their distances (the
             // distance along a convex chain seen from outside is unimodal).
             let far2 = hp.dist_2(x).max(lp.dist_2(x)) * (1.0 + 1e-9);
             if far2 >= thr {
-                pending.push(Pending { far2, ..pp });
+                pending.push(Piece { key: far2, ..pp });
                 return;
             }
-            let mut hi = (hp.y - x.y).atan2(hp.x - x.x);
-            let lo = (lp.y - x.y).atan2(lp.x - x.x);
-            if hi < lo {
-                hi += 2.0 * PI;
-            }
+            let (lo, hi) = dir_arc(x, lp, hp);
             let (lo, hi) = (lo + if lx { MARGIN } else { MARGIN_SUB }, hi - if hx { MARGIN } else { MARGIN_SUB });
             if hi > lo && hi - lo < PI {
                 // (a span of π or more: the ends' angles were reversed by rounding; skip it)
-                let info = |exact: bool, q: P2| if exact { Some((pp.ob, q)) } else { None };
+                let info = |exact: bool, q: P2| if exact { Some((pp.slot, q)) } else { None };
                 self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp));
             }
         }
-        let r2 = pp.r2 * 16.0;
-        if r2 < 0.25 * pp.far_max2 && pp.level < WHOLE - 1 {
-            pending.push(Pending { far2: r2, ob: pp.ob, level: pp.level + 1, r2, far_max2: pp.far_max2 });
+        let r2 = pp.r * 16.0;
+        if r2 < 0.25 * pp.far && pp.level < WHOLE - 1 {
+            pending.push(Piece { key: r2, slot: pp.slot, level: pp.level + 1, r: r2, far: pp.far });
         }
     }
 
@@ -717,7 +659,7 @@ impl<'a> Search<'a> {
     /// Sealed scenes: do obstacles a and b touch at a point of the ray from x through pa and
     /// pb (their extreme vertices on a common ray)? Then the ray cannot pass between them.
     fn seals(&self, x: P2, a: u32, pa: P2, b: u32, pb: P2) -> bool {
-        if !self.dom.sealed || orient(x, pa, pb) != Ordering::Equal {
+        if !self.dom.sealed || orient(x, pa, pb) != Orientation::Collinear {
             return false;
         }
         if pa == pb {
@@ -725,8 +667,8 @@ impl<'a> Search<'a> {
         }
         let on = |ob: u32, q: P2| {
             let o = &self.dom.obs[ob as usize];
-            let n = o.pts.len();
-            (0..n).any(|k| crate::geom::on_segment(o.pts[k], o.pts[(k + 1) % n], q))
+            let n = o.verts.len();
+            (0..n).any(|k| crate::geom::on_segment(o.verts[k], o.verts[(k + 1) % n], q))
         };
         on(a, pb) || on(b, pa)
     }
@@ -743,84 +685,21 @@ pub(crate) struct Occ {
     hi_pt: P2,
 }
 
-
+/// An exact end of a hidden interval: the obstacle and its extreme vertex (for the seal rule).
 type End = Option<(u32, P2)>;
 
-/// Disjoint open intervals of hidden directions in cone coordinates (radians from the
-/// cone's start direction), sorted; an interval may reach past [0, 2 pi].
-#[derive(Default)]
-pub(crate) struct Hidden {
-    iv: Vec<(f64, f64, End, End)>,
-}
+/// Hidden directions in cone coordinates (radians from the cone's start direction); an
+/// interval may reach past [0, 2 pi].
+type Hidden = AngleSet<End>;
 
-impl Hidden {
-    fn clear(&mut self) {
-        self.iv.clear();
-    }
-    /// Is the closed interval [a, b] inside one hidden open interval?
-    #[inline]
-    fn covers(&self, a: f64, b: f64) -> bool {
-        let k = self.iv.partition_point(|t| t.0 < a);
-        k > 0 && self.iv[k - 1].1 > b
-    }
-    /// Is the direction x→w hidden?
-    #[inline]
-    fn hides_dir(&self, x: P2, w: P2, a0: f64) -> bool {
-        if self.iv.is_empty() {
-            return false;
-        }
-        let r = wrap2pi((w.y - x.y).atan2(w.x - x.x) - a0);
-        self.covers(r, r)
-    }
-    /// Union with the open interval (lo, hi); sealed scenes: a hair-width gap between two
-    /// obstacles that touch on the ray between them is closed (see `Search::seals`).
-    fn insert(&mut self, lo: f64, hi: f64, le: End, he: End, seal: &dyn Fn(End, End) -> bool) {
-        if !(hi > lo) {
-            return;
-        }
-        if self.covers(lo, hi) {
-            return; // nothing new (and no end to bridge: both lie inside one interval)
-        }
-        let iv = &mut self.iv;
-        let i = iv.partition_point(|t| t.1 <= lo);
-        let j = iv.partition_point(|t| t.0 < hi);
-        let (mut nlo, mut nle, mut nhi, mut nhe) = (lo, le, hi, he);
-        if i < j {
-            if iv[i].0 < nlo {
-                nlo = iv[i].0;
-                nle = iv[i].2;
-            }
-            if iv[j - 1].1 > nhi {
-                nhi = iv[j - 1].1;
-                nhe = iv[j - 1].3;
-            }
-        }
-        if j == i + 1 {
-            iv[i] = (nlo, nhi, nle, nhe);
-        } else {
-            iv.splice(i..j, std::iter::once((nlo, nhi, nle, nhe)));
-        }
-        let mut i = i;
-        if i > 0 && nlo - iv[i - 1].1 < 3.0 * MARGIN && seal(iv[i - 1].3, nle) {
-            iv[i - 1].1 = nhi;
-            iv[i - 1].3 = nhe;
-            iv.remove(i);
-            i -= 1;
-        }
-        if i + 1 < iv.len() && iv[i + 1].0 - iv[i].1 < 3.0 * MARGIN && seal(iv[i].3, iv[i + 1].2) {
-            iv[i].1 = iv[i + 1].1;
-            iv[i].3 = iv[i + 1].3;
-            iv.remove(i + 1);
-        }
-    }
-}
-
+/// Is the direction x→w hidden?
 #[inline]
-fn seg_d2(a: P2, b: P2, x: P2) -> f64 {
-    let d = b.sub(a);
-    let l = d.dot(d);
-    let t = if l > 0.0 { (x.sub(a).dot(d) / l).clamp(0.0, 1.0) } else { 0.0 };
-    a.add(d.scale(t)).dist_2(x)
+fn hides_dir(hid: &Hidden, x: P2, w: P2, a0: f64) -> bool {
+    if hid.is_empty() {
+        return false;
+    }
+    let r = wrap2pi((w.y - x.y).atan2(w.x - x.x) - a0);
+    hid.covers(r, r)
 }
 
 /// May the box [bmin, bmax] (x outside it) be skipped: is the part of its angular extent
@@ -828,22 +707,13 @@ fn seg_d2(a: P2, b: P2, x: P2) -> f64 {
 /// empty? Conservative: the extent is widened by the margin too.
 fn box_pruned(x: P2, bmin: P2, bmax: P2, a0: f64, width: f64, hid: &Hidden) -> bool {
     let full = width + 2.0 * MARGIN >= 2.0 * PI;
-    if full && hid.iv.is_empty() {
+    if full && hid.is_empty() {
         return false;
     }
-    // The clockwise-most and counter-clockwise-most corners seen from x.
-    let Some((cw, ccw)) = crate::bvh::box_silhouette(x, bmin, bmax) else {
+    // The box's directions: from its clockwise-most corner, counter-clockwise.
+    let Some((t1, len)) = box_arc(x, bmin, bmax) else {
         return false; // x in the closed box
     };
-    let t1 = (cw.y - x.y).atan2(cw.x - x.x);
-    let t2 = (ccw.y - x.y).atan2(ccw.x - x.x);
-    let mut len = t2 - t1;
-    if len < 0.0 {
-        len += 2.0 * PI;
-    }
-    if len > 1.5 * PI {
-        len = 0.0; // a rounding-negative extent (the span is below pi)
-    }
     let mut s = wrap2pi(t1 - a0) - MARGIN;
     if s < 0.0 {
         s += 2.0 * PI;
@@ -853,60 +723,14 @@ fn box_pruned(x: P2, bmin: P2, bmax: P2, a0: f64, width: f64, hid: &Hidden) -> b
     let cend = if full { tau } else { width + MARGIN };
     // [s, min(e, tau)] inside the cone [0, cend] and its start margin [tau - M, tau].
     let e1 = e.min(tau);
-    if s <= cend {
-        if !hid.covers(s, e1.min(cend)) {
-            return false;
-        }
+    if s <= cend && !hid.covers(s, e1.min(cend)) {
+        return false;
     }
-    if !full && e1 >= tau - MARGIN {
-        if !hid.covers(s.max(tau - MARGIN), e1) {
-            return false;
-        }
+    if !full && e1 >= tau - MARGIN && !hid.covers(s.max(tau - MARGIN), e1) {
+        return false;
     }
-    if e > tau {
-        if !hid.covers(0.0, (e - tau).min(cend)) {
-            return false;
-        }
+    if e > tau && !hid.covers(0.0, (e - tau).min(cend)) {
+        return false;
     }
     true
-}
-
-#[derive(PartialEq)]
-struct Trav {
-    d2: f64,
-    tree: u8,
-    node: u32,
-}
-impl Eq for Trav {}
-impl PartialOrd for Trav {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Trav {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.d2.total_cmp(&self.d2).then(o.tree.cmp(&self.tree)).then(o.node.cmp(&self.node))
-    }
-}
-
-/// An occluder piece waiting for the scan to pass its distance (squared, `far2`): the
-/// whole obstacle (`level` WHOLE), or its facing chain within radius sqrt(r2).
-#[derive(Clone, Copy, PartialEq)]
-pub(crate) struct Pending {
-    far2: f64,
-    ob: u32,
-    level: u8,
-    r2: f64,
-    far_max2: f64,
-}
-impl Eq for Pending {}
-impl PartialOrd for Pending {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Pending {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.far2.total_cmp(&self.far2).then(o.ob.cmp(&self.ob)).then(o.level.cmp(&self.level))
-    }
 }

@@ -1,47 +1,15 @@
-//! The free-space model of the optimum: obstacles as edge lists in an R-tree, the local
-//! "sector" structure at a boundary point, exact leg (segment) validity, and the candidate
-//! bend vertices. Every combinatorial decision is an [`orient`] sign or an exact coordinate
-//! comparison; floating point only measures lengths.
+//! The optimum's view of the free space: the solids of [`crate::space`] as edges in an R-tree,
+//! the sectors at a boundary point ([`Sector`], from the same per-edge rule as the world's
+//! rays), exact leg (segment) validity, and the candidate bend vertices. Every combinatorial
+//! decision is an [`orient`] sign or an exact coordinate comparison; floating point only
+//! measures lengths.
 
-use crate::geom::{on_segment, orient, P2};
+use crate::geom::{on_segment, orient, orient_i, same_dir, Orientation, P2};
 use crate::scene::{Scene, Shape, Touching};
+use crate::space::local::{arc_contains, fit_arc, sector_meets_left, Sector};
+use crate::space::{Solid, SolidKind};
 use rstar::{RTree, RTreeObject, AABB};
-use std::cmp::Ordering;
 use std::collections::HashMap;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum ObKind {
-    /// A closed polygon (rect or polygon), counter-clockwise: the interior is on the left.
-    Poly,
-    /// A zero-width wall.
-    Seg,
-    /// The outside of `bounds`, as a clockwise box (its "interior", on the left, is the
-    /// outside). Present only for sealed scenes: there an edge on the bounds is "shared".
-    Frame,
-}
-
-#[derive(Clone, Debug)]
-pub(crate) struct Ob {
-    pub kind: ObKind,
-    pub pts: Vec<P2>,
-    pub convex: bool,
-}
-
-impl Ob {
-    #[inline]
-    fn n_edges(&self) -> usize {
-        if self.kind == ObKind::Seg {
-            1
-        } else {
-            self.pts.len()
-        }
-    }
-    #[inline]
-    fn edge(&self, k: usize) -> (P2, P2) {
-        let n = self.pts.len();
-        (self.pts[k], self.pts[(k + 1) % n])
-    }
-}
 
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct EdgeItem {
@@ -55,15 +23,6 @@ impl RTreeObject for EdgeItem {
     fn envelope(&self) -> Self::Envelope {
         self.env
     }
-}
-
-/// What one obstacle occupies around a point x of its boundary, as directions from x.
-#[derive(Clone, Copy, Debug)]
-pub(crate) enum Sector {
-    /// The closed counter-clockwise arc of directions from x→b1 to x→b2 (may exceed 180°).
-    Arc(P2, P2),
-    /// Segment directions only (a zero-width wall): one ray (endpoint) or two (interior).
-    Rays(P2, Option<P2>),
 }
 
 /// A search vertex. For a bend vertex, `b1`/`b2` bound the blocked sector S (the closed
@@ -81,7 +40,9 @@ pub(crate) struct Node {
 
 
 pub(crate) struct Domain {
-    pub obs: Vec<Ob>,
+    /// The obstacles as solids (and, in sealed scenes with bounds, the outside of the bounds
+    /// last: there an edge on the bounds is "shared").
+    pub obs: Vec<Solid>,
     pub edges: RTree<EdgeItem>,
     pub sealed: bool,
     pub bounds: Option<crate::geom::Aabb>,
@@ -89,93 +50,21 @@ pub(crate) struct Domain {
     pub bends: Vec<Node>,
 }
 
-#[inline]
-fn sgn(a: f64, b: f64) -> i8 {
-    if a > b {
-        1
-    } else if a < b {
-        -1
-    } else {
-        0
-    }
-}
-
-/// Do x→a and x→b point the same way (exact)?
-#[inline]
-pub(crate) fn same_dir(x: P2, a: P2, b: P2) -> bool {
-    orient(x, a, b) == Ordering::Equal && sgn(a.x, x.x) == sgn(b.x, x.x) && sgn(a.y, x.y) == sgn(b.y, x.y)
-}
-
-#[inline]
-fn o(a: P2, b: P2, c: P2) -> i32 {
-    match orient(a, b, c) {
-        Ordering::Greater => 1,
-        Ordering::Less => -1,
-        Ordering::Equal => 0,
-    }
-}
-
-/// Is direction x→r in the counter-clockwise arc from x→b1 to x→b2 (closed, or open when
-/// `strict`)? The arc is never of zero size here (b1, b2 not in the same direction).
-pub(crate) fn arc_contains(x: P2, b1: P2, b2: P2, r: P2, strict: bool) -> bool {
-    let o1 = o(x, b1, r);
-    let o2 = o(x, b2, r);
-    match o(x, b1, b2) {
-        1 => {
-            if strict {
-                o1 > 0 && o2 < 0
-            } else {
-                o1 >= 0 && o2 <= 0
-            }
-        }
-        -1 => {
-            if strict {
-                o1 > 0 || o2 < 0
-            } else {
-                o1 >= 0 || o2 <= 0
-            }
-        }
-        _ => {
-            // A half-plane: b2 opposite b1.
-            if strict {
-                o1 > 0
-            } else {
-                o1 >= 0
-            }
-        }
-    }
-}
-
-/// Does the sector meet the open half-plane of directions strictly left of x→f?
-fn sector_meets_left(x: P2, s: &Sector, f: P2) -> bool {
-    match *s {
-        Sector::Arc(b1, b2) => o(x, f, b1) > 0 || (arc_contains(x, b1, b2, f, false) && !same_dir(x, b2, f)),
-        Sector::Rays(a, b) => o(x, f, a) > 0 || b.map_or(false, |b| o(x, f, b) > 0),
-    }
-}
-
 impl Domain {
     pub fn build(scene: &Scene) -> Domain {
         let sealed = scene.touching == Touching::Sealed;
         let bounds = scene.bounds2();
         let mut obs = Vec::with_capacity(scene.obstacles.len() + 1);
-        for ob in &scene.obstacles {
+        for (i, ob) in scene.obstacles.iter().enumerate() {
             match &ob.shape {
-                Shape::Rect { .. } | Shape::Polygon { .. } => {
-                    let pts = ob.outline();
-                    let n = pts.len();
-                    let convex = (0..n).all(|k| o(pts[(k + n - 1) % n], pts[k], pts[(k + 1) % n]) >= 0);
-                    obs.push(Ob { kind: ObKind::Poly, pts, convex });
-                }
-                Shape::Segment { from, to } => obs.push(Ob { kind: ObKind::Seg, pts: vec![*from, *to], convex: true }),
+                Shape::Rect { .. } | Shape::Polygon { .. } | Shape::Segment { .. } => obs.push(Solid::from_obstacle(ob, i)),
                 Shape::Box { .. } => {}
             }
         }
         let n_real = obs.len();
         if sealed {
             if let Some(b) = bounds {
-                let c = b.corners(); // counter-clockwise from min
-                obs.push(Ob { kind: ObKind::Frame, pts: vec![c[0], c[3], c[2], c[1]], convex: false });
+                obs.push(Solid::outside(b));
             }
         }
         let mut items = Vec::new();
@@ -202,30 +91,7 @@ impl Domain {
     /// The sectors of all obstacles whose boundary holds x, from candidate edges.
     fn sectors_at<'a>(&self, x: P2, cand: impl Iterator<Item = &'a EdgeItem>, out: &mut Vec<Sector>) {
         out.clear();
-        for e in cand {
-            let ob = &self.obs[e.ob as usize];
-            let k = e.k as usize;
-            let (c, d) = ob.edge(k);
-            match ob.kind {
-                ObKind::Seg => {
-                    if c == x {
-                        out.push(Sector::Rays(d, None));
-                    } else if d == x {
-                        out.push(Sector::Rays(c, None));
-                    } else if on_segment(c, d, x) {
-                        out.push(Sector::Rays(c, Some(d)));
-                    }
-                }
-                _ => {
-                    let n = ob.pts.len();
-                    if c == x {
-                        out.push(Sector::Arc(d, ob.pts[(k + n - 1) % n]));
-                    } else if d != x && on_segment(c, d, x) {
-                        out.push(Sector::Arc(d, c));
-                    }
-                }
-            }
-        }
+        out.extend(cand.filter_map(|e| Sector::of_edge(&self.obs[e.ob as usize], e.k as usize, x)));
     }
 
     fn make_bends(&self, n_real: usize) -> Vec<Node> {
@@ -233,17 +99,17 @@ impl Domain {
         let mut sec = Vec::new();
         if !self.sealed {
             for ob in &self.obs[..n_real] {
-                let n = ob.pts.len();
+                let n = ob.verts.len();
                 match ob.kind {
-                    ObKind::Seg => {
-                        for (p, q) in [(ob.pts[0], ob.pts[1]), (ob.pts[1], ob.pts[0])] {
+                    SolidKind::Segment => {
+                        for (p, q) in [(ob.verts[0], ob.verts[1]), (ob.verts[1], ob.verts[0])] {
                             out.push(Node { p, b1: q, b2: q, bend: true, cross: self.cross_at(p) });
                         }
                     }
                     _ => {
                         for k in 0..n {
-                            let (prev, v, next) = (ob.pts[(k + n - 1) % n], ob.pts[k], ob.pts[(k + 1) % n]);
-                            if o(prev, v, next) > 0 {
+                            let (prev, v, next) = (ob.verts[(k + n - 1) % n], ob.verts[k], ob.verts[(k + 1) % n]);
+                            if orient(prev, v, next) == Orientation::Ccw {
                                 out.push(Node { p: v, b1: next, b2: prev, bend: true, cross: self.cross_at(v) });
                             }
                         }
@@ -255,7 +121,7 @@ impl Domain {
         // Sealed: one vertex per point, where the union of all sectors fits in an arc < 180°.
         let mut seen: HashMap<(u64, u64), ()> = HashMap::new();
         for ob in &self.obs[..n_real] {
-            for &v in &ob.pts {
+            for &v in &ob.verts {
                 if seen.insert((v.x.to_bits(), v.y.to_bits()), ()).is_some() {
                     continue;
                 }
@@ -272,8 +138,7 @@ impl Domain {
         let mut v = vec![];
         for e in self.edges_at(x) {
             let ob = &self.obs[e.ob as usize];
-            if ob.kind == ObKind::Seg {
-                let (c, d) = ob.edge(0);
+            if let Some((c, d)) = ob.as_segment() {
                 if c != x && d != x && on_segment(c, d, x) {
                     v.push((c, d));
                 }
@@ -293,11 +158,11 @@ impl Domain {
         for e in self.edges.locate_with_selection_function(SegSelect::new(p, q)) {
             let ob = &self.obs[e.ob as usize];
             let (c, d) = ob.edge(e.k as usize);
-            let o1 = o(p, q, c);
-            let o2 = o(p, q, d);
+            let o1 = orient_i(p, q, c);
+            let o2 = orient_i(p, q, d);
             if o1 * o2 < 0 {
-                let o3 = o(c, d, p);
-                let o4 = o(c, d, q);
+                let o3 = orient_i(c, d, p);
+                let o4 = orient_i(c, d, q);
                 if o3 * o4 < 0 {
                     return false; // proper crossing of an edge or a segment
                 }
@@ -306,7 +171,7 @@ impl Domain {
             if o1 == 0 && crate::geom::between(p, q, c) && c != p && c != q {
                 scratch.touch.push(c);
             }
-            if ob.kind == ObKind::Seg && o2 == 0 && crate::geom::between(p, q, d) && d != p && d != q {
+            if ob.kind == SolidKind::Segment && o2 == 0 && crate::geom::between(p, q, d) && d != p && d != q {
                 scratch.touch.push(d);
             }
         }
@@ -384,55 +249,6 @@ impl Domain {
     pub fn in_bounds(&self, x: P2) -> bool {
         self.bounds.map_or(true, |b| b.contains(x))
     }
-}
-
-/// Sealed scenes: the smallest arc [s, e] (< 180°) holding every sector at x, if any.
-fn fit_arc(x: P2, sec: &[Sector]) -> Option<(P2, P2)> {
-    if sec.is_empty() {
-        return None;
-    }
-    let mut starts = vec![];
-    let mut ends = vec![];
-    for s in sec {
-        match *s {
-            Sector::Arc(b1, b2) => {
-                if o(x, b1, b2) <= 0 {
-                    return None; // a sector of 180° or more
-                }
-                starts.push(b1);
-                ends.push(b2);
-            }
-            Sector::Rays(a, b) => {
-                if b.is_some() {
-                    return None; // inside a segment: 180°
-                }
-                starts.push(a);
-                ends.push(a);
-            }
-        }
-    }
-    let inside = |s: P2, e: P2, r: P2| -> bool {
-        if same_dir(x, s, e) {
-            same_dir(x, s, r)
-        } else {
-            o(x, s, r) >= 0 && o(x, e, r) <= 0
-        }
-    };
-    for &s in &starts {
-        for &e in &ends {
-            if !(same_dir(x, s, e) || o(x, s, e) > 0) {
-                continue;
-            }
-            let all = sec.iter().all(|sc| match *sc {
-                Sector::Arc(b1, b2) => inside(s, e, b1) && inside(s, e, b2),
-                Sector::Rays(a, _) => inside(s, e, a),
-            });
-            if all {
-                return Some((s, e));
-            }
-        }
-    }
-    None
 }
 
 #[derive(Default)]

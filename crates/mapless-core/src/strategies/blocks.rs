@@ -4,7 +4,7 @@ use crate::geom::{orient_i, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::KnownObstacle;
-use crate::world::{Heading, Side};
+use crate::motion::{Heading, Side};
 
 /// The point the robot heads for: the target point, or the foot of the perpendicular from `from`
 /// on the target wall.
@@ -13,7 +13,7 @@ pub fn goal_point(robot: &Robot, from: P2) -> P2 {
         Target::Point(t) => crate::geom::p2(t[0], t[1]),
         Target::Wall { point, normal } => {
             let n = crate::geom::p2(normal[0], normal[1]);
-            let s = crate::world::wall_side(from, point, normal) / n.norm_2();
+            let s = crate::motion::wall_side(from, point, normal) / n.norm_2();
             from.sub(n.scale(s))
         }
     }
@@ -122,7 +122,7 @@ pub fn tactile_side(tangent: P2, x: P2, goal: P2) -> Side {
 
 use crate::geom::{p2, Aabb};
 use crate::sensor::SensorKind;
-use crate::world::{Stop, Until};
+use crate::motion::{Stop, Until};
 
 /// Why a building block (or a whole strategy) stopped early. `?` carries these up: the world
 /// saying "target" ends every loop at once.

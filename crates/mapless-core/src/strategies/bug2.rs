@@ -12,7 +12,7 @@ use super::blocks::goal_point;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::{Side, Stop, Until};
+use crate::motion::{Side, Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
 pub struct Bug2 {

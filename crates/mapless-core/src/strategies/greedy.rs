@@ -11,7 +11,7 @@ use super::blocks::{goal_heading, goal_point, shorter_side, tactile_side};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::{Stop, Until};
+use crate::motion::{Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
 pub struct Greedy {

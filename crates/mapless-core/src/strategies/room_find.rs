@@ -39,7 +39,7 @@ use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::Side;
+use crate::motion::Side;
 use rand_chacha::ChaCha8Rng;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

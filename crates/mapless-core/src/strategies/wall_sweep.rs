@@ -46,7 +46,7 @@ use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::SensorKind;
 use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::Until;
+use crate::motion::Until;
 use rand_chacha::ChaCha8Rng;
 
 pub struct WallSweep {

@@ -1,6 +1,11 @@
-//! A bounding-volume tree over axis-aligned boxes, shared by the optimum's visibility scan
-//! (`optimum/search.rs`) and the vision look (`World::visible_solids`).
+//! A bounding-volume tree over axis-aligned boxes and the one best-first walk over it, shared
+//! by the optimum's visibility scan (`optimum/search.rs`) and the vision look
+//! (`world/look.rs`): entries come nearest first by box distance, and the caller's prune
+//! predicate may skip a node's box whole (its directions are hidden, see
+//! [`crate::space::occlusion`]).
 use crate::geom::{p2, P2};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 
 /// Squared distance from x to the closed box [bmin, bmax] (0 inside).
 #[inline]
@@ -107,6 +112,108 @@ pub(crate) fn box_silhouette(x: P2, bmin: P2, bmax: P2) -> Option<(P2, P2)> {
     } else {
         return None;
     })
+}
+
+/// The directions from x towards the closed box [bmin, bmax], as (start angle, counter-clockwise
+/// extent) in radians, the start in [-pi, pi] (floating point, from the exact silhouette
+/// corners). `None` when x is in the closed box.
+#[inline]
+pub(crate) fn box_arc(x: P2, bmin: P2, bmax: P2) -> Option<(f64, f64)> {
+    let (cw, ccw) = box_silhouette(x, bmin, bmax)?;
+    let t1 = (cw.y - x.y).atan2(cw.x - x.x);
+    let t2 = (ccw.y - x.y).atan2(ccw.x - x.x);
+    let mut len = t2 - t1;
+    if len < 0.0 {
+        len += 2.0 * std::f64::consts::PI;
+    }
+    if len > 1.5 * std::f64::consts::PI {
+        len = 0.0; // a rounding-negative extent (the span is below pi)
+    }
+    Some((t1, len))
+}
+
+/// An entry of a best-first walk: a tree node or a caller's item, by squared box distance.
+/// Nearest first; ties: smaller `tag` first (items have tag [`ITEM`], tree `t`'s nodes tag
+/// `t + 1`), then smaller id.
+#[derive(PartialEq, Clone, Copy, Debug)]
+pub(crate) struct Entry {
+    pub(crate) d2: f64,
+    pub(crate) tag: u8,
+    pub(crate) id: u32,
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.d2.total_cmp(&self.d2).then(o.tag.cmp(&self.tag)).then(o.id.cmp(&self.id))
+    }
+}
+
+/// The tag of a caller's item in a walk.
+pub(crate) const ITEM: u8 = 0;
+
+/// What a walk shows its visitor.
+pub(crate) enum Event<'t> {
+    /// A node of tree `tree` popped at squared distance `d2`: `Flow::Stop` ends the walk,
+    /// `Flow::Skip` prunes the node's box whole, `Flow::Go` opens it.
+    Node { tree: u8, id: u32, node: &'t BNode, d2: f64 },
+    /// An opened leaf of `bvh`: its items are `bvh.ext[it]` for `it` in `items`. The visitor
+    /// handles them here or pushes them to the walk (`Entry { tag: ITEM, .. }`).
+    Leaf { tree: u8, bvh: &'t Bvh, items: &'t [u32] },
+    /// An item pushed by the visitor, popped at `d2`: `Flow::Stop` ends the walk.
+    Item { id: u32, d2: f64 },
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Flow {
+    Go,
+    Skip,
+    Stop,
+}
+
+/// The one best-first walk over the trees `trees` (tree `t` gets tag `t + 1`) from x: entries
+/// nearest first from `heap` (which may hold items pushed beforehand), each shown to `visit`.
+pub(crate) fn best_first<'t>(
+    trees: &[&'t Bvh],
+    x: P2,
+    heap: &mut BinaryHeap<Entry>,
+    mut visit: impl FnMut(Event<'t>, &mut BinaryHeap<Entry>) -> Flow,
+) {
+    for (t, tree) in trees.iter().enumerate() {
+        if !tree.nodes.is_empty() {
+            heap.push(Entry { d2: tree.box_d2(0, x), tag: t as u8 + 1, id: 0 });
+        }
+    }
+    while let Some(e) = heap.pop() {
+        if e.tag == ITEM {
+            if visit(Event::Item { id: e.id, d2: e.d2 }, heap) == Flow::Stop {
+                return;
+            }
+            continue;
+        }
+        let t = (e.tag - 1) as usize;
+        let tree = trees[t];
+        let bn = &tree.nodes[e.id as usize];
+        match visit(Event::Node { tree: t as u8, id: e.id, node: bn, d2: e.d2 }, heap) {
+            Flow::Stop => return,
+            Flow::Skip => continue,
+            Flow::Go => {}
+        }
+        if bn.leaf {
+            let items = &tree.items[bn.a as usize..bn.b as usize];
+            if visit(Event::Leaf { tree: t as u8, bvh: tree, items }, heap) == Flow::Stop {
+                return;
+            }
+        } else {
+            for ch in [bn.a, bn.b] {
+                heap.push(Entry { d2: tree.box_d2(ch as usize, x), tag: e.tag, id: ch });
+            }
+        }
+    }
 }
 
 #[cfg(test)]

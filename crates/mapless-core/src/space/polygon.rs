@@ -1,0 +1,158 @@
+//! A polygon solid (rect or polygon), counter-clockwise: the interior is on the left of each
+//! edge. Its boundary rules also serve the outside of the bounds ([`super::outside`]), a
+//! clockwise box.
+
+use super::local::{wedge_contains, Ray, Wedge};
+use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
+use crate::geom::{between, dist_point_segment, line_param, on_segment, orient, orient_i, project_param, Orientation, P2};
+
+/// A view of a closed boundary with its interior on the left.
+#[derive(Clone, Copy)]
+pub(crate) struct Polygon<'a>(pub(crate) &'a [P2]);
+
+impl Polygon<'_> {
+    #[inline]
+    fn n(&self) -> usize {
+        self.0.len()
+    }
+    #[inline]
+    fn v(&self, k: usize) -> P2 {
+        self.0[k % self.0.len()]
+    }
+    #[inline]
+    fn prev(&self, k: usize) -> P2 {
+        self.0[(k + self.0.len() - 1) % self.0.len()]
+    }
+
+    /// [`MotionQuery::stays_out`] for a boundary with the given containment.
+    pub(crate) fn stays_out_with(&self, f: Feature, x: P2, contains: impl Fn(P2) -> bool) -> bool {
+        if let Feature::Edge(k) = f {
+            orient_i(self.v(k), self.v(k + 1), x) <= 0
+        } else {
+            !contains(x)
+        }
+    }
+}
+
+impl MotionQuery for Polygon<'_> {
+    fn first_entry(&self, p: P2, q: P2, _seg_side: Option<i32>) -> Option<Entry> {
+        let mut best: Option<Entry> = None;
+        let mut consider = |b: Entry| {
+            if best.map_or(true, |c| b.t < c.t) {
+                best = Some(b);
+            }
+        };
+        let n = self.n();
+        for k in 0..n {
+            let (a, b) = (self.v(k), self.v(k + 1));
+            let oa = orient_i(p, q, a);
+            let ob = orient_i(p, q, b);
+            if oa * ob < 0 {
+                let sp = orient_i(a, b, p);
+                let sq = orient_i(a, b, q);
+                if sp < 0 && sq > 0 {
+                    let t = line_param(p, q, a, b).clamp(0.0, 1.0);
+                    consider(Entry { t, feature: Feature::Edge(k), exact: None });
+                } else if sp == 0 && sq > 0 {
+                    consider(Entry { t: 0.0, feature: Feature::Edge(k), exact: Some(p) });
+                }
+            }
+            // Vertex k on the motion, before q.
+            if oa == 0 && between(p, q, a) && a != q && wedge_contains(self.prev(k), a, b, q) {
+                let t = project_param(p, q, a);
+                consider(Entry { t, feature: Feature::Vertex(k), exact: Some(a) });
+            }
+        }
+        best
+    }
+    fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
+        self.stays_out_with(f, x, |c| self.contains_strictly(c))
+    }
+}
+
+impl LocalQuery for Polygon<'_> {
+    fn rays_at(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
+        let n = self.n();
+        let mut found = false;
+        for k in 0..n {
+            let (a, b) = (self.v(k), self.v(k + 1));
+            if a == x {
+                Ray::vertex(si, a, b, self.prev(k), rays, wedges);
+                found = true;
+            } else if b != x && on_segment(a, b, x) {
+                Ray::edge(si, a, b, rays, wedges);
+                found = true;
+            }
+        }
+        if found {
+            return;
+        }
+        // The hint serves a rounded point a hair off its edge, nothing farther.
+        let near_hint = |k: usize, b: usize| dist_point_segment(self.v(k), self.v(b), x) <= 1e-9 * x.mag();
+        match hint {
+            Some(Feature::Edge(k)) if near_hint(k, k + 1) => Ray::edge(si, self.v(k), self.v(k + 1), rays, wedges),
+            Some(Feature::Vertex(k)) if self.v(k).dist(x) <= 1e-9 * x.mag() => {
+                Ray::vertex(si, self.v(k), self.v(k + 1), self.prev(k), rays, wedges)
+            }
+            _ => {}
+        }
+    }
+    fn feature_at(&self, x: P2) -> Feature {
+        for (k, &v) in self.0.iter().enumerate() {
+            if v == x {
+                return Feature::Vertex(k);
+            }
+        }
+        for k in 0..self.n() {
+            if on_segment(self.v(k), self.v(k + 1), x) {
+                return Feature::Edge(k);
+            }
+        }
+        // A rounded point: the nearest edge.
+        let mut best = (f64::INFINITY, 0);
+        for k in 0..self.n() {
+            let d = dist_point_segment(self.v(k), self.v(k + 1), x);
+            if d < best.0 {
+                best = (d, k);
+            }
+        }
+        Feature::Edge(best.1)
+    }
+    fn tangent(&self, f: Feature) -> (P2, bool) {
+        match f {
+            Feature::Edge(k) => (self.v(k + 1).sub(self.v(k)).unit(), false),
+            Feature::Vertex(k) => {
+                let turn = orient(self.prev(k), self.v(k), self.v(k + 1)) != Orientation::Collinear;
+                (self.v(k + 1).sub(self.v(k)).unit(), turn)
+            }
+        }
+    }
+}
+
+impl PointQuery for Polygon<'_> {
+    fn contains_strictly(&self, c: P2) -> bool {
+        crate::geom::point_in_polygon(self.0, c) == Some(true)
+    }
+}
+
+impl OcclusionQuery for Polygon<'_> {
+    fn facing_chain(&self, x: P2, out: &mut Vec<P2>, max: usize) -> bool {
+        let v = self.0;
+        let n = v.len();
+        if n < 3 {
+            return false;
+        }
+        let facing = |k: usize| orient(v[k % n], v[(k + 1) % n], x) == Orientation::Cw;
+        let Some(k0) = (0..n).find(|&k| facing(k) && !facing(k + n - 1)) else { return false };
+        out.push(v[k0]);
+        let mut m = 0;
+        while facing(k0 + m) {
+            if m == n || m == max {
+                return false;
+            }
+            m += 1;
+            out.push(v[(k0 + m) % n]);
+        }
+        true
+    }
+}

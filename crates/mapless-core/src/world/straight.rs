@@ -1,0 +1,257 @@
+//! Straight motion: `move_to`, the first block on a segment (the squeeze entry of each solid,
+//! and under `sealed` the pinch and shared-edge rule at touching points), and the pull-back of
+//! a rounded contact.
+
+use super::World;
+use crate::geom::{on_segment, p2, same_dir, Aabb, P2};
+use crate::motion::{wall_side, Stop};
+use crate::scene::{Target, Touching};
+use crate::space::local::material_in_arc;
+use crate::space::Feature;
+
+/// A blocking event along a straight motion.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Block {
+    pub(super) t: f64,
+    pub(super) solid: usize,
+    pub(super) feature: Feature,
+    /// The block point is an exact input point (a vertex), not a rounded crossing.
+    pub(super) exact: Option<P2>,
+}
+
+impl World {
+
+    /// First block on p→q among all solids (squeeze entry; sealed pinches and shared edges).
+    /// `touching`: the rule (the look's line of sight uses squeeze whatever the scene's).
+    pub(super) fn first_block(&mut self, p: P2, q: P2, prev: Option<P2>, touching: Touching) -> Option<Block> {
+        if p == q {
+            return None;
+        }
+        let len = p.dist(q);
+        let mut near = std::mem::take(&mut self.scratch);
+        let mut best: Option<Block> = None;
+        // Incremental chunks of doubling length: a block found in a chunk is the first one.
+        let mut t0 = 0.0f64;
+        let mut step = (self.set.chunk / len).max(1.0 / 1048576.0);
+        loop {
+            let t1 = (t0 + step).min(1.0);
+            let a = p.lerp(q, t0);
+            let b = p.lerp(q, t1);
+            let mut bb = Aabb::of_points(&[a, b]);
+            let pad = 1e-9 * a.mag().max(b.mag());
+            bb.min = bb.min.sub(p2(pad, pad));
+            bb.max = bb.max.add(p2(pad, pad));
+            self.set.near(&bb, &mut near);
+            for &i in &near {
+                let s = self.set.get(i);
+                let seg_side = match self.contact {
+                    Some((ci, Feature::Edge(e))) if ci == i && e < 2 && s.is_segment() => Some(if e == 0 { -1 } else { 1 }),
+                    _ => None,
+                };
+                if let Some(e) = s.first_entry(p, q, seg_side) {
+                    if best.map_or(true, |c| e.t < c.t) {
+                        best = Some(Block { t: e.t, solid: i, feature: e.feature, exact: e.exact });
+                    }
+                }
+            }
+            if touching == Touching::Sealed {
+                if let Some(bl) = self.sealed_block(p, q, prev, &near) {
+                    if best.map_or(true, |c| bl.t < c.t) {
+                        best = Some(bl);
+                    }
+                }
+            }
+            if best.map_or(false, |b| b.t <= t1) || t1 >= 1.0 {
+                break;
+            }
+            t0 = t1;
+            step *= 2.0;
+        }
+        self.scratch = near;
+        best
+    }
+
+    /// Sealed-mode blocks: at each touching point on p→q (vertices of nearby solids on the
+    /// motion, and p itself), the motion must keep one side free.
+    pub(super) fn sealed_block(&self, p: P2, q: P2, prev: Option<P2>, near: &[usize]) -> Option<Block> {
+        let mut points: Vec<(f64, P2, usize, Feature)> = vec![];
+        for &i in near {
+            let s = self.set.get(i);
+            for (k, &v) in s.verts.iter().enumerate() {
+                if v != q && on_segment(p, q, v) {
+                    points.push((crate::geom::project_param(p, q, v), v, i, Feature::Vertex(k)));
+                }
+            }
+        }
+        points.push((0.0, p, usize::MAX, Feature::Vertex(0)));
+        points.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        for &(t, x, si, f) in &points {
+            let (mut rays, mut wedges) = (vec![], vec![]);
+            for &i in near {
+                let hint = if x == p { self.contact.filter(|c| c.0 == i).map(|c| c.1) } else { None };
+                self.set.get(i).rays_at(i, x, hint, &mut rays, &mut wedges);
+            }
+            if rays.is_empty() {
+                continue;
+            }
+            let back = if x == p { prev } else { Some(p) };
+            let blocked = match back {
+                Some(bk) => material_in_arc(x, q, bk, &rays, &wedges) && material_in_arc(x, bk, q, &rays, &wedges),
+                None => {
+                    // No history: blocked when running along a shared edge.
+                    let same = |u: P2| same_dir(x, q, u);
+                    wedges.iter().any(|w| same(w.r1)) && wedges.iter().any(|w| same(w.r2))
+                }
+            };
+            if blocked {
+                let (solid, feature) = if si == usize::MAX {
+                    self.contact.unwrap_or((near.first().copied().unwrap_or(0), Feature::Vertex(0)))
+                } else {
+                    (si, f)
+                };
+                return Some(Block { t, solid, feature, exact: Some(x) });
+            }
+        }
+        None
+    }
+
+    /// Target on p→q: parameter of the first point of the target.
+    pub(super) fn target_param(&self, p: P2, q: P2) -> Option<(f64, P2)> {
+        match &self.target {
+            Target::Point(_) => {
+                let t = self.target2.unwrap();
+                if on_segment(p, q, t) {
+                    Some((crate::geom::project_param(p, q, t), t))
+                } else {
+                    None
+                }
+            }
+            Target::Wall { point, normal } => {
+                let sp = wall_side(p, point, normal);
+                let sq = wall_side(q, point, normal);
+                if sp == 0.0 {
+                    Some((0.0, p))
+                } else if sq == 0.0 || sp.signum() != sq.signum() {
+                    let t = sp / (sp - sq);
+                    let x = if sq == 0.0 { q } else { p.lerp(q, t) };
+                    // Snap axis-parallel walls exactly onto the wall.
+                    let x = snap_to_wall(x, point, normal);
+                    Some((t, x))
+                } else {
+                    None
+                }
+            }
+        }
+    }
+
+    /// Move straight towards q: stops at the first contact, at the target, or at q.
+    pub fn move_to(&mut self, q: P2) -> Stop {
+        if let Some(s) = self.start_motion() {
+            return s;
+        }
+        if !q.is_finite() {
+            return Stop::Arrived;
+        }
+        let p = self.pos;
+        self.marks.clear();
+        if let Some(adv) = self.adversary.as_mut() {
+            adv.before_motion(p, q, &mut self.set, &mut self.committed);
+            self.ensure_known_len();
+        }
+        // Budget: truncate the motion.
+        let len = p.dist(q);
+        let rem = self.remaining();
+        let (q_eff, truncated) = if len > rem { (p.lerp(q, rem / len), true) } else { (q, false) };
+        let prev = self.prev_point();
+        let block = self.first_block(p, q_eff, prev, self.touching);
+        let tgt = self.target_param(p, q_eff);
+        if let Some((tt, tx)) = tgt {
+            if block.map_or(true, |b| tt <= b.t) {
+                self.walk_to(tx);
+                self.reached = true;
+                self.contact = None;
+                self.after_motion();
+                return Stop::Target;
+            }
+        }
+        match block {
+            Some(b) => {
+                let x = match b.exact {
+                    Some(x) => x,
+                    None => self.pull_back(p, q_eff, b),
+                };
+                self.walk_to(x);
+                self.contacts += 1;
+                self.contact = Some((b.solid, b.feature));
+                self.reveal_solid(b.solid);
+                self.after_motion();
+                Stop::Contact(self.touch())
+            }
+            None => {
+                self.walk_to(q_eff);
+                self.contact = self.find_contact_at(q_eff);
+                self.after_motion();
+                if truncated {
+                    self.budget_hit = true;
+                    Stop::Budget
+                } else {
+                    Stop::Arrived
+                }
+            }
+        }
+    }
+
+    pub(super) fn prev_point(&self) -> Option<P2> {
+        self.trace.iter().rev().find(|&&t| t != self.pos).copied()
+    }
+
+    /// The contact point of a transversal crossing, pulled back towards p until the exact
+    /// predicate confirms it is not inside (segment: strictly on p's side).
+    pub(super) fn pull_back(&self, p: P2, q: P2, b: Block) -> P2 {
+        let s = self.set.get(b.solid);
+        let ok = |x: P2| s.stays_out(p, b.feature, x);
+        let x = p.lerp(q, b.t);
+        if ok(x) {
+            return x;
+        }
+        let (mut lo, mut hi) = (0.0f64, b.t);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid == lo || mid == hi {
+                break;
+            }
+            if ok(p.lerp(q, mid)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        p.lerp(q, lo)
+    }
+
+    /// Can the robot start moving towards q from where it stands? A local test (what a
+    /// tactile robot feels at its contact): blocked only if the motion is blocked within a
+    /// relative 1e-9 of its start. Costs no distance and no motion.
+    pub fn free_toward(&mut self, q: P2) -> bool {
+        let p = self.pos;
+        if p == q {
+            return true;
+        }
+        let prev = self.prev_point();
+        let len = p.dist(q);
+        match self.first_block(p, q, prev, self.touching) {
+            None => true,
+            Some(b) => b.t * len > 1e-9 * p.mag(),
+        }
+    }
+}
+
+fn snap_to_wall(x: P2, point: &[f64], normal: &[f64]) -> P2 {
+    if normal[1] == 0.0 {
+        p2(point[0], x.y)
+    } else if normal[0] == 0.0 {
+        p2(x.x, point[1])
+    } else {
+        x
+    }
+}
