@@ -2,7 +2,7 @@
 
 use super::visibility::{Domain, LegScratch, Node};
 use crate::geom::{orient, orient_i, p2, Orientation, P2};
-use crate::space::bvh::{best_first, box_arc, box_d2, Bvh, Entry, Event, Flow};
+use crate::space::bvh::{box_arc, box_d2, Bvh, Entry, Step, Walk};
 use crate::space::occlusion::{chain_radius, chain_within, dir_arc, AngleSet, Piece, MARGIN, MARGIN_SUB, OPTIMUM_CHAIN_MAX, WHOLE};
 use crate::space::SolidKind;
 use std::cmp::Ordering;
@@ -384,51 +384,47 @@ impl<'a> Search<'a> {
             // the cone is hidden by the occluders already met (those whose pieces lie
             // nearer than the box) holds no visible vertex (or no useful occluder) and is
             // skipped; everything else is opened, vertices go through `consider`.
-            best_first(&[&self.vtree, &self.otree], vp, &mut trav, |ev, _| match ev {
-                Event::Node { tree: t, id, node: bn, d2 } => {
-                    if ncones > 0 && best_cone.iter().all(|b| b.0 * b.0 < d2) {
-                        return Flow::Stop;
+            let trees = [&self.vtree, &self.otree];
+            let mut walk = Walk::new(&trees, vp, &mut trav);
+            while let Some(step) = walk.next() {
+                let Step::Node { tree: t, node: bn, id, d2 } = step else { continue };
+                if ncones > 0 && best_cone.iter().all(|b| b.0 * b.0 < d2) {
+                    break;
+                }
+                // Activate the occluder pieces that lie nearer than this box.
+                let thr = d2 * (1.0 - 2e-12);
+                while let Some(pp) = pending.peek() {
+                    if pp.key >= thr {
+                        break;
                     }
-                    // Activate the occluder pieces that lie nearer than this box.
-                    let thr = d2 * (1.0 - 2e-12);
-                    while let Some(pp) = pending.peek() {
-                        if pp.key >= thr {
-                            break;
-                        }
-                        let pp = pending.pop().unwrap();
-                        self.activate(vp, pp, thr, a0, &mut hid, &mut pending, &mut chain);
-                    }
-                    let keep = t == 0 && self.vtree_computed[id as usize];
-                    if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
-                        Flow::Skip
+                    let pp = pending.pop().unwrap();
+                    self.activate(vp, pp, thr, a0, &mut hid, &mut pending, &mut chain);
+                }
+                let keep = t == 0 && self.vtree_computed[id as usize];
+                if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, &hid) {
+                    continue;
+                }
+                let Some((tree, items)) = walk.open(t, bn) else { continue };
+                for &it in items {
+                    let it = tree.ext[it as usize];
+                    if t == 0 {
+                        self.stats.0.set(self.stats.0.get() + 1);
+                        self.consider(v, it as usize, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight, a0, &hid);
                     } else {
-                        Flow::Go
-                    }
-                }
-                Event::Leaf { tree: t, bvh: tree, items } => {
-                    for &it in items {
-                        let it = tree.ext[it as usize];
-                        if t == 0 {
-                            self.stats.0.set(self.stats.0.get() + 1);
-                            self.consider(v, it as usize, vp, gv, &cone, up, &vn.cross, &mut best_cone, &closed, &mut g, &mut parent, &mut heap, &mut scratch, weight, a0, &hid);
-                        } else {
-                            let o = it as usize;
-                            if ob_stamp[o] == stamp_id {
-                                continue;
-                            }
-                            ob_stamp[o] = stamp_id;
-                            let (bmin, bmax) = self.ob_box[o];
-                            let od2 = box_d2(bmin, bmax, vp);
-                            if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, &hid) {
-                                continue;
-                            }
-                            self.push_pieces(vp, o, &mut pending, &mut chain);
+                        let o = it as usize;
+                        if ob_stamp[o] == stamp_id {
+                            continue;
                         }
+                        ob_stamp[o] = stamp_id;
+                        let (bmin, bmax) = self.ob_box[o];
+                        let od2 = box_d2(bmin, bmax, vp);
+                        if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, &hid) {
+                            continue;
+                        }
+                        self.push_pieces(vp, o, &mut pending, &mut chain);
                     }
-                    Flow::Go
                 }
-                Event::Item { .. } => Flow::Go,
-            });
+            }
             if ncones > 0 {
                 for &(dw, w) in best_cone.iter() {
                     if w == u32::MAX {

@@ -156,63 +156,67 @@ impl Ord for Entry {
 /// The tag of a caller's item in a walk.
 pub(crate) const ITEM: u8 = 0;
 
-/// What a walk shows its visitor.
-pub(crate) enum Event<'t> {
-    /// A node of tree `tree` popped at squared distance `d2`: `Flow::Stop` ends the walk,
-    /// `Flow::Skip` prunes the node's box whole, `Flow::Go` opens it.
-    Node { tree: u8, id: u32, node: &'t BNode, d2: f64 },
-    /// An opened leaf of `bvh`: its items are `bvh.ext[it]` for `it` in `items`. The visitor
-    /// handles them here or pushes them to the walk (`Entry { tag: ITEM, .. }`).
-    Leaf { tree: u8, bvh: &'t Bvh, items: &'t [u32] },
-    /// An item pushed by the visitor, popped at `d2`: `Flow::Stop` ends the walk.
+/// What a walk's cursor shows next.
+pub(crate) enum Step<'t> {
+    /// A node of tree `tree` at squared distance `d2`: the caller prunes it (does nothing) or
+    /// opens it ([`Walk::open`]).
+    Node { tree: u8, node: &'t BNode, id: u32, d2: f64 },
+    /// An item the caller pushed ([`Walk::push_item`]), at `d2`.
     Item { id: u32, d2: f64 },
 }
 
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) enum Flow {
-    Go,
-    Skip,
-    Stop,
+/// The one best-first walk over trees from x, as a cursor: entries come nearest first (ties:
+/// items, then by tree, then by id) from [`Walk::next`]; the caller's prune predicate is its
+/// choice not to [`Walk::open`] a node, and it stops by not asking for more. (A cursor rather
+/// than a callback: the caller's loop keeps its state in registers.)
+pub(crate) struct Walk<'t, 'h> {
+    trees: &'t [&'t Bvh],
+    x: P2,
+    heap: &'h mut BinaryHeap<Entry>,
 }
 
-/// The one best-first walk over the trees `trees` (tree `t` gets tag `t + 1`) from x: entries
-/// nearest first from `heap` (which may hold items pushed beforehand), each shown to `visit`.
-pub(crate) fn best_first<'t>(
-    trees: &[&'t Bvh],
-    x: P2,
-    heap: &mut BinaryHeap<Entry>,
-    mut visit: impl FnMut(Event<'t>, &mut BinaryHeap<Entry>) -> Flow,
-) {
-    for (t, tree) in trees.iter().enumerate() {
-        if !tree.nodes.is_empty() {
-            heap.push(Entry { d2: tree.box_d2(0, x), tag: t as u8 + 1, id: 0 });
+impl<'t, 'h> Walk<'t, 'h> {
+    /// Start at the roots of `trees` (tree `t` gets tag `t + 1`); `heap` may hold items pushed
+    /// beforehand.
+    #[inline]
+    pub(crate) fn new(trees: &'t [&'t Bvh], x: P2, heap: &'h mut BinaryHeap<Entry>) -> Walk<'t, 'h> {
+        for (t, tree) in trees.iter().enumerate() {
+            if !tree.nodes.is_empty() {
+                heap.push(Entry { d2: tree.box_d2(0, x), tag: t as u8 + 1, id: 0 });
+            }
         }
+        Walk { trees, x, heap }
     }
-    while let Some(e) = heap.pop() {
+
+    #[inline]
+    #[allow(clippy::should_implement_trait)]
+    pub(crate) fn next(&mut self) -> Option<Step<'t>> {
+        let e = self.heap.pop()?;
         if e.tag == ITEM {
-            if visit(Event::Item { id: e.id, d2: e.d2 }, heap) == Flow::Stop {
-                return;
-            }
-            continue;
+            return Some(Step::Item { id: e.id, d2: e.d2 });
         }
-        let t = (e.tag - 1) as usize;
-        let tree = trees[t];
-        let bn = &tree.nodes[e.id as usize];
-        match visit(Event::Node { tree: t as u8, id: e.id, node: bn, d2: e.d2 }, heap) {
-            Flow::Stop => return,
-            Flow::Skip => continue,
-            Flow::Go => {}
+        let t = e.tag - 1;
+        Some(Step::Node { tree: t, node: &self.trees[t as usize].nodes[e.id as usize], id: e.id, d2: e.d2 })
+    }
+
+    /// Open a node: an inner node's children are queued; a leaf's items are returned (the
+    /// caller's indices are `bvh.ext[it]` for `it` in them).
+    #[inline]
+    pub(crate) fn open(&mut self, tree: u8, node: &'t BNode) -> Option<(&'t Bvh, &'t [u32])> {
+        let bvh = self.trees[tree as usize];
+        if node.leaf {
+            return Some((bvh, &bvh.items[node.a as usize..node.b as usize]));
         }
-        if bn.leaf {
-            let items = &tree.items[bn.a as usize..bn.b as usize];
-            if visit(Event::Leaf { tree: t as u8, bvh: tree, items }, heap) == Flow::Stop {
-                return;
-            }
-        } else {
-            for ch in [bn.a, bn.b] {
-                heap.push(Entry { d2: tree.box_d2(ch as usize, x), tag: e.tag, id: ch });
-            }
+        for ch in [node.a, node.b] {
+            self.heap.push(Entry { d2: bvh.box_d2(ch as usize, self.x), tag: tree + 1, id: ch });
         }
+        None
+    }
+
+    /// Queue a caller's item by its squared distance.
+    #[inline]
+    pub(crate) fn push_item(&mut self, d2: f64, id: u32) {
+        self.heap.push(Entry { d2, tag: ITEM, id });
     }
 }
 

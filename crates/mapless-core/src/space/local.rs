@@ -18,12 +18,12 @@ pub enum EdgeLocal {
     Interior { a: P2, b: P2 },
 }
 
-/// Edge a→b of a closed boundary (its start's predecessor `prev`) at x: x its start, inside
-/// it, or neither (x its end is the next edge's start).
+/// Edge a→b of a closed boundary (`prev` gives its start's predecessor) at x: x its start,
+/// inside it, or neither (x its end is the next edge's start).
 #[inline]
-pub fn edge_local(a: P2, b: P2, prev: P2, x: P2) -> Option<EdgeLocal> {
+pub fn edge_local(a: P2, b: P2, prev: impl FnOnce() -> P2, x: P2) -> Option<EdgeLocal> {
     if a == x {
-        Some(EdgeLocal::Vertex { next: b, prev })
+        Some(EdgeLocal::Vertex { next: b, prev: prev() })
     } else if b != x && on_segment(a, b, x) {
         Some(EdgeLocal::Interior { a, b })
     } else {
@@ -118,7 +118,7 @@ impl Sector {
                 WallLocal::Interior => Sector::Rays(c, Some(d)),
             });
         }
-        edge_local(c, d, s.prev(k), x).map(|e| match e {
+        edge_local(c, d, || s.prev(k), x).map(|e| match e {
             EdgeLocal::Vertex { next, prev } => Sector::Arc(next, prev),
             EdgeLocal::Interior { a, b } => Sector::Arc(b, a),
         })

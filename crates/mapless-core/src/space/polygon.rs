@@ -2,7 +2,7 @@
 //! edge. Its boundary rules also serve the outside of the bounds ([`super::outside`]), a
 //! clockwise box.
 
-use super::local::{wedge_contains, Ray, Wedge};
+use super::local::{edge_local, wedge_contains, EdgeLocal, Ray, Wedge};
 use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
 use crate::geom::{between, dist_point_segment, line_param, on_segment, orient, orient_i, project_param, Orientation, P2};
 
@@ -75,14 +75,12 @@ impl LocalQuery for Polygon<'_> {
         let n = self.n();
         let mut found = false;
         for k in 0..n {
-            let (a, b) = (self.v(k), self.v(k + 1));
-            if a == x {
-                Ray::vertex(si, a, b, self.prev(k), rays, wedges);
-                found = true;
-            } else if b != x && on_segment(a, b, x) {
-                Ray::edge(si, a, b, rays, wedges);
-                found = true;
+            match edge_local(self.v(k), self.v(k + 1), || self.prev(k), x) {
+                Some(EdgeLocal::Vertex { next, prev }) => Ray::vertex(si, x, next, prev, rays, wedges),
+                Some(EdgeLocal::Interior { a, b }) => Ray::edge(si, a, b, rays, wedges),
+                None => continue,
             }
+            found = true;
         }
         if found {
             return;

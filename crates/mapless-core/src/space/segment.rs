@@ -1,7 +1,7 @@
 //! A zero-width wall a–b: no interior, two sides. Its two "edges" are a→b (edge 0) and b→a
 //! (edge 1); a mover on the wall is on the right of the edge it is on.
 
-use super::local::{Ray, Wedge};
+use super::local::{wall_local, Ray, WallLocal, Wedge};
 use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
 use crate::geom::{line_param, on_segment, orient, orient_i, Orientation, P2};
 
@@ -47,13 +47,18 @@ impl MotionQuery for Segment {
 impl LocalQuery for Segment {
     fn rays_at(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, _wedges: &mut Vec<Wedge>) {
         let Segment(a, b) = *self;
-        if x == a {
-            rays.push(Ray::wall(si, a, b));
-        } else if x == b {
-            rays.push(Ray::wall(si, b, a));
-        } else if on_segment(a, b, x) || matches!(hint, Some(Feature::Edge(_))) {
-            rays.push(Ray::wall(si, b, a));
-            rays.push(Ray::wall(si, a, b));
+        match wall_local(a, b, x) {
+            Some(WallLocal::End { other }) => rays.push(Ray::wall(si, x, other)),
+            Some(WallLocal::Interior) => {
+                rays.push(Ray::wall(si, b, a));
+                rays.push(Ray::wall(si, a, b));
+            }
+            // A rounded point a hair off the wall, known to be on it.
+            None if matches!(hint, Some(Feature::Edge(_))) => {
+                rays.push(Ray::wall(si, b, a));
+                rays.push(Ray::wall(si, a, b));
+            }
+            None => {}
         }
     }
     fn feature_at(&self, x: P2) -> Feature {

@@ -1,5 +1,5 @@
 //! Vision (§1.1): what the robot sees from where it stands. The pruned look walks the solids'
-//! tree best-first ([`crate::space::bvh::best_first`]) and skips what nearer occluders hide
+//! tree best-first ([`crate::space::bvh::Walk`]) and skips what nearer occluders hide
 //! ([`crate::space::occlusion`]); the reference look (R-tree order, ray casts for every
 //! candidate) is kept for the differential test. Both stop at the horizon.
 
@@ -7,7 +7,7 @@ use super::World;
 use crate::geom::{p2, P2};
 use crate::scene::Touching;
 use crate::sensor::{KnownObstacle, SensorKind};
-use crate::space::bvh::{best_first, box_d2, Entry, Event, Flow, ITEM};
+use crate::space::bvh::{box_d2, Entry, Step, Walk, ITEM};
 use crate::space::occlusion::Occlusion;
 use crate::space::Solid;
 use std::collections::BinaryHeap;
@@ -115,46 +115,46 @@ impl World {
                 heap.push(Entry { d2: box_d2(b.min, b.max, x), tag: ITEM, id: i as u32 });
             }
         }
-        best_first(&[&bvh], x, &mut heap, |ev, heap| match ev {
-            Event::Node { node, d2, .. } => {
-                let dmin = d2.sqrt();
-                if !(dmin <= r) {
-                    return Flow::Stop;
+        let trees = [&bvh];
+        let mut walk = Walk::new(&trees, x, &mut heap);
+        while let Some(step) = walk.next() {
+            match step {
+                Step::Node { tree, node, d2, .. } => {
+                    let dmin = d2.sqrt();
+                    if !(dmin <= r) {
+                        break;
+                    }
+                    // Everything in the box is at least dmin away: activate the pieces nearer.
+                    occ.advance(dmin);
+                    if d2 > 0.0 && occ.hides_box(node.min, node.max) {
+                        continue;
+                    }
+                    if let Some((bvh, items)) = walk.open(tree, node) {
+                        for &it in items {
+                            let i = bvh.ext[it as usize];
+                            let b = &self.set.get(i as usize).aabb;
+                            walk.push_item(box_d2(b.min, b.max, x), i);
+                        }
+                    }
                 }
-                // Everything in the box is at least dmin away: activate the pieces nearer.
-                occ.advance(dmin);
-                if d2 > 0.0 && occ.hides_box(node.min, node.max) {
-                    Flow::Skip
-                } else {
-                    Flow::Go
+                Step::Item { id, d2 } => {
+                    let dmin = d2.sqrt();
+                    if !(dmin <= r) || horizon.reached(dmin) {
+                        break;
+                    }
+                    let i = id as usize;
+                    occ.advance(dmin);
+                    let s = self.set.get(i);
+                    if horizon.add(x, s) {
+                        occ.add(s);
+                    }
+                    let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
+                    if !(known && !all) && !occ.hides(s, r) && self.sees(x, i, r) {
+                        visible.push(i);
+                    }
                 }
             }
-            Event::Leaf { bvh, items, .. } => {
-                for &it in items {
-                    let i = bvh.ext[it as usize];
-                    let b = &self.set.get(i as usize).aabb;
-                    heap.push(Entry { d2: box_d2(b.min, b.max, x), tag: ITEM, id: i });
-                }
-                Flow::Go
-            }
-            Event::Item { id, d2 } => {
-                let dmin = d2.sqrt();
-                if !(dmin <= r) || horizon.reached(dmin) {
-                    return Flow::Stop;
-                }
-                let i = id as usize;
-                occ.advance(dmin);
-                let s = self.set.get(i);
-                if horizon.add(x, s) {
-                    occ.add(s);
-                }
-                let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
-                if !(known && !all) && !occ.hides(s, r) && self.sees(x, i, r) {
-                    visible.push(i);
-                }
-                Flow::Go
-            }
-        });
+        }
         self.set.bvh = Some(bvh);
         visible
     }
