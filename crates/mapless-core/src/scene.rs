@@ -2,10 +2,9 @@
 //! that name the place, validation, and writing back (unknown fields are kept).
 
 use crate::error::{Error, Result};
-use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, IndexedBox, P2};
+use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, IndexedBox, Orientation, P2};
 use rstar::RTree;
 use serde_json::{json, Map, Value};
-use std::cmp::Ordering;
 
 pub const SCENE_FORMAT: &str = "mapless/scene@1";
 
@@ -599,7 +598,7 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
                     return Err(Error::invalid(at, format!("vertices {k} and {} are the same point", (k + 1) % n)));
                 }
             }
-            if v.iter().all(|&c| orient(v[0], v[1], c) == Ordering::Equal) {
+            if v.iter().all(|&c| orient(v[0], v[1], c) == Orientation::Collinear) {
                 return Err(Error::invalid(at, "polygon has zero area (all vertices collinear)"));
             }
             // Simplicity: no two non-adjacent edges meet, adjacent edges meet only at their
@@ -612,7 +611,7 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
                     if adjacent {
                         // Adjacent edges may not fold back on each other.
                         let (shared, other_a, other_b) = if b == a + 1 { (a1, a0, b1) } else { (a0, a1, b0) };
-                        if orient(other_a, shared, other_b) == Ordering::Equal {
+                        if orient(other_a, shared, other_b) == Orientation::Collinear {
                             let d1 = other_a.sub(shared);
                             let d2 = other_b.sub(shared);
                             if d1.dot(d2) > 0.0 {

@@ -1,11 +1,11 @@
 //! Lazy A* over the tangent visibility graph (see the module docs of `optimum`).
 
+use crate::space::heap_order;
 use super::visibility::{Domain, LegScratch, Node};
 use crate::geom::{orient, orient_i, p2, Orientation, P2};
 use crate::space::bvh::{box_arc, box_d2, Bvh, Entry, Step, Walk};
 use crate::space::occlusion::{chain_radius, chain_within, dir_arc, AngleSet, Piece, MARGIN, MARGIN_SUB, OPTIMUM_CHAIN_MAX, WHOLE};
 use crate::space::SolidKind;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
@@ -50,18 +50,8 @@ struct HeapItem {
     g: f64,
     idx: u32,
 }
-impl Eq for HeapItem {}
-impl PartialOrd for HeapItem {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for HeapItem {
-    fn cmp(&self, o: &Self) -> Ordering {
-        // Min-heap on f, ties: larger g first.
-        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
-    }
-}
+// Min-heap on f, ties: larger g first.
+heap_order!(HeapItem, |a, b| b.f.total_cmp(&a.f).then(a.g.total_cmp(&b.g)));
 
 /// Tangency at a bend vertex w for an edge arriving from u: returns Some(true) for a
 /// counter-clockwise wrap, Some(false) clockwise, None when no taut continuation exists.
@@ -177,7 +167,7 @@ impl<'a> Search<'a> {
                         let q = c.lerp(d, sc / (sc - sd));
                         let e = d.sub(c).unit();
                         let right = p2(e.y, -e.x);
-                        let nudge = |dir: P2, want: Ordering| -> Option<P2> {
+                        let nudge = |dir: P2, want: Orientation| -> Option<P2> {
                             let mut eps = 1e-13 * q.mag();
                             for _ in 0..40 {
                                 let q2 = q.add(dir.scale(eps));
@@ -191,14 +181,14 @@ impl<'a> Search<'a> {
                         match kind {
                             None => pts.push(q),
                             Some(SolidKind::Segment) => {
-                                pts.extend(nudge(right, Ordering::Less));
-                                pts.extend(nudge(right.scale(-1.0), Ordering::Greater));
+                                pts.extend(nudge(right, Orientation::Cw));
+                                pts.extend(nudge(right.scale(-1.0), Orientation::Ccw));
                             }
                             Some(_) => {
-                                if orient(c, d, q) == Ordering::Less {
+                                if orient(c, d, q) == Orientation::Cw {
                                     pts.push(q);
                                 } else {
-                                    pts.extend(nudge(right, Ordering::Less));
+                                    pts.extend(nudge(right, Orientation::Cw));
                                 }
                             }
                         }

@@ -4,7 +4,6 @@
 //! predicate may skip a node's box whole (its directions are hidden, see
 //! [`crate::space::occlusion`]).
 use crate::geom::{p2, P2};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// Squared distance from x to the closed box [bmin, bmax] (0 inside).
@@ -141,17 +140,7 @@ pub(crate) struct Entry {
     pub(crate) tag: u8,
     pub(crate) id: u32,
 }
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.d2.total_cmp(&self.d2).then(o.tag.cmp(&self.tag)).then(o.id.cmp(&self.id))
-    }
-}
+heap_order!(Entry, |a, b| b.d2.total_cmp(&a.d2).then(b.tag.cmp(&a.tag)).then(b.id.cmp(&a.id)));
 
 /// The tag of a caller's item in a walk.
 pub(crate) const ITEM: u8 = 0;

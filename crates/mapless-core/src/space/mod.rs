@@ -13,6 +13,26 @@
 //! The independent oracles (the test validator in `tests/common`, the i128 and lattice brute
 //! forces of the optimum) share no code with this module.
 
+/// `heap_order!(T, |a, b| cmp)`: `Eq`, `PartialOrd` and `Ord` for a `BinaryHeap` entry from one
+/// comparison (`a` pops first when `cmp` is `Greater`); the walks and piece queues use it.
+macro_rules! heap_order {
+    ($t:ty, |$a:ident, $b:ident| $cmp:expr) => {
+        impl Eq for $t {}
+        impl PartialOrd for $t {
+            fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+                Some(self.cmp(o))
+            }
+        }
+        impl Ord for $t {
+            fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+                let ($a, $b) = (self, o);
+                $cmp
+            }
+        }
+    };
+}
+pub(crate) use heap_order;
+
 pub(crate) mod bvh;
 pub mod local;
 pub(crate) mod occlusion;

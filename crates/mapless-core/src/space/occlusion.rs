@@ -26,7 +26,6 @@
 //! and so the work done (not the results; pruning never changes a result).
 use super::solid::Solid;
 use crate::geom::{orient, seg_d2, Orientation, P2};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
@@ -122,17 +121,7 @@ pub(crate) struct Piece {
     /// The farthest chain vertex (same unit).
     pub(crate) far: f64,
 }
-impl Eq for Piece {}
-impl PartialOrd for Piece {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Piece {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.key.total_cmp(&self.key).then(o.slot.cmp(&self.slot)).then(o.level.cmp(&self.level))
-    }
-}
+heap_order!(Piece, |a, b| b.key.total_cmp(&a.key).then(b.slot.cmp(&a.slot)).then(b.level.cmp(&a.level)));
 
 /// The first radius of a facing chain's pieces, squared and as its parts: (dmin², the
 /// floor) with dmin the distance from x to the chain and the floor 1e-5 of the coordinates'

@@ -11,9 +11,11 @@ use crate::geom::{Aabb, P2};
 pub(crate) struct Outside<'a>(pub(crate) &'a [P2], pub(crate) &'a Aabb);
 
 impl MotionQuery for Outside<'_> {
+    #[inline]
     fn first_entry(&self, p: P2, q: P2, seg_side: Option<i32>) -> Option<Entry> {
         Polygon(self.0).first_entry(p, q, seg_side)
     }
+    #[inline]
     fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
         Polygon(self.0).stays_out_with(f, x, |c| self.contains_strictly(c))
     }
@@ -32,12 +34,14 @@ impl LocalQuery for Outside<'_> {
 }
 
 impl PointQuery for Outside<'_> {
+    #[inline]
     fn contains_strictly(&self, c: P2) -> bool {
         !self.1.contains(c)
     }
 }
 
 impl OcclusionQuery for Outside<'_> {
+    #[inline]
     fn facing_chain(&self, _x: P2, _out: &mut Vec<P2>, _max: usize) -> bool {
         false
     }

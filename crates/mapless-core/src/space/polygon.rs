@@ -35,6 +35,7 @@ impl Polygon<'_> {
 }
 
 impl MotionQuery for Polygon<'_> {
+    #[inline]
     fn first_entry(&self, p: P2, q: P2, _seg_side: Option<i32>) -> Option<Entry> {
         let mut best: Option<Entry> = None;
         let mut consider = |b: Entry| {
@@ -42,9 +43,11 @@ impl MotionQuery for Polygon<'_> {
                 best = Some(b);
             }
         };
-        let n = self.n();
+        let v = self.0;
+        let n = v.len();
+        let mut prev = v[n - 1];
         for k in 0..n {
-            let (a, b) = (self.v(k), self.v(k + 1));
+            let (a, b) = (v[k], if k + 1 < n { v[k + 1] } else { v[0] });
             let oa = orient_i(p, q, a);
             let ob = orient_i(p, q, b);
             if oa * ob < 0 {
@@ -58,13 +61,15 @@ impl MotionQuery for Polygon<'_> {
                 }
             }
             // Vertex k on the motion, before q.
-            if oa == 0 && between(p, q, a) && a != q && wedge_contains(self.prev(k), a, b, q) {
+            if oa == 0 && between(p, q, a) && a != q && wedge_contains(prev, a, b, q) {
                 let t = project_param(p, q, a);
                 consider(Entry { t, feature: Feature::Vertex(k), exact: Some(a) });
             }
+            prev = a;
         }
         best
     }
+    #[inline]
     fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
         self.stays_out_with(f, x, |c| self.contains_strictly(c))
     }
@@ -128,12 +133,14 @@ impl LocalQuery for Polygon<'_> {
 }
 
 impl PointQuery for Polygon<'_> {
+    #[inline]
     fn contains_strictly(&self, c: P2) -> bool {
         crate::geom::point_in_polygon(self.0, c) == Some(true)
     }
 }
 
 impl OcclusionQuery for Polygon<'_> {
+    #[inline]
     fn facing_chain(&self, x: P2, out: &mut Vec<P2>, max: usize) -> bool {
         let v = self.0;
         let n = v.len();

@@ -9,6 +9,7 @@ use crate::geom::{line_param, on_segment, orient, orient_i, Orientation, P2};
 pub(crate) struct Segment(pub(crate) P2, pub(crate) P2);
 
 impl MotionQuery for Segment {
+    #[inline]
     fn first_entry(&self, p: P2, q: P2, seg_side: Option<i32>) -> Option<Entry> {
         let Segment(a, b) = *self;
         let sp = orient_i(a, b, p);
@@ -39,6 +40,7 @@ impl MotionQuery for Segment {
         }
         None
     }
+    #[inline]
     fn stays_out(&self, p: P2, _f: Feature, x: P2) -> bool {
         orient(self.0, self.1, x) == orient(self.0, self.1, p)
     }
@@ -84,12 +86,14 @@ impl LocalQuery for Segment {
 }
 
 impl PointQuery for Segment {
+    #[inline]
     fn contains_strictly(&self, _c: P2) -> bool {
         false
     }
 }
 
 impl OcclusionQuery for Segment {
+    #[inline]
     fn facing_chain(&self, x: P2, out: &mut Vec<P2>, _max: usize) -> bool {
         let Segment(a, b) = *self;
         match orient(x, a, b) {

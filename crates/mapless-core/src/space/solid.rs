@@ -15,7 +15,7 @@ use super::outside::Outside;
 use super::polygon::Polygon;
 use super::segment::Segment;
 use crate::geom::{orient, p2, Aabb, IndexedBox, Orientation, P2};
-use crate::scene::{Obstacle, Scene};
+use crate::scene::{Obstacle, Scene, Shape};
 use rstar::RTree;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -123,14 +123,16 @@ fn is_convex(v: &[P2]) -> bool {
 }
 
 impl Solid {
+    #[inline]
     pub fn from_obstacle(ob: &Obstacle, idx: usize) -> Solid {
         let verts = ob.outline();
-        if ob.is_segment() {
-            Solid { kind: SolidKind::Segment, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex: true }
-        } else {
-            let convex = is_convex(&verts);
-            Solid { kind: SolidKind::Polygon, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex }
-        }
+        let (kind, convex) = match ob.shape {
+            Shape::Segment { .. } => (SolidKind::Segment, true),
+            // A rectangle's outline turns left at every corner.
+            Shape::Rect { .. } => (SolidKind::Polygon, true),
+            _ => (SolidKind::Polygon, is_convex(&verts)),
+        };
+        Solid { kind, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex }
     }
     /// The outside of the box b, as a clockwise box.
     pub fn outside(b: Aabb) -> Solid {
@@ -270,6 +272,7 @@ impl SolidSet {
     }
 
     /// Solids whose boxes meet `b` (always including the outside of the bounds).
+    #[inline]
     pub(crate) fn near(&self, b: &Aabb, out: &mut Vec<usize>) {
         out.clear();
         out.extend(self.tree.locate_in_envelope_intersecting(&b.to_rstar()).map(|e| e.idx));

@@ -33,7 +33,9 @@ mod look;
 mod straight;
 
 pub use adversary::Adversary;
-pub use crate::space::{Feature, Solid, SolidKind, SolidSet};
+/// The world's truth, which an adversary writes through [`Adversary`].
+pub use crate::space::SolidSet;
+use crate::space::{Feature, SolidKind};
 
 use crate::geom::{orient_i, p2, Aabb, P2};
 use crate::motion::{wall_side, Budget, Stop};
