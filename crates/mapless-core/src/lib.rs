@@ -13,6 +13,7 @@ pub mod geom;
 pub mod motion;
 pub mod movingai;
 pub mod optimum;
+pub mod params;
 pub mod robot;
 pub mod run;
 pub mod scene;

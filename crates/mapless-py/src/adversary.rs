@@ -2,7 +2,7 @@
 
 use crate::errors;
 use mapless_core::run::RunConfig;
-use mapless_core::{Error, SensorKind};
+use mapless_core::SensorKind;
 use pyo3::prelude::*;
 
 /// Run `strategy` against adversary `name` (e.g. "py-wall" or "adversary:py-wall") with the
@@ -24,11 +24,10 @@ pub fn run_adversary(
     max_motions: Option<u64>,
 ) -> PyResult<PyObject> {
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
-    let params: std::collections::BTreeMap<String, serde_json::Value> = match serde_json::from_str(params_json) {
-        Ok(serde_json::Value::Object(o)) => o.into_iter().collect(),
-        _ if params_json.trim().is_empty() => Default::default(),
-        _ => return Err(errors::to_py(py, Error::Config("parameters must be a JSON object".into()))),
-    };
+    let params = crate::parse_params(&format!("strategy {strategy}"), params_json)
+        .map_err(errors::err(py))?
+        .into_iter()
+        .collect();
     // A budget given in part: the adversary's default for the rest (see adversary::run).
     let budget = match (max_distance, max_motions) {
         (None, None) => None,
@@ -56,6 +55,13 @@ pub fn adversaries() -> Vec<&'static str> {
     mapless_core::adversary::names()
 }
 
+/// Every registered adversary: name, summary, sensors and declared parameters (the same
+/// parameter dicts as `strategies()`).
+#[pyfunction]
+pub fn adversary_infos(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    mapless_core::adversary::registry().iter().map(|a| crate::convert::to_py(py, &a.to_value())).collect()
+}
+
 /// The sensors an adversary can be run with ("tactile", "vision").
 #[pyfunction]
 pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static str>> {
@@ -66,6 +72,7 @@ pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static st
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_adversary, m)?)?;
     m.add_function(wrap_pyfunction!(adversaries, m)?)?;
+    m.add_function(wrap_pyfunction!(adversary_infos, m)?)?;
     m.add_function(wrap_pyfunction!(adversary_sensors, m)?)?;
     Ok(())
 }
