@@ -164,7 +164,7 @@ mod tests {
         let mut r = s.robot();
         r.move_to(p2(9.0, 0.0));
         assert_eq!(r.position(), p2(2.0, 0.0));
-        r.follow(crate::world::Side::Right, &[crate::world::Until::Corner]);
+        r.follow(crate::motion::Side::Right, &[crate::motion::Until::Corner]);
         assert_eq!(r.position(), p2(2.0, 1.0));
         // East grazes the top edge, north and west leave, south grazes the west edge; south-east
         // goes into the rect.

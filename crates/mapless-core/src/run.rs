@@ -5,9 +5,11 @@ use crate::geom::P2;
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::sensor::SensorKind;
+use crate::motion::Budget;
 use crate::strategies::find;
 use crate::strategy::Outcome;
-use crate::world::{Budget, Reveal, World};
+use crate::world::{Adversary, LookCheck, Reveal, World, WorldOptions};
+use std::sync::Arc;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde_json::{json, Value};
@@ -123,18 +125,25 @@ impl RunResult {
 
 /// Run a strategy on a scene.
 pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
-    run_with(scene, cfg, None)
+    run_with(scene, cfg, None, WorldOptions::default())
 }
 
 /// Run a strategy on a scene that an online adversary builds while the robot moves (the
 /// lower-bound constructions, [`crate::adversary`]). The result carries the scene as it ended
 /// (`final_scene`: the committed obstacles), so d(S) is computed offline and the run replays as a
 /// static scene.
-pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn crate::world::Adversary>) -> Result<RunResult> {
-    run_with(scene, cfg, Some(adversary))
+pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn Adversary>) -> Result<RunResult> {
+    run_with(scene, cfg, Some(adversary), WorldOptions::default())
 }
 
-fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::world::Adversary>>) -> Result<RunResult> {
+/// Testing only: [`run`] or [`run_adversary`] with every look compared against the reference
+/// look, counted in `check` (the differential test `tests/world_look_diff.rs`).
+#[doc(hidden)]
+pub fn run_look_checked(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, check: Arc<LookCheck>) -> Result<RunResult> {
+    run_with(scene, cfg, adversary, WorldOptions { look_check: Some(check) })
+}
+
+fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, opts: WorldOptions) -> Result<RunResult> {
     let info = find(&cfg.strategy)?;
     if !info.sensors.contains(&cfg.sensor) {
         return Err(Error::Config(format!(
@@ -144,7 +153,7 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
         )));
     }
     let params = info.resolve(&cfg.params)?;
-    let mut session = Session::new(scene, cfg.sensor, cfg.seed, cfg.budget, adversary)?;
+    let mut session = Session::with_options(scene, cfg.sensor, cfg.seed, cfg.budget, adversary, opts)?;
     let mut strategy = (info.build)(&params);
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let outcome = {
@@ -177,10 +186,22 @@ impl Session {
         sensor: SensorKind,
         seed: u64,
         budget: Option<Budget>,
-        adversary: Option<Box<dyn crate::world::Adversary>>,
+        adversary: Option<Box<dyn Adversary>>,
+    ) -> Result<Session> {
+        Session::with_options(scene, sensor, seed, budget, adversary, WorldOptions::default())
+    }
+
+    /// [`Session::new`] with the world's options (the look check of the differential tests).
+    pub fn with_options(
+        scene: &Scene,
+        sensor: SensorKind,
+        seed: u64,
+        budget: Option<Budget>,
+        adversary: Option<Box<dyn Adversary>>,
+        opts: WorldOptions,
     ) -> Result<Session> {
         let budget = budget.unwrap_or_else(|| default_budget(scene));
-        let mut world = World::new(scene, sensor, budget)?;
+        let mut world = World::with_options(scene, sensor, budget, opts)?;
         let adversarial = adversary.is_some();
         if let Some(a) = adversary {
             world = world.with_adversary(a);

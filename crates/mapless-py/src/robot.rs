@@ -19,7 +19,7 @@ use mapless_core::run::{default_budget, RunResult, Session};
 use mapless_core::scene::Target;
 use mapless_core::sensor::{KnownObstacle, Touch as CoreTouch};
 use mapless_core::strategy::Outcome;
-use mapless_core::world::{Budget, Heading, Side, Stop as CoreStop, Until as CoreUntil};
+use mapless_core::motion::{Budget, Heading, Side, Stop as CoreStop, Until as CoreUntil};
 use mapless_core::{Error, SensorKind};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;

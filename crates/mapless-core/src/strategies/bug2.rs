@@ -11,10 +11,10 @@
 use super::blocks::goal_point;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
+use crate::motion::{Side, Stop, Until};
 use crate::params::{ParamSpec, Params};
 use crate::strategies::{no_theorem, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
-use crate::world::{Side, Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
 pub struct Bug2 {

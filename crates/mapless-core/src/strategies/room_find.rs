@@ -38,10 +38,10 @@ use super::blocks::{
 use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
+use crate::motion::Side;
 use crate::params::{ParamSpec, Params};
 use crate::strategies::{SQRT_N, TWO_SQRT_3_LOG_N, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
-use crate::world::Side;
 use rand_chacha::ChaCha8Rng;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -45,10 +45,10 @@ use crate::geom::{p2, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::SensorKind;
+use crate::motion::Until;
 use crate::params::{ParamSpec, Params};
 use crate::strategies::{SQRT_N, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
-use crate::world::Until;
 use rand_chacha::ChaCha8Rng;
 
 pub struct WallSweep {

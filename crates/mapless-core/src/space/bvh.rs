@@ -1,6 +1,10 @@
-//! A bounding-volume tree over axis-aligned boxes, shared by the optimum's visibility scan
-//! (`optimum/search.rs`) and the vision look (`World::visible_solids`).
+//! A bounding-volume tree over axis-aligned boxes and the one best-first walk over it, shared
+//! by the optimum's visibility scan (`optimum/search.rs`) and the vision look
+//! (`world/look.rs`): entries come nearest first by box distance, and the caller's prune
+//! predicate may skip a node's box whole (its directions are hidden, see
+//! [`crate::space::occlusion`]).
 use crate::geom::{p2, P2};
+use std::collections::BinaryHeap;
 
 /// Squared distance from x to the closed box [bmin, bmax] (0 inside).
 #[inline]
@@ -107,6 +111,102 @@ pub(crate) fn box_silhouette(x: P2, bmin: P2, bmax: P2) -> Option<(P2, P2)> {
     } else {
         return None;
     })
+}
+
+/// The directions from x towards the closed box [bmin, bmax], as (start angle, counter-clockwise
+/// extent) in radians, the start in [-pi, pi] (floating point, from the exact silhouette
+/// corners). `None` when x is in the closed box.
+#[inline]
+pub(crate) fn box_arc(x: P2, bmin: P2, bmax: P2) -> Option<(f64, f64)> {
+    let (cw, ccw) = box_silhouette(x, bmin, bmax)?;
+    let t1 = (cw.y - x.y).atan2(cw.x - x.x);
+    let t2 = (ccw.y - x.y).atan2(ccw.x - x.x);
+    let mut len = t2 - t1;
+    if len < 0.0 {
+        len += 2.0 * std::f64::consts::PI;
+    }
+    if len > 1.5 * std::f64::consts::PI {
+        len = 0.0; // a rounding-negative extent (the span is below pi)
+    }
+    Some((t1, len))
+}
+
+/// An entry of a best-first walk: a tree node or a caller's item, by squared box distance.
+/// Nearest first; ties: smaller `tag` first (items have tag [`ITEM`], tree `t`'s nodes tag
+/// `t + 1`), then smaller id.
+#[derive(PartialEq, Clone, Copy, Debug)]
+pub(crate) struct Entry {
+    pub(crate) d2: f64,
+    pub(crate) tag: u8,
+    pub(crate) id: u32,
+}
+heap_order!(Entry, |a, b| b.d2.total_cmp(&a.d2).then(b.tag.cmp(&a.tag)).then(b.id.cmp(&a.id)));
+
+/// The tag of a caller's item in a walk.
+pub(crate) const ITEM: u8 = 0;
+
+/// What a walk's cursor shows next.
+pub(crate) enum Step<'t> {
+    /// A node of tree `tree` at squared distance `d2`: the caller prunes it (does nothing) or
+    /// opens it ([`Walk::open`]).
+    Node { tree: u8, node: &'t BNode, id: u32, d2: f64 },
+    /// An item the caller pushed ([`Walk::push_item`]), at `d2`.
+    Item { id: u32, d2: f64 },
+}
+
+/// The one best-first walk over trees from x, as a cursor: entries come nearest first (ties:
+/// items, then by tree, then by id) from [`Walk::next`]; the caller's prune predicate is its
+/// choice not to [`Walk::open`] a node, and it stops by not asking for more. (A cursor rather
+/// than a callback: the caller's loop keeps its state in registers.)
+pub(crate) struct Walk<'t, 'h> {
+    trees: &'t [&'t Bvh],
+    x: P2,
+    heap: &'h mut BinaryHeap<Entry>,
+}
+
+impl<'t, 'h> Walk<'t, 'h> {
+    /// Start at the roots of `trees` (tree `t` gets tag `t + 1`); `heap` may hold items pushed
+    /// beforehand.
+    #[inline]
+    pub(crate) fn new(trees: &'t [&'t Bvh], x: P2, heap: &'h mut BinaryHeap<Entry>) -> Walk<'t, 'h> {
+        for (t, tree) in trees.iter().enumerate() {
+            if !tree.nodes.is_empty() {
+                heap.push(Entry { d2: tree.box_d2(0, x), tag: t as u8 + 1, id: 0 });
+            }
+        }
+        Walk { trees, x, heap }
+    }
+
+    #[inline]
+    #[allow(clippy::should_implement_trait)]
+    pub(crate) fn next(&mut self) -> Option<Step<'t>> {
+        let e = self.heap.pop()?;
+        if e.tag == ITEM {
+            return Some(Step::Item { id: e.id, d2: e.d2 });
+        }
+        let t = e.tag - 1;
+        Some(Step::Node { tree: t, node: &self.trees[t as usize].nodes[e.id as usize], id: e.id, d2: e.d2 })
+    }
+
+    /// Open a node: an inner node's children are queued; a leaf's items are returned (the
+    /// caller's indices are `bvh.ext[it]` for `it` in them).
+    #[inline]
+    pub(crate) fn open(&mut self, tree: u8, node: &'t BNode) -> Option<(&'t Bvh, &'t [u32])> {
+        let bvh = self.trees[tree as usize];
+        if node.leaf {
+            return Some((bvh, &bvh.items[node.a as usize..node.b as usize]));
+        }
+        for ch in [node.a, node.b] {
+            self.heap.push(Entry { d2: bvh.box_d2(ch as usize, self.x), tag: tree + 1, id: ch });
+        }
+        None
+    }
+
+    /// Queue a caller's item by its squared distance.
+    #[inline]
+    pub(crate) fn push_item(&mut self, d2: f64, id: u32) {
+        self.heap.push(Entry { d2, tag: ITEM, id });
+    }
 }
 
 #[cfg(test)]
