@@ -2,6 +2,7 @@
 of the same robot driven by a Rust strategy and by a Python strategy (Bug2 in Python).
 
     .venv/bin/python bench/gym/step_time.py [--family staircase] [--n 256] [--scenes 20]
+    .venv/bin/python bench/gym/step_time.py --n 2048 --scenes 5 --repeat 5    # BENCHMARKS.md
 
 Every figure is wall-clock time on this process, divided by the motions made (a gym step is one
 straight motion): for Rust, `mapless.run(..., optimum=False)` (one call per run, the strategy
