@@ -62,7 +62,9 @@ class Command:
 COMMANDS: Dict[str, Command] = {}
 
 #: Modules whose import registers more subcommands (with @command), imported by build_parser.
-COMMAND_MODULES: List[str] = ["mapless.cli_optimum", "mapless.cli_gen", "mapless.cli_experiment", "mapless.cli_adversary"]
+COMMAND_MODULES: List[str] = ["mapless.cli_optimum", "mapless.cli_gen", "mapless.cli_experiment", "mapless.cli_adversary",
+                              "mapless.cli_animate",
+                              "mapless.cli_view"]
 
 
 def command(name: str, help: str, configure: Optional[Callable[[argparse.ArgumentParser], None]] = None):

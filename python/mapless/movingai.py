@@ -4,6 +4,11 @@ A ``.map`` file (``type octile``, ``height H``, ``width W``, ``map``, then H row
 ``.scen`` file of queries become one scene per query: blocked cells merged into few maximal
 rectangles, ``bounds`` the map's rectangle, ``"touching": "sealed"`` (the grid-map convention),
 and start and goal the query's lattice points. See ``shared/maps/README.md`` for the conventions.
+
+Orientation: the scene keeps the map as MovingAI's viewers draw it, row 0 at the top. The file's
+grid has y south (row 0 first); scenes have y north, so grid point (x, y) is scene point
+(x, H - y) and the blocked cell in column x, row y is the square [x, x+1] x [H-y-1, H-y]. A
+reflection: every length, d(S) included, is the published one (``crates/mapless-core/src/movingai.rs``).
 """
 
 from __future__ import annotations

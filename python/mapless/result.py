@@ -177,6 +177,18 @@ class RunResult:
         label = label if label is not None else (self.scene_name or "scene")
         return f"{label} {self.strategy}/{self.sensor} seed {self.seed}: {self.outcome()}"
 
+    def _repr_html_(self) -> Optional[str]:
+        """In a notebook: the run viewer (step slider, play, zoom; :mod:`mapless.viewer`), or
+        None (the plain repr) when the run's scene is not known."""
+        from .replay import scene_of
+        from .viewer import notebook_html
+
+        try:
+            scene_of(self)
+        except MaplessError:
+            return None
+        return notebook_html(self)
+
     def __repr__(self) -> str:
         try:
             return f"<RunResult {self.summary()}>"

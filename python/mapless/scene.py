@@ -16,7 +16,9 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 from . import _core
 from .errors import MaplessError
 
-__all__ = ["Scene", "PathLike"]
+__all__ = ["Scene", "PathLike", "SCENE_FORMAT_NAME"]
+
+SCENE_FORMAT_NAME = "mapless/scene@1"
 
 PathLike = Union[str, "os.PathLike[str]"]
 Point = Tuple[float, float]
@@ -63,6 +65,52 @@ class Scene:
             raise
         scene.path = p
         return scene
+
+    # -- other tools (mapless.interop) ---------------------------------------------------------
+    @classmethod
+    def from_shapely(cls, geoms: Any, start: Any, target: Any, bounds: Any = None, name: str = "",
+                     touching: Optional[str] = None) -> "Scene":
+        """Obstacles from shapely geometries (:func:`mapless.interop.from_shapely`)."""
+        from .interop import from_shapely
+
+        return from_shapely(geoms, start, target, bounds, name, touching)
+
+    def to_shapely(self) -> Any:
+        """The obstacles as a shapely GeometryCollection, in order (:func:`mapless.interop.to_shapely`)."""
+        from .interop import to_shapely
+
+        return to_shapely(self)
+
+    @property
+    def __geo_interface__(self) -> Dict[str, Any]:
+        """The scene as a GeoJSON FeatureCollection (obstacles, start, target, bounds; :mod:`mapless.interop`)."""
+        from .interop import geo_interface
+
+        return geo_interface(self)
+
+    @classmethod
+    def from_geojson(cls, source: Any, start: Any = None, target: Any = None, bounds: Any = None,
+                     touching: Optional[str] = None) -> "Scene":
+        """A scene from GeoJSON text, a dict, a file or a ``__geo_interface__`` object
+        (:func:`mapless.interop.from_geojson`)."""
+        from .interop import from_geojson
+
+        return from_geojson(source, start, target, bounds, touching)
+
+    def to_geojson(self, path: Optional[PathLike] = None, indent: Optional[int] = None) -> str:
+        """GeoJSON text (and a file if ``path``), readable by :meth:`from_geojson`."""
+        from .interop import to_geojson
+
+        return to_geojson(self, path, indent)
+
+    @classmethod
+    def from_grid(cls, cells: Any, cell: float = 1.0, start: Any = None, target: Any = None,
+                  origin: Tuple[float, float] = (0.0, 0.0), name: str = "grid") -> "Scene":
+        """A sealed scene from an occupancy grid, ``cells[row, col]`` true = blocked, row 0 at the
+        top, each cell ``cell`` wide (:func:`mapless.interop.from_grid`)."""
+        from .interop import from_grid
+
+        return from_grid(cells, cell, start, target, origin, name)
 
     # -- writing ------------------------------------------------------------------------------
     def to_dict(self) -> Dict[str, Any]:

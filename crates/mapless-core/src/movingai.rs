@@ -1,9 +1,16 @@
 //! MovingAI grid maps (`.map`) and scenarios (`.scen`), and their conversion to scenes.
 //!
-//! Conventions (shared/maps/README.md): blocked cell (x, y) is the closed square
-//! [x, x+1] × [y, y+1], x east, y south (row 0 first, y as in the file); outside the map is
-//! blocked; a query's start and goal are the lattice points (sx, sy), (gx, gy). In mapless
-//! terms: bounds = [0, W] × [0, H] and `"touching": "sealed"`.
+//! Conventions (shared/maps/README.md): in the file, blocked cell (x, y) — column x, row y, row 0
+//! the first row of the file — is the closed square [x, x+1] × [y, y+1] of grid coordinates with
+//! x east and y *south*; outside the map is blocked; a query's start and goal are the lattice
+//! points (sx, sy), (gx, gy) of those grid coordinates. In mapless terms: bounds = [0, W] × [0, H]
+//! and `"touching": "sealed"`.
+//!
+//! Orientation: mapless scenes have y *north* (up in every picture), so the scene keeps the map
+//! as MovingAI's viewers draw it, row 0 at the top: grid point (x, y) is scene point (x, H − y),
+//! and blocked cell (x, y) is the scene square [x, x+1] × [H − y − 1, H − y]. This is a reflection,
+//! so every length (d(S), the published optima) is unchanged; only pictures and the scene's
+//! coordinates differ from the file's. [`grid_point`] is the one place that maps a point.
 
 use crate::error::{Error, Result};
 use crate::geom::p2;
@@ -154,20 +161,33 @@ pub fn merge_rects(grid: &Grid) -> Vec<(usize, usize, usize, usize)> {
     done
 }
 
+/// The scene point of the grid's lattice point (x, y) (y south, row 0 first): (x, H − y), so that
+/// row 0 is at the top as MovingAI draws it (module docs).
+pub fn grid_point(grid: &Grid, x: usize, y: usize) -> (f64, f64) {
+    (x as f64, (grid.height - y.min(grid.height)) as f64)
+}
+
 /// A scene for one query: merged blocked rectangles, bounds = the map, sealed touching,
-/// start and goal the query's lattice points.
+/// start and goal the query's lattice points, row 0 at the top (module docs).
 pub fn grid_to_scene(grid: &Grid, query: &Query) -> Scene {
     let obstacles = merge_rects(grid)
         .into_iter()
-        .map(|(x0, y0, x1, y1)| Obstacle::new(Shape::Rect { min: p2(x0 as f64, y0 as f64), max: p2(x1 as f64, y1 as f64) }))
+        .map(|(x0, y0, x1, y1)| {
+            // grid rows y0..y1 (south-going) span scene y from H − y1 up to H − y0
+            let (ax, ay) = grid_point(grid, x0, y1);
+            let (bx, by) = grid_point(grid, x1, y0);
+            Obstacle::new(Shape::Rect { min: p2(ax, ay), max: p2(bx, by) })
+        })
         .collect();
+    let (sx, sy) = grid_point(grid, query.sx, query.sy);
+    let (gx, gy) = grid_point(grid, query.gx, query.gy);
     let mut extra = Map::new();
     extra.insert("source".into(), json!({"map": query.map, "scen_optimal": query.optimal, "bucket": query.bucket}));
     Scene {
         name: format!("{}-{}-{}-{}-{}", query.map.rsplit('/').next().unwrap_or(&query.map), query.sx, query.sy, query.gx, query.gy),
         dim: 2,
-        start: vec![query.sx as f64, query.sy as f64],
-        target: Target::Point(vec![query.gx as f64, query.gy as f64]),
+        start: vec![sx, sy],
+        target: Target::Point(vec![gx, gy]),
         bounds: Some((vec![0.0, 0.0], vec![grid.width as f64, grid.height as f64])),
         obstacles,
         touching: Touching::Sealed,
@@ -195,5 +215,22 @@ mod tests {
             assert_eq!(cover[i], g.blocked[i] as i32, "cell {i}");
         }
         assert!(rects.len() <= 4, "{rects:?}");
+    }
+
+    #[test]
+    fn row_zero_is_at_the_top_of_the_scene() {
+        // Row 0 has one blocked cell at column 0; the last row is free. Drawn with y up, the
+        // blocked square must be the top-left one, [0, 1] x [2, 3], as MovingAI's viewers show it.
+        let g = load_map("type octile\nheight 3\nwidth 2\nmap\n@.\n..\n..\n").unwrap();
+        let q = Query { bucket: 0, map: "t.map".into(), width: 2, height: 3, sx: 1, sy: 0, gx: 0, gy: 3, optimal: 0.0 };
+        let s = grid_to_scene(&g, &q);
+        assert_eq!(s.obstacles.len(), 1);
+        match &s.obstacles[0].shape {
+            Shape::Rect { min, max } => assert_eq!((min.x, min.y, max.x, max.y), (0.0, 2.0, 1.0, 3.0)),
+            other => panic!("expected a rect, got {other:?}"),
+        }
+        // the query's (1, 0) is the top edge; (0, 3) the bottom-left corner
+        assert_eq!(s.start, vec![1.0, 3.0]);
+        assert_eq!(s.target, Target::Point(vec![0.0, 0.0]));
     }
 }

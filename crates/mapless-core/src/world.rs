@@ -526,6 +526,8 @@ pub struct World {
     trace: Vec<P2>,
     walked: f64,
     contacts: u64,
+    /// The trace index of each contact (the point where a motion was blocked), in order.
+    contact_at: Vec<usize>,
     motions: u64,
     budget: Budget,
     reached: bool,
@@ -569,6 +571,7 @@ impl World {
             trace: vec![scene.start2()],
             walked: 0.0,
             contacts: 0,
+            contact_at: Vec::new(),
             motions: 0,
             budget,
             reached: false,
@@ -635,6 +638,10 @@ impl World {
     }
     pub fn contacts(&self) -> u64 {
         self.contacts
+    }
+    /// Where each contact happened: the index into [`World::trace`] of the blocked motion's end.
+    pub fn contact_indices(&self) -> &[usize] {
+        &self.contact_at
     }
     pub fn motions(&self) -> u64 {
         self.motions
@@ -905,6 +912,7 @@ impl World {
                 };
                 self.walk_to(x);
                 self.contacts += 1;
+                self.contact_at.push(self.trace.len() - 1);
                 self.contact = Some((b.solid, b.feature));
                 self.reveal_solid(b.solid);
                 self.after_motion();
