@@ -81,6 +81,7 @@ function maplessViewer(root, data) {
   function load(run) {
     stop();
     cur = run;
+    step = 0;
     scene = data.scenes[run.scene];
     root.setAttribute("data-run", run.id);
     title.textContent = run.label;
