@@ -279,7 +279,8 @@ def cmd_strategies(args: argparse.Namespace) -> int:
 
 # -- demo -----------------------------------------------------------------------------------------
 def _demo_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--scenes", default=os.path.join("examples", "scenes"), metavar="DIR")
+    p.add_argument("--scenes", default=None, metavar="DIR",
+                   help="a folder of scene files (default: the example scenes shipped with mapless)")
     p.add_argument("--out", "-o", default="out", metavar="DIR")
     p.add_argument("--strategy", action="append", default=None, metavar="NAME", help="default: bug2 and greedy")
     p.add_argument("--sensor", default="tactile", metavar="vision|tactile")
@@ -287,6 +288,11 @@ def _demo_args(p: argparse.ArgumentParser) -> None:
 
 @command("demo", "the main job: run bug2 and greedy on the example scenes, draw each run to out/", _demo_args)
 def cmd_demo(args: argparse.Namespace) -> int:
+    packaged = args.scenes is None
+    if packaged:
+        from .resources import examples_dir
+
+        args.scenes = examples_dir()
     paths = sorted(glob.glob(os.path.join(args.scenes, "*.json")))
     if not paths:
         raise CliError(args.scenes, "no scene files (*.json) here")
@@ -301,7 +307,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
             base = os.path.join(args.out, f"{stem}-{name}")
             _write_text(base + ".json", result.to_json() + "\n")
             _save_plot(scene, base + ".png", result, best)
-            line = f"{result.summary(label=path)} -> {base}.png"
+            label = os.path.basename(path) if packaged else path  # the shipped scenes by name
+            line = f"{result.summary(label=label)} -> {base}.png"
             print(line, flush=True)
             lines.append(line)
     _write_text(os.path.join(args.out, "demo.txt"), "\n".join(lines) + "\n")
