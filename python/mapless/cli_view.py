@@ -42,10 +42,12 @@ def cmd_view(args: argparse.Namespace) -> int:
             text = run_page(load_run(args.input, scene), scene)
     except MaplessError as e:
         raise CliError(args.input, str(e)) from None
-    except Exception as e:  # sqlite3 errors on a damaged store
+    except Exception as e:  # a damaged store
         import sqlite3
 
-        if isinstance(e, sqlite3.Error):
+        from .bench.store import StoreError
+
+        if isinstance(e, (sqlite3.Error, StoreError)):
             raise CliError(args.input, f"cannot read the store ({e})") from None
         raise
     try:

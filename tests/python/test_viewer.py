@@ -80,3 +80,18 @@ def test_notebook_repr_is_the_viewer():
     _no_external_urls(h)
     assert mapless.RunResult(r.to_dict())._repr_html_() is None  # no scene: the plain repr
     assert notebook_html(r) != notebook_html(r)  # a fresh element id each time
+
+
+def test_report_links_each_worst_run_to_its_viewer_page(tmp_path):
+    import re as _re
+
+    db = small_store(str(tmp_path / "r.sqlite"))
+    out = tmp_path / "report.html"
+    assert main(["report", db, "-o", str(out)]) == 0
+    page = tmp_path / "report-runs.html"
+    text = out.read_text()
+    links = _re.findall(r'href="report-runs.html#run=(\d+)"', text)
+    figures = text.count("<figure>")
+    assert figures >= 4 and len(links) == figures  # every worst-run drawing links to its run
+    ids = [e["id"] for e in page_data(page.read_text())["runs"]]
+    assert sorted(ids) == sorted({int(i) for i in links})

@@ -298,7 +298,10 @@ def _html_table(head: List[str], body: List[List[str]]) -> str:
     return f"<table><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table>"
 
 
-def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
+def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer: Optional[str] = None,
+          worst_ids: Optional[List[int]] = None) -> str:
+    """The report's text. With ``viewer`` (a page's file name), each worst run links to
+    ``viewer#run=ID``; the ids linked are appended to ``worst_ids``."""
     import matplotlib
 
     plots = (fmt == "html") if plots is None else plots
@@ -342,9 +345,14 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
                 if w is not None:
                     png = _worst_plot(store, lab, w)
                     if png:
+                        link = ""
+                        if viewer:
+                            link = f' · <a href="{html.escape(viewer)}#run={w["id"]}">replay in the viewer</a>'
+                            if worst_ids is not None:
+                                worst_ids.append(int(w["id"]))
                         worst.append(f'<figure><img alt="worst run {html.escape(lab)}" src="data:image/png;base64,{png}">'
                                      f"<figcaption>worst run of {html.escape(lab)}: {html.escape(w['scene'] or '')}, "
-                                     f"seed {w['seed']}</figcaption></figure>")
+                                     f"seed {w['seed']}{link}</figcaption></figure>")
             if worst:
                 ht.append("<h3>Worst run in each cell</h3><div class=\"plots\">" + "".join(worst) + "</div>")
         fam_sections.append(("\n".join(md), "\n".join(ht)))
@@ -373,12 +381,28 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
     return "\n".join(parts)
 
 
-def write_report(store: Store, out: str, fmt: str = "html") -> None:
+def viewer_path(out: str) -> str:
+    """The viewer page written beside an HTML report: ``report.html`` -> ``report-runs.html``."""
     import os
 
-    text = build(store, fmt)
+    stem, _ = os.path.splitext(out)
+    return stem + "-runs.html"
+
+
+def write_report(store: Store, out: str, fmt: str = "html") -> None:
+    """Write the report; an HTML report also gets its worst runs in a viewer page beside it
+    (:func:`viewer_path`), each figure linking to its run there."""
+    import os
+
+    from ..viewer import store_page, write_page
+
+    page = viewer_path(out) if fmt == "html" else None
+    ids: List[int] = []
+    text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids)
     d = os.path.dirname(out)
     if d:
         os.makedirs(d, exist_ok=True)
     with open(out, "w", encoding="utf-8") as f:
         f.write(text)
+    if page and ids:
+        write_page(page, store_page(store.path, ids, title="mapless: the worst run of each cell"))
