@@ -149,6 +149,10 @@ def _fit_text(fit: Optional[Dict[str, float]]) -> str:
 def _png(fig: Any) -> str:
     import matplotlib.pyplot as plt
 
+    from ..plot import declutter_ticks
+
+    for ax in fig.axes:
+        declutter_ticks(ax)  # no two tick labels touch (fixed n ticks on log axes, minor labels)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=80, bbox_inches="tight")
     plt.close(fig)
@@ -261,9 +265,12 @@ def _worst(rows: List[Dict[str, Any]]) -> Optional[Dict[str, Any]]:
 
 
 def _worst_plot(store: Store, lab: str, r: Dict[str, Any]) -> Optional[str]:
+    """The worst run drawn on the part of its scene the trace covers, at a readable aspect
+    (:func:`mapless.plot.trace_region`); when the obstacles there are too small to see (a room
+    comb at large n), a second panel shows the end of the trace close up."""
     import matplotlib.pyplot as plt
 
-    from ..plot import plot_scene
+    from ..plot import plot_scene, trace_region
     from ..result import RunResult
     from ..scene import Scene
 
@@ -274,15 +281,51 @@ def _worst_plot(store: Store, lab: str, r: Dict[str, Any]) -> Optional[str]:
     final = d.pop("final_scene", None)
     scene = Scene(final if final is not None else sd)
     run = RunResult(d, scene=scene)
-    fig, ax = plt.subplots(figsize=(5.2, 4.6))
+    region = trace_region(scene, run)
+    w, h = region[2] - region[0], region[3] - region[1]
+    width = 5.6
+    height = min(max(width * h / w, 2.8), 7.5) + 0.8
+    detail = _detail_region(scene, run, region, width * 80)
+    fig, axes = plt.subplots(1, 2 if detail else 1, figsize=(width * (1.9 if detail else 1), height), squeeze=False)
     what = f"ratio {r['ratio']:.3g}" if r["ratio"] is not None else (r["reason"] or "not reached")
-    plot_scene(scene, run, ax=ax, title=f"{lab}, n={r['n']} seed {r['seed']}: {what}"[:90])
+    ax = axes[0][0]
+    plot_scene(scene, run, ax=ax, title=f"{lab}, n={r['n']} seed {r['seed']}: {what}"[:90], region=region,
+               legend="below")
     ax.title.set_fontsize(8)
-    leg = ax.get_legend()
-    if leg is not None:
-        for t in leg.get_texts():
-            t.set_fontsize(7)
+    if detail:
+        ax2 = axes[0][1]
+        plot_scene(scene, run, ax=ax2, title="close up: the end of the trace", region=detail)
+        ax2.title.set_fontsize(8)
+        if ax2.get_legend() is not None:
+            ax2.get_legend().remove()
+        from matplotlib.patches import Rectangle
+
+        ax.add_patch(Rectangle((detail[0], detail[1]), detail[2] - detail[0], detail[3] - detail[1], fill=False,
+                               ec="#d62728", lw=1.0, ls="-", zorder=8))
     return _png(fig)
+
+
+def _detail_region(scene: Any, run: Any, region: Tuple[float, float, float, float], px: float
+                   ) -> Optional[Tuple[float, float, float, float]]:
+    """A close-up window at the trace's end when the median obstacle in ``region`` would be
+    under 3 pixels across at ``px`` pixels for the region's width; else None."""
+    sizes = []
+    for kind, pts in scene.outlines():
+        if kind == "segment" or not pts:
+            continue
+        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+        if max(xs) < region[0] or min(xs) > region[2] or max(ys) < region[1] or min(ys) > region[3]:
+            continue
+        sizes.append(min(max(xs) - min(xs), max(ys) - min(ys)))
+    if not sizes or not len(run.trace):
+        return None
+    med = statistics.median(sizes)
+    scale = px / (region[2] - region[0])
+    if med * scale >= 3:
+        return None
+    half = 20 * med  # about 40 obstacle widths across
+    x, y = (float(v) for v in run.trace[-1])
+    return x - half, y - half, x + half, y + half
 
 
 # -- output -------------------------------------------------------------------------------------
