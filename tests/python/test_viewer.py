@@ -95,3 +95,25 @@ def test_report_links_each_worst_run_to_its_viewer_page(tmp_path):
     assert figures >= 4 and len(links) == figures  # every worst-run drawing links to its run
     ids = [e["id"] for e in page_data(page.read_text())["runs"]]
     assert sorted(ids) == sorted({int(i) for i in links})
+
+
+def test_report_tables_sort_and_filter_in_the_page(tmp_path):
+    db = small_store(str(tmp_path / "r.sqlite"))
+    out = tmp_path / "report.html"
+    assert main(["report", db, "-o", str(out)]) == 0
+    text = out.read_text()
+    assert text.count('<table class="sortable">') >= 3 and text.count('class="tfilter"') >= 3
+    assert "table.sortable" in text  # the inline script
+    assert set(re.findall(r"https?://[^\s\"'<>)]+", text)) <= {"http://www.w3.org/2000/svg"}
+    assert all(src.startswith("data:image/png;base64,") for src in re.findall(r'src="([^"]*)"', text))
+
+
+def test_report_progress_counts_every_picture(tmp_path):
+    from mapless.bench.report import build, plot_count
+    from mapless.bench.store import Store
+
+    db = small_store(str(tmp_path / "r.sqlite"))
+    seen = []
+    with Store(db, readonly=True) as st:
+        build(st, "html", progress=seen.append)
+        assert len(seen) == plot_count(st) == 2 * 2 + 2 * 2  # two families: growth + box, two worst runs each

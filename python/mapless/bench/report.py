@@ -336,15 +336,57 @@ def _md_table(head: List[str], body: List[List[str]]) -> str:
 
 
 def _html_table(head: List[str], body: List[List[str]]) -> str:
-    h = "".join(f"<th>{html.escape(c)}</th>" for c in head)
+    h = "".join(f'<th title="click to sort">{html.escape(c)}</th>' for c in head)
     rows = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in body)
-    return f"<table><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table>"
+    return (f'<div class="tbl"><input class="tfilter" type="search" placeholder="filter rows…">'
+            f'<table class="sortable"><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table></div>')
+
+
+#: The report's only script: click a column head to sort (numbers as numbers, "–" last), type in
+#: the box above a table to keep the rows that contain the text. No external file.
+TABLE_JS = """
+(function () {
+  function key(td) {
+    var t = td.textContent.trim(), m = /^[-+]?(\\d+\\.?\\d*|\\.\\d+)(e[-+]?\\d+)?/i.exec(t);
+    return m ? [0, parseFloat(m[0]), t] : [t === "–" || t === "" ? 2 : 1, 0, t.toLowerCase()];
+  }
+  function cmp(a, b) { return a[0] - b[0] || a[1] - b[1] || (a[2] < b[2] ? -1 : a[2] > b[2] ? 1 : 0); }
+  document.querySelectorAll("table.sortable").forEach(function (table) {
+    var ths = table.tHead.rows[0].cells;
+    Array.prototype.forEach.call(ths, function (th, col) {
+      th.addEventListener("click", function () {
+        var dir = th.getAttribute("data-dir") === "asc" ? -1 : 1;
+        Array.prototype.forEach.call(ths, function (o) { o.removeAttribute("data-dir"); });
+        th.setAttribute("data-dir", dir === 1 ? "asc" : "desc");
+        var body = table.tBodies[0], rows = Array.prototype.slice.call(body.rows);
+        rows.sort(function (r1, r2) { return dir * cmp(key(r1.cells[col]), key(r2.cells[col])); });
+        rows.forEach(function (r) { body.appendChild(r); });
+      });
+    });
+    var box = table.parentNode.querySelector("input.tfilter");
+    if (box) box.addEventListener("input", function () {
+      var q = box.value.toLowerCase();
+      Array.prototype.forEach.call(table.tBodies[0].rows, function (r) {
+        r.style.display = r.textContent.toLowerCase().indexOf(q) >= 0 ? "" : "none";
+      });
+    });
+  });
+})();
+"""
+
+
+def plot_count(store: Store) -> int:
+    """How many pictures an HTML report of ``store`` draws (for its progress bar)."""
+    data = collect(store)
+    return sum((2 if fam != "scene files" else 0) + len(cells) for fam, cells in data["families"].items())
 
 
 def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer: Optional[str] = None,
-          worst_ids: Optional[List[int]] = None) -> str:
+          worst_ids: Optional[List[int]] = None, progress: Optional[Callable[[str], None]] = None) -> str:
     """The report's text. With ``viewer`` (a page's file name), each worst run links to
-    ``viewer#run=ID``; the ids linked are appended to ``worst_ids``."""
+    ``viewer#run=ID``; the ids linked are appended to ``worst_ids``. ``progress(what)`` is
+    called after each picture drawn (:func:`plot_count` of them)."""
+    tick = progress or (lambda what: None)
     import matplotlib
 
     plots = (fmt == "html") if plots is None else plots
@@ -376,7 +418,9 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer:
               _html_table(head, body)]
         if plots and fam != "scene files":
             g = _growth_plot(fam, cells, fits, problem)
+            tick(f"{fam}: growth")
             b = _box_plot(fam, cells)
+            tick(f"{fam}: box plot")
             imgs = [x for x in (g, b) if x]
             if imgs:
                 ht.append('<div class="plots">' + "".join(
@@ -387,6 +431,7 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer:
                 w = _worst(cells[lab])
                 if w is not None:
                     png = _worst_plot(store, lab, w)
+                    tick(f"{fam}: worst run of {lab}")
                     if png:
                         link = ""
                         if viewer:
@@ -410,7 +455,9 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer:
     css = ("body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
            "table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 8px;"
            "text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}"
-           ".plots{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}figcaption{font-size:12px;color:#555}")
+           ".plots{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}figcaption{font-size:12px;color:#555}"
+           "table.sortable th{cursor:pointer;user-select:none}th[data-dir=asc]:after{content:' ▲'}"
+           "th[data-dir=desc]:after{content:' ▼'}input.tfilter{font-size:12px;margin-top:.6em;width:16em}")
     parts = [f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{title}</title><style>{css}</style></head><body>",
              f"<h1>{title}</h1><p>{total} runs in {len(exps)} experiment{'s' if len(exps) != 1 else ''}. "
              "Ratio = walked / d(S) over runs that reached the target; d(S) is the exact offline optimum.</p>",
@@ -420,6 +467,7 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer:
              "dashed on each plot for its shape, scaled to the data at the smallest n.</p>",
              _html_table(fit_head, fit_body) if fit_body else "<p>(no family runs)</p>"]
     parts += [h for _, h in fam_sections]
+    parts.append(f"<script>{TABLE_JS}</script>")
     parts.append("</body></html>")
     return "\n".join(parts)
 
@@ -432,20 +480,39 @@ def viewer_path(out: str) -> str:
     return stem + "-runs.html"
 
 
-def write_report(store: Store, out: str, fmt: str = "html") -> None:
+def write_report(store: Store, out: str, fmt: str = "html", progress: Optional[bool] = None) -> None:
     """Write the report; an HTML report also gets its worst runs in a viewer page beside it
-    (:func:`viewer_path`), each figure linking to its run there."""
+    (:func:`viewer_path`), each figure linking to its run there. A progress bar on stderr
+    counts the pictures drawn (``progress``: default when stderr is a terminal)."""
     import os
+    import sys
 
     from ..viewer import store_page, write_page
 
     page = viewer_path(out) if fmt == "html" else None
     ids: List[int] = []
-    text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids)
+    show = (sys.stderr.isatty() if progress is None else progress) and fmt == "html"
+    if show:
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        with Progress(TextColumn("[bold]report"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TextColumn("{task.fields[what]}"), console=Console(file=sys.stderr, stderr=True),
+                      transient=True) as bar:
+            task = bar.add_task("report", total=plot_count(store) + (1 if page else 0), what="")
+            text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids,
+                         progress=lambda what: bar.update(task, advance=1, what=what))
+            if page and ids:
+                viewer_text = store_page(store.path, ids, title="mapless: the worst run of each cell")
+                bar.update(task, advance=1, what="viewer page")
+    else:
+        text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids)
+        if page and ids:
+            viewer_text = store_page(store.path, ids, title="mapless: the worst run of each cell")
     d = os.path.dirname(out)
     if d:
         os.makedirs(d, exist_ok=True)
     with open(out, "w", encoding="utf-8") as f:
         f.write(text)
     if page and ids:
-        write_page(page, store_page(store.path, ids, title="mapless: the worst run of each cell"))
+        write_page(page, viewer_text)

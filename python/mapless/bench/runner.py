@@ -10,6 +10,7 @@ import time
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, TextIO
 
+from .eta import EtaModel, format_seconds
 from .executors import make_executor
 from .spec import Spec, label
 from .store import Store
@@ -38,8 +39,7 @@ class BenchResult:
 
 
 def _progress(console: Any, total: int, enabled: bool):
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, ProgressColumn, TextColumn,
-                               TimeElapsedColumn, TimeRemainingColumn)
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
     from rich.text import Text
 
     class RateColumn(ProgressColumn):
@@ -48,7 +48,7 @@ def _progress(console: Any, total: int, enabled: bool):
             return Text(f"{speed:.1f} runs/s" if speed else "- runs/s", style="progress.data.speed")
 
     return Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), RateColumn(),
-                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), console=console,
+                    TimeElapsedColumn(), TextColumn("ETA {task.fields[eta]}"), console=console,
                     disable=not enabled, transient=False)
 
 
@@ -88,14 +88,18 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
             t0 = time.time()
             ran = errors = 0
             show = console.is_terminal if progress is None else progress
+            eta = EtaModel(todo)  # learns each cell's cost as runs finish (bench/eta.py)
+            by_key = {t["key"]: t for t in todo}
             with _progress(console, len(todo), show) as bar:
-                task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo))
+                task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo), eta=format_seconds(None))
                 for row in executor.run(todo):
                     store.add_run(exp_id, row)
                     ran += 1
                     if row["reason"].startswith("error:"):
                         errors += 1
-                    bar.advance(task)
+                    if row.get("key") in by_key:
+                        eta.done(by_key[row["key"]], row.get("wall_seconds"))
+                    bar.update(task, advance=1, eta=format_seconds(eta.seconds_left(time.time() - t0)))
             store.end_experiment(exp_id)
             seconds = time.time() - t0
         finally:
