@@ -20,7 +20,7 @@ from typing import Any, List, Optional
 from .errors import ConfigError
 from .replay import Timeline
 from .result import RunResult
-from .scene import PathLike, Scene, wall_line
+from .scene import PathLike, Scene
 
 __all__ = ["animate", "FORMATS", "ffmpeg_path"]
 
@@ -118,6 +118,8 @@ def _figure(tl: Timeline, frames: int, hold: int, show_hidden: bool, width: floa
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch, Rectangle
 
+    from .plot import draw_target
+
     scene, run = tl.scene, tl.run
     d = scene.to_dict()
     x0, y0, x1, y1 = scene.extent()
@@ -151,14 +153,7 @@ def _figure(tl: Timeline, frames: int, hold: int, show_hidden: bool, width: floa
     ax.add_collection(known_polys)
     ax.add_collection(known_segs)
     handles.append(Patch(fc="#9aa0a6", ec="#e08000", label="known (revealed) obstacle"))
-    t = d["target"]
-    if t["kind"] == "wall":
-        seg = wall_line(t, box)
-        if seg:
-            (ax_, ay), (bx, by) = seg
-            handles += ax.plot([ax_, bx], [ay, by], color="#d62728", lw=2, ls="--", label="target wall", zorder=3)
-    else:
-        handles += ax.plot(*t["at"][:2], marker="*", ms=14, color="#d62728", ls="none", label="target", zorder=5)
+    handles += draw_target(ax, d["target"], box)
     handles += ax.plot(*d["start"][:2], marker="o", ms=8, color="#2ca02c", ls="none", label="start", zorder=5)
     (trace_line,) = ax.plot([], [], color="#1f77b4", lw=1.6, label="trace", zorder=4)
     (contacts,) = ax.plot([], [], marker="o", ms=4, mfc="white", mec="#9467bd", mew=1.2, ls="none",

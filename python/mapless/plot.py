@@ -74,14 +74,7 @@ def plot_scene(
     span = max(x1 - x0, y1 - y0, 1e-9)
     pad = 0.06 * span
     box = tuple(region) if region is not None else (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
-    t = d["target"]
-    if t["kind"] == "wall":
-        seg = wall_line(t, box)
-        if seg:
-            (ax_, ay), (bx, by) = seg
-            handles += ax.plot([ax_, bx], [ay, by], color="#d62728", lw=2, ls="--", label="target wall", zorder=3)
-    else:
-        handles += ax.plot(*t["at"][:2], marker="*", ms=14, color="#d62728", ls="none", label="target", zorder=5)
+    handles += draw_target(ax, d["target"], box)
     if optimum_path is not None and len(optimum_path):
         xs = [float(p[0]) for p in optimum_path]
         ys = [float(p[1]) for p in optimum_path]
@@ -113,6 +106,17 @@ def plot_scene(
         ax.legend(handles=handles, loc="best", fontsize=8, framealpha=0.8)
     declutter_ticks(ax)
     return ax
+
+
+def draw_target(ax: "Axes", target: Any, box: Sequence[float]) -> List[Any]:
+    """The target (a red star, or a wall's dashed line across ``box``); its legend handles."""
+    if target["kind"] == "wall":
+        seg = wall_line(target, tuple(box))  # type: ignore[arg-type]
+        if not seg:
+            return []
+        (ax_, ay), (bx, by) = seg
+        return ax.plot([ax_, bx], [ay, by], color="#d62728", lw=2, ls="--", label="target wall", zorder=3)
+    return ax.plot(*target["at"][:2], marker="*", ms=14, color="#d62728", ls="none", label="target", zorder=5)
 
 
 def _direction_arrows(ax: "Axes", trace: Any, box: Sequence[float], count: int = 6) -> None:
