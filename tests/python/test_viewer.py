@@ -117,3 +117,13 @@ def test_report_progress_counts_every_picture(tmp_path):
     with Store(db, readonly=True) as st:
         build(st, "html", progress=seen.append)
         assert len(seen) == plot_count(st) == 2 * 2 + 2 * 2  # two families: growth + box, two worst runs each
+
+
+def test_view_of_a_sqlite_file_that_is_not_a_store(tmp_path, capsys):
+    import sqlite3
+
+    other = tmp_path / "other.sqlite"
+    sqlite3.connect(str(other)).execute("CREATE TABLE t (x)").connection.commit()
+    assert main(["view", str(other), "-o", str(tmp_path / "p.html")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "not a mapless results database" in err and "Traceback" not in err
