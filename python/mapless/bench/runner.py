@@ -10,11 +10,11 @@ import time
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, TextIO
 
+from ..experiments.executors import make_executor
 from .eta import EtaModel, format_seconds
-from .executors import make_executor
 from .spec import Spec, label
 from .store import Store
-from .worker import git_commit
+from ..experiments.worker import git_commit
 
 __all__ = ["BenchError", "BenchResult", "run_bench", "summary_rows"]
 
@@ -56,7 +56,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
               progress: Optional[bool] = None, out: Optional[TextIO] = None, err: Optional[TextIO] = None,
               limit: Optional[int] = None, dask_timeout: float = 30.0, executor: Any = None) -> BenchResult:
     """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests);
-    ``executor`` (an :class:`~mapless.bench.executors.Executor`, closed here) overrides
+    ``executor`` (an :class:`~mapless.experiments.executors.Executor`, closed here) overrides
     ``jobs``/``dask``."""
     from rich.console import Console
 

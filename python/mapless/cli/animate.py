@@ -1,11 +1,12 @@
-"""Subcommand ``mapless animate``: a run played back as a GIF or an mp4 (registered in cli.py)."""
+"""Subcommand ``mapless animate``: a run played back as a GIF or an mp4 (registered in mapless.cli)."""
 
 from __future__ import annotations
 
 import argparse
 
-from .cli import CliError, command, load_run, load_scene
-from .errors import MaplessError
+from . import command
+from .common import CliError, load_run, load_scene
+from ..errors import MaplessError
 
 
 def _animate_args(p: argparse.ArgumentParser) -> None:
@@ -20,7 +21,7 @@ def _animate_args(p: argparse.ArgumentParser) -> None:
 
 @command("animate", "play a run back: the trace grows, obstacles appear when revealed (.gif, .mp4)", _animate_args)
 def cmd_animate(args: argparse.Namespace) -> int:
-    from .animate import _check_out, animate
+    from ..animate import _check_out, animate
 
     if args.frames < 1 or args.fps < 1:
         raise CliError("--frames/--fps", "must be at least 1")

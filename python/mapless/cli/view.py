@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 
-from .cli import CliError, command, load_run, load_scene
-from .errors import MaplessError
+from . import command
+from .common import CliError, load_run, load_scene
+from ..errors import MaplessError
 
 
 def is_sqlite(path: str) -> bool:
@@ -26,7 +27,7 @@ def _view_args(p: argparse.ArgumentParser) -> None:
 
 @command("view", "one self-contained HTML page to watch a run, or pick runs of a store", _view_args)
 def cmd_view(args: argparse.Namespace) -> int:
-    from .viewer import run_page, store_page, write_page
+    from ..viewer import run_page, store_page, write_page
 
     try:
         if is_sqlite(args.input):
@@ -45,7 +46,7 @@ def cmd_view(args: argparse.Namespace) -> int:
     except Exception as e:  # a damaged store
         import sqlite3
 
-        from .bench.store import StoreError
+        from ..bench.store import StoreError
 
         if isinstance(e, (sqlite3.Error, StoreError)):
             raise CliError(args.input, f"cannot read the store ({e})") from None
