@@ -36,11 +36,12 @@ def test_api_reference_builds(tmp_path):
 
     # every public module (mapless's __all__ lists names, so pdoc would not walk them itself)
     mods = ["mapless"] + [m.name for m in pkgutil.walk_packages(mapless.__path__, "mapless.")
-                          if not any(part.startswith("_") for part in m.name.split("."))
-                          and m.name.split(".", 1)[1] not in mapless.__all__]  # those pdoc adds itself
+                          if not any(part.startswith("_") for part in m.name.split("."))]
     assert len(mods) > 15
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # pdoc reports a module it cannot import as a warning
+        # but a module listed here that a package's __all__ also names is only documented once
+        warnings.filterwarnings("ignore", message="The module specification .* but a module with this name has already")
         pdoc.pdoc(*mods, output_directory=tmp_path)
     for mod in ("mapless", "mapless/viewer", "mapless/replay", "mapless/animate", "mapless/interop", "mapless/scene"):
         assert (tmp_path / f"{mod}.html").stat().st_size > 1000, mod
