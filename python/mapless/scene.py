@@ -155,7 +155,26 @@ class Scene:
     def touching(self) -> str:
         return str(self._d.get("touching", "squeeze"))
 
+    def distance(self) -> float:
+        """The paper's n: the distance from the start to the target (a point), or to the target
+        wall's line or plane. The obstacle count is ``len(scene)``.
+
+        >>> Scene.from_dict({"format": "mapless/scene@1", "start": [0, 0], "obstacles": [],
+        ...                  "target": {"kind": "wall", "point": [7, 3], "normal": [2, 0]}}).distance()
+        7.0
+        """
+        import math
+
+        s = [float(v) for v in self._d["start"]]
+        t = self._d["target"]
+        if t["kind"] == "wall":
+            p = [float(v) for v in t["point"]]
+            nrm = [float(v) for v in t["normal"]]
+            return abs(sum((a - b) * c for a, b, c in zip(s, p, nrm))) / math.sqrt(sum(c * c for c in nrm))
+        return math.dist(s, [float(v) for v in t["at"]])
+
     def __len__(self) -> int:
+        """The number of obstacles."""
         return len(self._d["obstacles"])
 
     def __eq__(self, other: object) -> bool:

@@ -60,7 +60,7 @@ SMALL = textwrap.dedent(f"""
 SMALL_RUNS = (6 + 3 + 2) * 4
 
 COMPARED = ["key", "strategy", "params", "sensor", "family", "family_params", "scene", "scene_hash", "n",
-            "n_obstacles", "seed", "budget", "walked", "optimum", "optimum_kind", "ratio", "spl", "reached", "reason",
+            "obstacles", "seed", "budget", "walked", "optimum", "optimum_kind", "ratio", "spl", "reached", "reason",
             "contacts", "motions", "version"]
 
 

@@ -69,7 +69,7 @@ def test_run_prints_one_summary_line_and_writes_run_file(tmp_path):
 def test_run_params_and_budget(tmp_path):
     out = tmp_path / "r.json"
     r = run_cli("run", WALL, "-s", "bug2", "--param", "turn=right", "--max-motions", "2", "--no-optimum", "-o", out)
-    assert r.code == 0, r.err
+    assert r.code == 1, r.err  # not reached: exit code 1, the result still written
     d = json.loads(out.read_text())
     assert d["params"] == {"turn": "right"}
     assert d["reached"] is False and d["reason"].startswith("budget")
@@ -203,3 +203,29 @@ def test_cli_table_is_extensible():
         assert cli.main(["hello-test", "you"]) == 0
     finally:
         del cli.COMMANDS["hello-test"]
+
+
+def test_exit_codes_reached_not_reached_bad_input(tmp_path):
+    """0 reached, 1 not reached or unreachable (the file still written), 2 bad input; --help says so."""
+    assert run_cli("run", "examples/scenes/room.json", "-s", "bug2").code == 0
+    out = tmp_path / "u.json"
+    r = run_cli("run", "examples/scenes/unreachable.json", "-s", "bug2", "-o", out)
+    assert r.code == 1 and json.loads(out.read_text())["reached"] is False and "unreachable" in r.out
+    assert run_cli("run", "examples/scenes/room.json", "-s", "greedy", "-p", "max_hits=0").code == 2
+    assert run_cli("run", "examples/scenes/room.json", "-s", "nope").code == 2
+    h = run_cli("--help")
+    assert "exit codes:" in h.out and "1  run, adversary: not reached" in h.out
+
+
+def test_every_command_with_parameters_takes_p():
+    from mapless.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    with_params = []
+    for name, p in sub.choices.items():
+        for a in p._actions:
+            if "--param" in a.option_strings:
+                assert "-p" in a.option_strings, name
+                with_params.append(name)
+    assert {"run", "gen", "adversary", "experiment"} <= set(with_params)

@@ -82,6 +82,9 @@ def _problem(store: Store, rows: List[Dict[str, Any]]) -> Optional[str]:
     return None
 
 
+SCENE_FILES_N = "Scene files: n is the distance from start to target (the paper's n), measured on each scene."
+
+
 def _cell_table(cells: Dict[str, List[Dict[str, Any]]]) -> Tuple[List[str], List[List[str]], Dict[str, Any]]:
     head = ["strategy", "n", "runs", "reached", "median ratio", "p90 ratio", "worst ratio", "mean SPL", "CPU ms"]
     body: List[List[str]] = []
@@ -389,10 +392,10 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer:
             for lab in sorted(cells):
                 f = fits.get(lab)
                 fit_body.append([fam, lab, _fit_text(f), str(f["points"]) if f else "0", theorem])
-        md = [f"### {fam}", "", (f"Problem: {problem}; {theorem}." if problem else "Scene files: n is the number of obstacles."), "",
+        md = [f"### {fam}", "", (f"Problem: {problem}; {theorem}." if problem else SCENE_FILES_N), "",
               _md_table(head, body), ""]
         ht = [f"<h2>{html.escape(fam)}</h2>",
-              f"<p>{html.escape(f'Problem: {problem}; {theorem}.' if problem else 'Scene files: n is the number of obstacles.')}</p>",
+              f"<p>{html.escape(f'Problem: {problem}; {theorem}.' if problem else SCENE_FILES_N)}</p>",
               _html_table(head, body)]
         if plots and fam != "scene files":
             g = _growth_plot(fam, cells, fits, problem)

@@ -349,7 +349,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
                     fam_entries.append((fname, combo, n, seed, budgets, at, fsens))
 
     # scene files
-    scene_entries: List[Tuple[str, str, int, int, List[Optional[Dict[str, Any]]]]] = []
+    scene_entries: List[Tuple[str, str, float, int, List[Optional[Dict[str, Any]]]]] = []
     raw_scenes = d.get("scenes", [])
     if not isinstance(raw_scenes, list):
         raise SpecError("scenes", f"expected an array of tables ([[scenes]]), got {_j(raw_scenes)}")
@@ -389,7 +389,7 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
             rel = os.path.relpath(fpath, base) if not os.path.isabs(p) else fpath
             sjson = sc.to_json(indent=None)
             for seed in seeds:
-                scene_entries.append((rel, sjson, len(sc), seed, budgets))
+                scene_entries.append((rel, sjson, sc.distance(), seed, budgets))  # n: the paper's distance
 
     for i, (sname, _, _, only) in enumerate(strats):
         if only:

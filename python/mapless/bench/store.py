@@ -25,8 +25,11 @@ Schema (``PRAGMA user_version = 1``)::
       family_params TEXT              JSON object, NULL for a scene file
       scene         TEXT              the scene file (relative to the spec) or the generated name
       scene_hash    TEXT              -> scenes.hash
-      n             INTEGER           the family's n; for a scene file, its number of obstacles
-      n_obstacles   INTEGER           obstacles in the scene
+      n             REAL              the paper's n, the distance from start to target: the family's n;
+                                      for a scene file, measured on it (Scene.distance)
+      obstacles     INTEGER           how many obstacles the scene has (was n_obstacles; a store
+                                      written before is renamed when opened for writing, and read
+                                      as it is)
       seed          INTEGER           seeds the generator and the strategy's rng
       budget        TEXT              JSON {max_distance, max_motions} or NULL (the core's default)
       walked        REAL              distance walked (NULL if the run errored)
@@ -101,8 +104,8 @@ CREATE TABLE IF NOT EXISTS runs (
     family_params TEXT,
     scene TEXT,
     scene_hash TEXT REFERENCES scenes(hash),
-    n INTEGER NOT NULL,
-    n_obstacles INTEGER,
+    n REAL NOT NULL,
+    obstacles INTEGER,
     seed INTEGER NOT NULL,
     budget TEXT,
     walked REAL,
@@ -129,7 +132,7 @@ CREATE INDEX IF NOT EXISTS runs_experiment ON runs(experiment_id);
 
 #: Columns of ``runs`` filled from a worker's row (besides experiment_id, finished, run).
 RUN_COLUMNS = ["key", "strategy", "params", "sensor", "family", "family_params", "scene", "scene_hash", "n",
-               "n_obstacles", "seed", "budget", "walked", "optimum", "optimum_kind", "ratio", "spl", "reached",
+               "obstacles", "seed", "budget", "walked", "optimum", "optimum_kind", "ratio", "spl", "reached",
                "reason", "contacts", "motions", "cpu_seconds", "optimum_seconds", "wall_seconds", "version",
                "git_commit", "worker"]
 
@@ -167,6 +170,8 @@ class Store:
             if not readonly:
                 if uv not in (0, SCHEMA_VERSION):
                     raise StoreError(f"schema version {uv}, this mapless reads {SCHEMA_VERSION}")
+                if "n_obstacles" in self._run_columns():  # written before the rename
+                    self.conn.execute("ALTER TABLE runs RENAME COLUMN n_obstacles TO obstacles")
                 self.conn.executescript(SCHEMA)
                 self.conn.execute(f"PRAGMA user_version={SCHEMA_VERSION}")
             else:
@@ -176,6 +181,9 @@ class Store:
         except sqlite3.DatabaseError as e:
             self.conn.close()
             raise StoreError(f"not a mapless results database ({e})") from None
+
+    def _run_columns(self) -> Set[str]:
+        return {r[1] for r in self.conn.execute("PRAGMA table_info(runs)")}
 
     def close(self) -> None:
         self.conn.close()
@@ -254,7 +262,14 @@ class Store:
     def rows(self, columns: Optional[List[str]] = None, where: str = "", args: Iterable[Any] = ()) -> Iterator[Dict[str, Any]]:
         """Rows of ``runs`` (no blob unless asked), joined with the experiment's name."""
         columns = columns or [c for c in EXPORT_COLUMNS]
-        sel = ", ".join("e.name AS experiment" if c == "experiment" else f"r.{c}" for c in columns)
+        old = "obstacles" in columns and "n_obstacles" in self._run_columns()  # a store read as it was written
+
+        def col(c: str) -> str:
+            if c == "experiment":
+                return "e.name AS experiment"
+            return "r.n_obstacles AS obstacles" if (c == "obstacles" and old) else f"r.{c}"
+
+        sel = ", ".join(col(c) for c in columns)
         q = f"SELECT {sel} FROM runs r JOIN experiments e ON e.id = r.experiment_id {where} ORDER BY r.id"
         for r in self.conn.execute(q, tuple(args)):
             yield dict(r)
@@ -290,7 +305,7 @@ class Store:
         except ImportError:
             raise StoreError("--parquet needs pyarrow: pip install 'mapless[parquet]' (or pip install pyarrow)") from None
         rows = list(self.rows())
-        types = {"id": pa.int64(), "experiment_id": pa.int64(), "n": pa.int64(), "n_obstacles": pa.int64(),
+        types = {"id": pa.int64(), "experiment_id": pa.int64(), "n": pa.float64(), "obstacles": pa.int64(),
                  "seed": pa.uint64(), "reached": pa.bool_(), "contacts": pa.int64(), "motions": pa.int64()}
         for c in ("walked", "optimum", "ratio", "spl", "cpu_seconds", "optimum_seconds", "wall_seconds"):
             types[c] = pa.float64()

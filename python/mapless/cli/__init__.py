@@ -67,6 +67,14 @@ COMMAND_MODULES: List[str] = [
 ]
 
 
+#: What `mapless --help` says about exit codes (README's "Exit codes" says the same).
+EXIT_CODES = """exit codes:
+  0  done; for run and adversary: the target was reached
+  1  run, adversary: not reached (or unreachable; the result is still written);
+     bench: some runs raised errors; experiment: some runs failed
+  2  bad input: a bad file, option or parameter (one line on stderr naming it)"""
+
+
 def command(name: str, help: str, configure: Optional[Callable[[argparse.ArgumentParser], None]] = None):
     """Register ``fn(args) -> exit code`` as subcommand ``name``."""
 
@@ -93,7 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
     for module in COMMAND_MODULES:
         importlib.import_module(module)
 
-    parser = _Parser(prog="mapless", description="Navigation in unfamiliar geometric terrain.")
+    parser = _Parser(prog="mapless", description="Navigation in unfamiliar geometric terrain.", epilog=EXIT_CODES,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"mapless {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for c in COMMANDS.values():

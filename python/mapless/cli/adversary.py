@@ -16,7 +16,7 @@ def _adversary_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--n", required=True, type=float, help="the paper's n (py-wall: the wall at x = n)")
     p.add_argument("--strategy", default="wall-sweep")
     p.add_argument("--sensor", default="tactile", choices=["tactile", "vision"])
-    p.add_argument("--param", action="append", default=[], metavar="K=V", help="a strategy parameter")
+    p.add_argument("--param", "-p", action="append", default=[], metavar="K=V", help="a strategy parameter")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--scene-out", metavar="SCENE.json", help="the committed scene (replay: mapless run SCENE.json --strategy STRATEGY)")
     p.add_argument("-o", "--out", metavar="RUN.json", help="the run result (mapless/run@1, with final_scene)")

@@ -21,7 +21,7 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--per-octave", type=int, default=1, help="points per doubling of n for a range")
     p.add_argument("--seeds", type=int, default=5, help="scenes per n (adversaries: one run per n)")
     p.add_argument("--sensor", default="tactile", choices=["tactile", "vision"])
-    p.add_argument("--param", action="append", default=[], metavar="K=V", help="a strategy parameter")
+    p.add_argument("--param", "-p", action="append", default=[], metavar="K=V", help="a strategy parameter")
     p.add_argument("--family-param", action="append", default=[], metavar="K=V", help="a family parameter")
     p.add_argument("--level", type=float, default=0.95, help="confidence level of the exponent's interval")
     p.add_argument("--versus", action="append", default=[], metavar="NAME[:K=V,...]",

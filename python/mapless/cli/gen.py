@@ -13,7 +13,7 @@ def _gen_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("family", help="a scene family (see `mapless families`)")
     p.add_argument("--n", type=float, required=True, help="the paper's n: the distance from start to target")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--param", action="append", default=[], metavar="K=V", help="a family parameter")
+    p.add_argument("--param", "-p", action="append", default=[], metavar="K=V", help="a family parameter")
     p.add_argument("-o", "--out", required=True, help="the scene file to write")
 
 

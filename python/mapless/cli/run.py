@@ -9,7 +9,7 @@ import os
 from typing import Any, Dict, List
 
 from . import command
-from .common import EXIT_OK, CliError, do_run, load_run, load_scene, optimum_path, parse_params, save_plot, write_text
+from .common import EXIT_FAIL, EXIT_OK, CliError, do_run, load_run, load_scene, optimum_path, parse_params, save_plot, write_text
 
 # -- run ------------------------------------------------------------------------------------------
 def _run_args(p: argparse.ArgumentParser) -> None:
@@ -25,7 +25,7 @@ def _run_args(p: argparse.ArgumentParser) -> None:
                    help="do not compute d(S) (no optimum or ratio in the result)")
 
 
-@command("run", "run one strategy on a scene; print one summary line", _run_args)
+@command("run", "run one strategy on a scene; print one summary line (exit 0 reached, 1 not)", _run_args)
 def cmd_run(args: argparse.Namespace) -> int:
     params = parse_params(args.param)
     scene = load_scene(args.scene)
@@ -36,7 +36,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         write_text(args.out, result.to_json() + "\n")
         line += f" -> {args.out}"
     print(line)
-    return EXIT_OK
+    return EXIT_OK if result.reached else EXIT_FAIL  # 1: not reached (or unreachable); the file is written
 
 
 # -- plot -----------------------------------------------------------------------------------------

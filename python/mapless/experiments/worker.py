@@ -104,7 +104,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         "scene": task.get("scene"), "n": task["n"], "seed": task["seed"],
         "budget": json.dumps(task["budget"], sort_keys=True) if task.get("budget") else None,
         "walked": None, "optimum": None, "optimum_kind": None, "ratio": None, "spl": None, "reached": 0,
-        "reason": "", "contacts": None, "motions": None, "n_obstacles": None, "cpu_seconds": None,
+        "reason": "", "contacts": None, "motions": None, "obstacles": None, "cpu_seconds": None,
         "optimum_seconds": None, "version": __version__, "git_commit": git_commit(),
         "worker": f"{socket.gethostname()}:{os.getpid()}", "scene_hash": None, "scene_blob": None, "run_blob": None,
     }
@@ -128,7 +128,7 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         shash = hashlib.sha256(scene_json.encode()).hexdigest()[:24]
         row["scene_hash"] = shash
         row["scene_blob"] = zlib.compress(scene_json.encode(), 6) if task.get("blobs", True) else None
-        row["n_obstacles"] = len(scene.get("obstacles", []))
+        row["obstacles"] = len(scene.get("obstacles", []))
         if row["scene"] is None:
             row["scene"] = scene.get("name") or f"{task['family']}-{task['n']}-{task['seed']}"
         if r is None:
