@@ -13,15 +13,17 @@ cd "$W"
 START=$(date +%s)
 
 say() { printf '%s\n' "$@"; }
+# the temp dir and the checkout as a reader would have them
+disp() { sed "s#$W#~/first30#g; s#$REPO#~/mapless#g"; }
 # step "what to type (shown)" [lines of output to keep]
 step() {
     local cmd="$1" keep="${2:-14}"
     local t0 t1 out rc
     t0=$(date +%s.%N)
-    out="$(bash -c "$cmd" 2>&1)"
+    out="$(bash -c "$cmd" 2>&1 | disp)"
     rc=$?
     t1=$(date +%s.%N)
-    say '```console' "\$ $cmd"
+    say '```console' "\$ $(printf '%s' "$cmd" | disp)"
     if [ "$(printf '%s\n' "$out" | wc -l)" -gt "$keep" ]; then
         printf '%s\n' "$out" | head -n "$keep"
         say "… ($(printf '%s\n' "$out" | wc -l) lines in all)"
@@ -29,7 +31,10 @@ step() {
         printf '%s\n' "$out"
     fi
     say '```'
-    say "*exit code $rc, $(printf '%.1f' "$(echo "$t1 - $t0" | bc)") s*"
+    case "$cmd" in
+        *'echo "exit code'*) say "*$(printf '%.1f' "$(echo "$t1 - $t0" | bc)") s*" ;;
+        *) say "*exit code $rc, $(printf '%.1f' "$(echo "$t1 - $t0" | bc)") s*" ;;
+    esac
     say ""
 }
 
@@ -44,7 +49,8 @@ say "## 1. Install (2 minutes)"
 say ""
 say "The wheel is built once from the checkout (\`maturin build\`; one abi3 wheel serves CPython 3.9"
 say "and newer) and installed with pip into a new virtual environment. The example scenes and the"
-say "default experiment spec are inside it."
+say "default experiment spec are inside it. (The build below reused the checkout's compiled crates;"
+say "from scratch \`maturin build --release\` takes about a minute more on two cores.)"
 say ""
 step "cd $REPO && .venv/bin/maturin build --release --quiet --out $W/dist 2>&1 | tail -1" 3
 step "python3 -m venv venv && venv/bin/pip install --quiet dist/mapless-*.whl && venv/bin/mapless --version" 3
