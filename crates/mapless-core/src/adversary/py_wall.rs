@@ -8,7 +8,8 @@ use crate::geom::{p2, P2};
 use crate::params::Params;
 use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
 use crate::sensor::SensorKind;
-use crate::world::{Adversary, SolidSet};
+use crate::space::SolidSet;
+use crate::world::Adversary;
 use serde_json::Map;
 
 pub fn info() -> AdversaryInfo {

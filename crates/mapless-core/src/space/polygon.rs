@@ -1,0 +1,184 @@
+//! A polygon solid (rect or polygon), counter-clockwise: the interior is on the left of each
+//! edge. Its boundary rules also serve the outside of the bounds ([`super::outside`]), a
+//! clockwise box.
+
+use super::local::{edge_local, wedge_contains, EdgeLocal, Ray, Wedge};
+use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
+use crate::geom::{between, dist_point_segment, line_param, on_segment, orient, orient_i, p2, project_param, Orientation, P2};
+
+/// A view of a closed boundary with its interior on the left.
+#[derive(Clone, Copy)]
+pub(crate) struct Polygon<'a>(pub(crate) &'a [P2]);
+
+impl Polygon<'_> {
+    #[inline]
+    fn n(&self) -> usize {
+        self.0.len()
+    }
+    #[inline]
+    fn v(&self, k: usize) -> P2 {
+        self.0[k % self.0.len()]
+    }
+    #[inline]
+    fn prev(&self, k: usize) -> P2 {
+        self.0[(k + self.0.len() - 1) % self.0.len()]
+    }
+
+    /// [`MotionQuery::stays_out`] for a boundary with the given containment.
+    pub(crate) fn stays_out_with(&self, f: Feature, x: P2, contains: impl Fn(P2) -> bool) -> bool {
+        if let Feature::Edge(k) = f {
+            orient_i(self.v(k), self.v(k + 1), x) <= 0
+        } else {
+            !contains(x)
+        }
+    }
+}
+
+impl MotionQuery for Polygon<'_> {
+    #[inline]
+    fn first_entry(&self, p: P2, q: P2, _seg_side: Option<i32>) -> Option<Entry> {
+        let mut best: Option<Entry> = None;
+        let mut consider = |b: Entry| {
+            if best.map_or(true, |c| b.t < c.t) {
+                best = Some(b);
+            }
+        };
+        let v = self.0;
+        let n = v.len();
+        let mut prev = v[n - 1];
+        for k in 0..n {
+            let (a, b) = (v[k], if k + 1 < n { v[k + 1] } else { v[0] });
+            let oa = orient_i(p, q, a);
+            let ob = orient_i(p, q, b);
+            if oa * ob < 0 {
+                let sp = orient_i(a, b, p);
+                let sq = orient_i(a, b, q);
+                if sp < 0 && sq > 0 {
+                    let t = line_param(p, q, a, b).clamp(0.0, 1.0);
+                    consider(Entry { t, feature: Feature::Edge(k), exact: axis_parallel_contact(p, q, a, b, t) });
+                } else if sp == 0 && sq > 0 {
+                    consider(Entry { t: 0.0, feature: Feature::Edge(k), exact: Some(p) });
+                }
+            }
+            // Vertex k on the motion, before q.
+            if oa == 0 && between(p, q, a) && a != q && wedge_contains(prev, a, b, q) {
+                let t = project_param(p, q, a);
+                consider(Entry { t, feature: Feature::Vertex(k), exact: Some(a) });
+            }
+            prev = a;
+        }
+        best
+    }
+    #[inline]
+    fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
+        self.stays_out_with(f, x, |c| self.contains_strictly(c))
+    }
+}
+
+impl LocalQuery for Polygon<'_> {
+    fn rays_at(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
+        let n = self.n();
+        let mut found = false;
+        for k in 0..n {
+            match edge_local(self.v(k), self.v(k + 1), || self.prev(k), x) {
+                Some(EdgeLocal::Vertex { next, prev }) => Ray::vertex(si, x, next, prev, rays, wedges),
+                Some(EdgeLocal::Interior { a, b }) => Ray::edge(si, a, b, rays, wedges),
+                None => continue,
+            }
+            found = true;
+        }
+        if found {
+            return;
+        }
+        // The hint serves a rounded point a hair off its edge, nothing farther.
+        let near_hint = |k: usize, b: usize| dist_point_segment(self.v(k), self.v(b), x) <= 1e-9 * x.mag();
+        match hint {
+            Some(Feature::Edge(k)) if near_hint(k, k + 1) => Ray::edge(si, self.v(k), self.v(k + 1), rays, wedges),
+            Some(Feature::Vertex(k)) if self.v(k).dist(x) <= 1e-9 * x.mag() => {
+                Ray::vertex(si, self.v(k), self.v(k + 1), self.prev(k), rays, wedges)
+            }
+            _ => {}
+        }
+    }
+    fn feature_at(&self, x: P2) -> Feature {
+        for (k, &v) in self.0.iter().enumerate() {
+            if v == x {
+                return Feature::Vertex(k);
+            }
+        }
+        for k in 0..self.n() {
+            if on_segment(self.v(k), self.v(k + 1), x) {
+                return Feature::Edge(k);
+            }
+        }
+        // A rounded point: the nearest edge.
+        let mut best = (f64::INFINITY, 0);
+        for k in 0..self.n() {
+            let d = dist_point_segment(self.v(k), self.v(k + 1), x);
+            if d < best.0 {
+                best = (d, k);
+            }
+        }
+        Feature::Edge(best.1)
+    }
+    fn tangent(&self, f: Feature) -> (P2, bool) {
+        match f {
+            Feature::Edge(k) => (self.v(k + 1).sub(self.v(k)).unit(), false),
+            Feature::Vertex(k) => {
+                let turn = orient(self.prev(k), self.v(k), self.v(k + 1)) != Orientation::Collinear;
+                (self.v(k + 1).sub(self.v(k)).unit(), turn)
+            }
+        }
+    }
+}
+
+impl PointQuery for Polygon<'_> {
+    #[inline]
+    fn contains_strictly(&self, c: P2) -> bool {
+        crate::geom::point_in_polygon(self.0, c) == Some(true)
+    }
+}
+
+impl OcclusionQuery for Polygon<'_> {
+    #[inline]
+    fn facing_chain(&self, x: P2, out: &mut Vec<P2>, max: usize) -> bool {
+        let v = self.0;
+        let n = v.len();
+        if n < 3 {
+            return false;
+        }
+        let facing = |k: usize| orient(v[k % n], v[(k + 1) % n], x) == Orientation::Cw;
+        let Some(k0) = (0..n).find(|&k| facing(k) && !facing(k + n - 1)) else { return false };
+        out.push(v[k0]);
+        let mut m = 0;
+        while facing(k0 + m) {
+            if m == n || m == max {
+                return false;
+            }
+            m += 1;
+            out.push(v[(k0 + m) % n]);
+        }
+        true
+    }
+}
+
+/// The contact rule on an axis-parallel edge a→b crossed transversally by the motion p→q at
+/// parameter t: the coordinate across the edge is the edge's own (an input number, exact); the
+/// coordinate along it is p's when the motion is axis-parallel (then the contact is exact), and
+/// otherwise the rounded crossing, clamped into the edge's span (so the point lies on the edge
+/// itself, never strictly inside the solid, and within an ulp or so of the motion's line).
+/// `None` for an edge that is not axis-parallel: that contact is interpolated and pulled back
+/// until the exact orientation test puts it on the free side (the world's pull-back, with
+/// [`MotionQuery::stays_out`]).
+fn axis_parallel_contact(p: P2, q: P2, a: P2, b: P2, t: f64) -> Option<P2> {
+    let x = p.lerp(q, t);
+    if a.x == b.x {
+        let y = if p.y == q.y { p.y } else { x.y.clamp(a.y.min(b.y), a.y.max(b.y)) };
+        Some(p2(a.x, y))
+    } else if a.y == b.y {
+        let xx = if p.x == q.x { p.x } else { x.x.clamp(a.x.min(b.x), a.x.max(b.x)) };
+        Some(p2(xx, a.y))
+    } else {
+        None
+    }
+}
