@@ -17,7 +17,9 @@ from . import _core
 from ._json import dumps
 from .errors import MaplessError
 
-__all__ = ["Scene", "PathLike"]
+__all__ = ["Scene", "PathLike", "SCENE_FORMAT_NAME"]
+
+SCENE_FORMAT_NAME = "mapless/scene@1"
 
 PathLike = Union[str, "os.PathLike[str]"]
 Point = Tuple[float, float]
@@ -65,6 +67,52 @@ class Scene:
         scene.path = p
         return scene
 
+    # -- other tools (mapless.interop) ---------------------------------------------------------
+    @classmethod
+    def from_shapely(cls, geoms: Any, start: Any, target: Any, bounds: Any = None, name: str = "",
+                     touching: Optional[str] = None) -> "Scene":
+        """Obstacles from shapely geometries (:func:`mapless.interop.from_shapely`)."""
+        from .interop import from_shapely
+
+        return from_shapely(geoms, start, target, bounds, name, touching)
+
+    def to_shapely(self) -> Any:
+        """The obstacles as a shapely GeometryCollection, in order (:func:`mapless.interop.to_shapely`)."""
+        from .interop import to_shapely
+
+        return to_shapely(self)
+
+    @property
+    def __geo_interface__(self) -> Dict[str, Any]:
+        """The scene as a GeoJSON FeatureCollection (obstacles, start, target, bounds; :mod:`mapless.interop`)."""
+        from .interop import geo_interface
+
+        return geo_interface(self)
+
+    @classmethod
+    def from_geojson(cls, source: Any, start: Any = None, target: Any = None, bounds: Any = None,
+                     touching: Optional[str] = None) -> "Scene":
+        """A scene from GeoJSON text, a dict, a file or a ``__geo_interface__`` object
+        (:func:`mapless.interop.from_geojson`)."""
+        from .interop import from_geojson
+
+        return from_geojson(source, start, target, bounds, touching)
+
+    def to_geojson(self, path: Optional[PathLike] = None, indent: Optional[int] = None) -> str:
+        """GeoJSON text (and a file if ``path``), readable by :meth:`from_geojson`."""
+        from .interop import to_geojson
+
+        return to_geojson(self, path, indent)
+
+    @classmethod
+    def from_grid(cls, cells: Any, cell: float = 1.0, start: Any = None, target: Any = None,
+                  origin: Tuple[float, float] = (0.0, 0.0), name: str = "grid") -> "Scene":
+        """A sealed scene from an occupancy grid, ``cells[row, col]`` true = blocked, row 0 at the
+        top, each cell ``cell`` wide (:func:`mapless.interop.from_grid`)."""
+        from .interop import from_grid
+
+        return from_grid(cells, cell, start, target, origin, name)
+
     # -- writing ------------------------------------------------------------------------------
     def to_dict(self) -> Dict[str, Any]:
         """The normalised scene as a new dict (safe to modify)."""
@@ -108,7 +156,26 @@ class Scene:
     def touching(self) -> str:
         return str(self._d.get("touching", "squeeze"))
 
+    def distance(self) -> float:
+        """The paper's n: the distance from the start to the target (a point), or to the target
+        wall's line or plane. The obstacle count is ``len(scene)``.
+
+        >>> Scene.from_dict({"format": "mapless/scene@1", "start": [0, 0], "obstacles": [],
+        ...                  "target": {"kind": "wall", "point": [7, 3], "normal": [2, 0]}}).distance()
+        7.0
+        """
+        import math
+
+        s = [float(v) for v in self._d["start"]]
+        t = self._d["target"]
+        if t["kind"] == "wall":
+            p = [float(v) for v in t["point"]]
+            nrm = [float(v) for v in t["normal"]]
+            return abs(sum((a - b) * c for a, b, c in zip(s, p, nrm))) / math.sqrt(sum(c * c for c in nrm))
+        return math.dist(s, [float(v) for v in t["at"]])
+
     def __len__(self) -> int:
+        """The number of obstacles."""
         return len(self._d["obstacles"])
 
     def __eq__(self, other: object) -> bool:

@@ -82,6 +82,9 @@ def _problem(store: Store, rows: List[Dict[str, Any]]) -> Optional[str]:
     return None
 
 
+SCENE_FILES_N = "Scene files: n is the distance from start to target (the paper's n), measured on each scene."
+
+
 def _cell_table(cells: Dict[str, List[Dict[str, Any]]]) -> Tuple[List[str], List[List[str]], Dict[str, Any]]:
     head = ["strategy", "n", "runs", "reached", "median ratio", "p90 ratio", "worst ratio", "mean SPL", "CPU ms"]
     body: List[List[str]] = []
@@ -123,6 +126,10 @@ def _fit_text(fit: Optional[Dict[str, float]]) -> str:
 def _png(fig: Any) -> str:
     import matplotlib.pyplot as plt
 
+    from ..plot import declutter_ticks
+
+    for ax in fig.axes:
+        declutter_ticks(ax)  # no two tick labels touch (fixed n ticks on log axes, minor labels)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=80, bbox_inches="tight")
     plt.close(fig)
@@ -239,9 +246,12 @@ def _worst(rows: List[Dict[str, Any]]) -> Optional[Dict[str, Any]]:
 
 
 def _worst_plot(store: Store, lab: str, r: Dict[str, Any]) -> Optional[str]:
+    """The worst run drawn on the part of its scene the trace covers, at a readable aspect
+    (:func:`mapless.plot.trace_region`); when the obstacles there are too small to see (a room
+    comb at large n), a second panel shows the end of the trace close up."""
     import matplotlib.pyplot as plt
 
-    from ..plot import plot_scene
+    from ..plot import plot_scene, trace_region
     from ..result import RunResult
     from ..scene import Scene
 
@@ -252,15 +262,51 @@ def _worst_plot(store: Store, lab: str, r: Dict[str, Any]) -> Optional[str]:
     final = d.pop("final_scene", None)
     scene = Scene(final if final is not None else sd)
     run = RunResult(d, scene=scene)
-    fig, ax = plt.subplots(figsize=(5.2, 4.6))
+    region = trace_region(scene, run)
+    w, h = region[2] - region[0], region[3] - region[1]
+    width = 5.6
+    height = min(max(width * h / w, 2.8), 7.5) + 0.8
+    detail = _detail_region(scene, run, region, width * 80)
+    fig, axes = plt.subplots(1, 2 if detail else 1, figsize=(width * (1.9 if detail else 1), height), squeeze=False)
     what = f"ratio {r['ratio']:.3g}" if r["ratio"] is not None else (r["reason"] or "not reached")
-    plot_scene(scene, run, ax=ax, title=f"{lab}, n={r['n']} seed {r['seed']}: {what}"[:90])
+    ax = axes[0][0]
+    plot_scene(scene, run, ax=ax, title=f"{lab}, n={r['n']} seed {r['seed']}: {what}"[:90], region=region,
+               legend="below")
     ax.title.set_fontsize(8)
-    leg = ax.get_legend()
-    if leg is not None:
-        for t in leg.get_texts():
-            t.set_fontsize(7)
+    if detail:
+        ax2 = axes[0][1]
+        plot_scene(scene, run, ax=ax2, title="close up: the end of the trace", region=detail)
+        ax2.title.set_fontsize(8)
+        if ax2.get_legend() is not None:
+            ax2.get_legend().remove()
+        from matplotlib.patches import Rectangle
+
+        ax.add_patch(Rectangle((detail[0], detail[1]), detail[2] - detail[0], detail[3] - detail[1], fill=False,
+                               ec="#d62728", lw=1.0, ls="-", zorder=8))
     return _png(fig)
+
+
+def _detail_region(scene: Any, run: Any, region: Tuple[float, float, float, float], px: float
+                   ) -> Optional[Tuple[float, float, float, float]]:
+    """A close-up window at the trace's end when the median obstacle in ``region`` would be
+    under 3 pixels across at ``px`` pixels for the region's width; else None."""
+    sizes = []
+    for kind, pts in scene.outlines():
+        if kind == "segment" or not pts:
+            continue
+        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+        if max(xs) < region[0] or min(xs) > region[2] or max(ys) < region[1] or min(ys) > region[3]:
+            continue
+        sizes.append(min(max(xs) - min(xs), max(ys) - min(ys)))
+    if not sizes or not len(run.trace):
+        return None
+    med = statistics.median(sizes)
+    scale = px / (region[2] - region[0])
+    if med * scale >= 3:
+        return None
+    half = 20 * med  # about 40 obstacle widths across
+    x, y = (float(v) for v in run.trace[-1])
+    return x - half, y - half, x + half, y + half
 
 
 # -- output -------------------------------------------------------------------------------------
@@ -271,12 +317,57 @@ def _md_table(head: List[str], body: List[List[str]]) -> str:
 
 
 def _html_table(head: List[str], body: List[List[str]]) -> str:
-    h = "".join(f"<th>{html.escape(c)}</th>" for c in head)
+    h = "".join(f'<th title="click to sort">{html.escape(c)}</th>' for c in head)
     rows = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in body)
-    return f"<table><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table>"
+    return (f'<div class="tbl"><input class="tfilter" type="search" placeholder="filter rows…">'
+            f'<table class="sortable"><thead><tr>{h}</tr></thead><tbody>{rows}</tbody></table></div>')
 
 
-def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
+#: The report's only script: click a column head to sort (numbers as numbers, "–" last), type in
+#: the box above a table to keep the rows that contain the text. No external file.
+TABLE_JS = """
+(function () {
+  function key(td) {
+    var t = td.textContent.trim(), m = /^[-+]?(\\d+\\.?\\d*|\\.\\d+)(e[-+]?\\d+)?/i.exec(t);
+    return m ? [0, parseFloat(m[0]), t] : [t === "–" || t === "" ? 2 : 1, 0, t.toLowerCase()];
+  }
+  function cmp(a, b) { return a[0] - b[0] || a[1] - b[1] || (a[2] < b[2] ? -1 : a[2] > b[2] ? 1 : 0); }
+  document.querySelectorAll("table.sortable").forEach(function (table) {
+    var ths = table.tHead.rows[0].cells;
+    Array.prototype.forEach.call(ths, function (th, col) {
+      th.addEventListener("click", function () {
+        var dir = th.getAttribute("data-dir") === "asc" ? -1 : 1;
+        Array.prototype.forEach.call(ths, function (o) { o.removeAttribute("data-dir"); });
+        th.setAttribute("data-dir", dir === 1 ? "asc" : "desc");
+        var body = table.tBodies[0], rows = Array.prototype.slice.call(body.rows);
+        rows.sort(function (r1, r2) { return dir * cmp(key(r1.cells[col]), key(r2.cells[col])); });
+        rows.forEach(function (r) { body.appendChild(r); });
+      });
+    });
+    var box = table.parentNode.querySelector("input.tfilter");
+    if (box) box.addEventListener("input", function () {
+      var q = box.value.toLowerCase();
+      Array.prototype.forEach.call(table.tBodies[0].rows, function (r) {
+        r.style.display = r.textContent.toLowerCase().indexOf(q) >= 0 ? "" : "none";
+      });
+    });
+  });
+})();
+"""
+
+
+def plot_count(store: Store) -> int:
+    """How many pictures an HTML report of ``store`` draws (for its progress bar)."""
+    data = collect(store)
+    return sum((2 if fam != "scene files" else 0) + len(cells) for fam, cells in data["families"].items())
+
+
+def build(store: Store, fmt: str = "html", plots: Optional[bool] = None, viewer: Optional[str] = None,
+          worst_ids: Optional[List[int]] = None, progress: Optional[Callable[[str], None]] = None) -> str:
+    """The report's text. With ``viewer`` (a page's file name), each worst run links to
+    ``viewer#run=ID``; the ids linked are appended to ``worst_ids``. ``progress(what)`` is
+    called after each picture drawn (:func:`plot_count` of them)."""
+    tick = progress or (lambda what: None)
     import matplotlib
 
     plots = (fmt == "html") if plots is None else plots
@@ -301,14 +392,16 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
             for lab in sorted(cells):
                 f = fits.get(lab)
                 fit_body.append([fam, lab, _fit_text(f), str(f["points"]) if f else "0", theorem])
-        md = [f"### {fam}", "", (f"Problem: {problem}; {theorem}." if problem else "Scene files: n is the number of obstacles."), "",
+        md = [f"### {fam}", "", (f"Problem: {problem}; {theorem}." if problem else SCENE_FILES_N), "",
               _md_table(head, body), ""]
         ht = [f"<h2>{html.escape(fam)}</h2>",
-              f"<p>{html.escape(f'Problem: {problem}; {theorem}.' if problem else 'Scene files: n is the number of obstacles.')}</p>",
+              f"<p>{html.escape(f'Problem: {problem}; {theorem}.' if problem else SCENE_FILES_N)}</p>",
               _html_table(head, body)]
         if plots and fam != "scene files":
             g = _growth_plot(fam, cells, fits, problem)
+            tick(f"{fam}: growth")
             b = _box_plot(fam, cells)
+            tick(f"{fam}: box plot")
             imgs = [x for x in (g, b) if x]
             if imgs:
                 ht.append('<div class="plots">' + "".join(
@@ -319,10 +412,16 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
                 w = _worst(cells[lab])
                 if w is not None:
                     png = _worst_plot(store, lab, w)
+                    tick(f"{fam}: worst run of {lab}")
                     if png:
+                        link = ""
+                        if viewer:
+                            link = f' · <a href="{html.escape(viewer)}#run={w["id"]}">replay in the viewer</a>'
+                            if worst_ids is not None:
+                                worst_ids.append(int(w["id"]))
                         worst.append(f'<figure><img alt="worst run {html.escape(lab)}" src="data:image/png;base64,{png}">'
                                      f"<figcaption>worst run of {html.escape(lab)}: {html.escape(w['scene'] or '')}, "
-                                     f"seed {w['seed']}</figcaption></figure>")
+                                     f"seed {w['seed']}{link}</figcaption></figure>")
             if worst:
                 ht.append("<h3>Worst run in each cell</h3><div class=\"plots\">" + "".join(worst) + "</div>")
         fam_sections.append(("\n".join(md), "\n".join(ht)))
@@ -337,7 +436,9 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
     css = ("body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}"
            "table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 8px;"
            "text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}"
-           ".plots{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}figcaption{font-size:12px;color:#555}")
+           ".plots{display:flex;flex-wrap:wrap;gap:12px}figure{margin:0}figcaption{font-size:12px;color:#555}"
+           "table.sortable th{cursor:pointer;user-select:none}th[data-dir=asc]:after{content:' ▲'}"
+           "th[data-dir=desc]:after{content:' ▼'}input.tfilter{font-size:12px;margin-top:.6em;width:16em}")
     parts = [f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{title}</title><style>{css}</style></head><body>",
              f"<h1>{title}</h1><p>{total} runs in {len(exps)} experiment{'s' if len(exps) != 1 else ''}. "
              "Ratio = walked / d(S) over runs that reached the target; d(S) is the exact offline optimum.</p>",
@@ -347,16 +448,52 @@ def build(store: Store, fmt: str = "html", plots: Optional[bool] = None) -> str:
              "dashed on each plot for its shape, scaled to the data at the smallest n.</p>",
              _html_table(fit_head, fit_body) if fit_body else "<p>(no family runs)</p>"]
     parts += [h for _, h in fam_sections]
+    parts.append(f"<script>{TABLE_JS}</script>")
     parts.append("</body></html>")
     return "\n".join(parts)
 
 
-def write_report(store: Store, out: str, fmt: str = "html") -> None:
+def viewer_path(out: str) -> str:
+    """The viewer page written beside an HTML report: ``report.html`` -> ``report-runs.html``."""
     import os
 
-    text = build(store, fmt)
+    stem, _ = os.path.splitext(out)
+    return stem + "-runs.html"
+
+
+def write_report(store: Store, out: str, fmt: str = "html", progress: Optional[bool] = None) -> None:
+    """Write the report; an HTML report also gets its worst runs in a viewer page beside it
+    (:func:`viewer_path`), each figure linking to its run there. A progress bar on stderr
+    counts the pictures drawn (``progress``: default when stderr is a terminal)."""
+    import os
+    import sys
+
+    from ..viewer import store_page, write_page
+
+    page = viewer_path(out) if fmt == "html" else None
+    ids: List[int] = []
+    show = (sys.stderr.isatty() if progress is None else progress) and fmt == "html"
+    if show:
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        with Progress(TextColumn("[bold]report"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TextColumn("{task.fields[what]}"), console=Console(file=sys.stderr, stderr=True),
+                      transient=True) as bar:
+            task = bar.add_task("report", total=plot_count(store) + (1 if page else 0), what="")
+            text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids,
+                         progress=lambda what: bar.update(task, advance=1, what=what))
+            if page and ids:
+                viewer_text = store_page(store.path, ids, title="mapless: the worst run of each cell")
+                bar.update(task, advance=1, what="viewer page")
+    else:
+        text = build(store, fmt, viewer=os.path.basename(page) if page else None, worst_ids=ids)
+        if page and ids:
+            viewer_text = store_page(store.path, ids, title="mapless: the worst run of each cell")
     d = os.path.dirname(out)
     if d:
         os.makedirs(d, exist_ok=True)
     with open(out, "w", encoding="utf-8") as f:
         f.write(text)
+    if page and ids:
+        write_page(page, viewer_text)

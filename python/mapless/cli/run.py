@@ -9,7 +9,7 @@ import os
 from typing import Any, Dict, List
 
 from . import command
-from .common import EXIT_OK, CliError, do_run, load_run, load_scene, optimum_path, parse_params, save_plot, write_text
+from .common import EXIT_FAIL, EXIT_OK, CliError, do_run, load_run, load_scene, optimum_path, parse_params, save_plot, write_text
 
 # -- run ------------------------------------------------------------------------------------------
 def _run_args(p: argparse.ArgumentParser) -> None:
@@ -25,7 +25,7 @@ def _run_args(p: argparse.ArgumentParser) -> None:
                    help="do not compute d(S) (no optimum or ratio in the result)")
 
 
-@command("run", "run one strategy on a scene; print one summary line", _run_args)
+@command("run", "run one strategy on a scene; print one summary line (exit 0 reached, 1 not)", _run_args)
 def cmd_run(args: argparse.Namespace) -> int:
     params = parse_params(args.param)
     scene = load_scene(args.scene)
@@ -36,7 +36,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         write_text(args.out, result.to_json() + "\n")
         line += f" -> {args.out}"
     print(line)
-    return EXIT_OK
+    return EXIT_OK if result.reached else EXIT_FAIL  # 1: not reached (or unreachable); the file is written
 
 
 # -- plot -----------------------------------------------------------------------------------------
@@ -111,7 +111,8 @@ def cmd_strategies(args: argparse.Namespace) -> int:
 
 # -- demo -----------------------------------------------------------------------------------------
 def _demo_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--scenes", default=os.path.join("examples", "scenes"), metavar="DIR")
+    p.add_argument("--scenes", default=None, metavar="DIR",
+                   help="a folder of scene files (default: the example scenes shipped with mapless)")
     p.add_argument("--out", "-o", default="out", metavar="DIR")
     p.add_argument("--strategy", action="append", default=None, metavar="NAME", help="default: bug2 and greedy")
     p.add_argument("--sensor", default="tactile", metavar="vision|tactile")
@@ -119,6 +120,11 @@ def _demo_args(p: argparse.ArgumentParser) -> None:
 
 @command("demo", "the main job: run bug2 and greedy on the example scenes, draw each run to out/", _demo_args)
 def cmd_demo(args: argparse.Namespace) -> int:
+    packaged = args.scenes is None
+    if packaged:
+        from ..resources import examples_dir
+
+        args.scenes = examples_dir()
     paths = sorted(glob.glob(os.path.join(args.scenes, "*.json")))
     if not paths:
         raise CliError(args.scenes, "no scene files (*.json) here")
@@ -133,7 +139,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
             base = os.path.join(args.out, f"{stem}-{name}")
             write_text(base + ".json", result.to_json() + "\n")
             save_plot(scene, base + ".png", result, best)
-            line = f"{result.summary(label=path)} -> {base}.png"
+            label = os.path.basename(path) if packaged else path  # the shipped scenes by name
+            line = f"{result.summary(label=label)} -> {base}.png"
             print(line, flush=True)
             lines.append(line)
     write_text(os.path.join(args.out, "demo.txt"), "\n".join(lines) + "\n")

@@ -82,6 +82,8 @@ pub struct World {
     trace: Vec<P2>,
     walked: f64,
     contacts: u64,
+    /// The trace index of each contact (the point where a motion was blocked), in order.
+    contact_at: Vec<usize>,
     motions: u64,
     budget: Budget,
     reached: bool,
@@ -131,6 +133,7 @@ impl World {
             trace: vec![scene.start2()],
             walked: 0.0,
             contacts: 0,
+            contact_at: Vec::new(),
             motions: 0,
             budget,
             reached: false,
@@ -198,6 +201,10 @@ impl World {
     }
     pub fn contacts(&self) -> u64 {
         self.contacts
+    }
+    /// Where each contact happened: the index into [`World::trace`] of the blocked motion's end.
+    pub fn contact_indices(&self) -> &[usize] {
+        &self.contact_at
     }
     pub fn motions(&self) -> u64 {
         self.motions

@@ -182,6 +182,7 @@ impl World {
                 };
                 self.walk_to(x);
                 self.contacts += 1;
+                self.contact_at.push(self.trace.len() - 1);
                 self.contact = Some((b.solid, b.feature));
                 self.reveal_solid(b.solid);
                 self.after_motion();
