@@ -36,7 +36,8 @@ def _params_json(strategy: str, params: Dict[str, Any]) -> str:
     try:
         return json.dumps(params, allow_nan=False)
     except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+        owner = strategy if " " in strategy else f"strategy {strategy}"
+        raise ConfigError(f"{owner}: parameters must be JSON numbers, strings or booleans ({e})") from None
 
 
 def run(
@@ -65,8 +66,10 @@ def run(
     """
     sc = as_scene(scene)
     _check_seed(seed)
-    if max_motions is not None and (isinstance(max_motions, bool) or not isinstance(max_motions, int) or max_motions < 0):
-        raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+    if max_motions is not None and (
+        isinstance(max_motions, bool) or not isinstance(max_motions, int) or not 0 <= max_motions < 2**64
+    ):
+        raise ConfigError(f"max_motions must be an integer in [0, 2^64), got {max_motions!r}")
     if max_distance is not None:
         try:
             max_distance = float(max_distance)
@@ -141,6 +144,9 @@ def generate(family: str, n: float, seed: int = 0, **params: Any) -> Scene:
     >>> s.target["kind"]
     'wall'
     """
-    import json
-
-    return Scene.from_dict(_core.generate(family, float(n), int(seed), json.dumps(params)))
+    _check_seed(seed)
+    try:
+        n = float(n)
+    except (TypeError, ValueError, OverflowError):
+        raise ConfigError(f"family {family}: n must be a number, got {n!r}") from None
+    return Scene.from_dict(_core.generate(family, n, seed, _params_json(f"family {family}", params)))

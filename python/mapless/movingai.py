@@ -27,12 +27,15 @@ def default_scen_path(map_path: str) -> Optional[str]:
 
 def load_movingai(map_path: str, scen_path: Optional[str] = None, query: Optional[int] = None) -> List[Scene]:
     """Scenes for one query (``query``, 0-based) or all queries of a scenario file."""
-    with open(map_path, encoding="utf-8") as f:
-        map_text = f.read()
+    from .errors import ConfigError
+    from .scene import read_text
+
+    if query is not None and (isinstance(query, bool) or not isinstance(query, int) or query < 0):
+        raise ConfigError(f"query must be a non-negative integer, got {query!r}")
+    map_text = read_text(map_path, "map")
     if scen_path is None:
         scen_path = default_scen_path(map_path)
         if scen_path is None:
             raise FileNotFoundError(2, "no scenario file beside the map (give --scen)", map_path)
-    with open(scen_path, encoding="utf-8") as f:
-        scen_text = f.read()
+    scen_text = read_text(scen_path, "scenario")
     return [Scene.from_dict(d) for d in _core.movingai_scenes(map_text, scen_text, query)]

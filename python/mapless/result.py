@@ -31,7 +31,10 @@ class RunResult:
 
     def __init__(self, data: Dict[str, Any], scene: Optional[Scene] = None) -> None:
         d = dict(data)
-        trace = np.asarray(d.pop("trace", []), dtype=np.float64)
+        try:
+            trace = np.asarray(d.pop("trace", []), dtype=np.float64)
+        except (TypeError, ValueError, OverflowError, RecursionError):
+            raise MaplessError("trace: expected a list of [x, y] numbers", kind="invalid", at="trace") from None
         if trace.size == 0:
             trace = trace.reshape(0, 2)
         if trace.ndim != 2 or trace.shape[1] != 2:
@@ -137,23 +140,26 @@ class RunResult:
         for key in ("reached", "walked", "trace"):
             if key not in data:
                 raise MaplessError(f"{key}: missing", kind="invalid", at=key)
-        if not (isinstance(data["walked"], (int, float)) and math.isfinite(data["walked"])):
-            raise MaplessError("walked: expected a finite number", kind="invalid", at="walked")
-        return cls(data, scene)
+        _check_fields(data)
+        r = cls(data, scene)
+        if not np.isfinite(r.trace).all():
+            raise MaplessError("trace: every coordinate must be a finite number", kind="invalid", at="trace")
+        return r
 
     @classmethod
     def load(cls, path: PathLike, scene: Optional[Scene] = None) -> "RunResult":
         """Read a mapless/run@1 file. OSError if unreadable, MaplessError if malformed."""
+        from .scene import read_text
+
         p = os.fspath(path)
-        with open(p, encoding="utf-8") as f:
-            text = f.read()
         try:
-            data = json.loads(text)
-        except json.JSONDecodeError as e:
-            err = MaplessError(f"not valid JSON ({e})", kind="parse")
-            err.path = p  # type: ignore[attr-defined]
-            raise err from None
-        try:
+            text = read_text(p, "run file")
+            try:
+                data = json.loads(text)
+            except json.JSONDecodeError as e:
+                raise MaplessError(f"not valid JSON ({e})", kind="parse") from None
+            except RecursionError:
+                raise MaplessError("not valid JSON (nested too deeply)", kind="parse") from None
             return cls.from_dict(data, scene)
         except MaplessError as e:
             e.path = p  # type: ignore[attr-defined]
@@ -182,3 +188,36 @@ class RunResult:
             return f"<RunResult {self.summary()}>"
         except Exception:
             return "<RunResult>"
+
+
+def _is_num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _check_fields(data: Dict[str, Any]) -> None:
+    """The types of a run file's fields that readers use (plot, summary): one error naming the
+    field, never a TypeError later."""
+
+    def bad(key: str, why: str) -> MaplessError:
+        return MaplessError(f"{key}: {why}", kind="invalid", at=key)
+
+    if not isinstance(data["reached"], bool):
+        raise bad("reached", f"expected true or false, got {json.dumps(data['reached'])[:40]}")
+    if not _is_num(data["walked"]):
+        raise bad("walked", "expected a finite number")
+    if not isinstance(data["trace"], list):
+        raise bad("trace", "expected a list of [x, y] points")
+    for key in ("motions", "contacts", "seed"):
+        if key in data and not (isinstance(data[key], int) and not isinstance(data[key], bool) and data[key] >= 0):
+            raise bad(key, "expected a non-negative integer")
+    for key in ("optimum", "ratio", "spl", "optimum_lower", "optimum_upper"):
+        if data.get(key) is not None and not _is_num(data[key]):
+            raise bad(key, "expected a finite number or null")
+    for key in ("strategy", "sensor", "reason", "scene", "optimum_kind"):
+        if data.get(key) is not None and not isinstance(data[key], str):
+            raise bad(key, "expected a string")
+    rv = data.get("reveals", [])
+    if not isinstance(rv, list) or not all(
+        isinstance(x, dict) and all(isinstance(v, int) and not isinstance(v, bool) for v in x.values()) for x in rv
+    ):
+        raise bad("reveals", "expected a list of objects of integers")

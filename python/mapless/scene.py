@@ -22,6 +22,26 @@ PathLike = Union[str, "os.PathLike[str]"]
 Point = Tuple[float, float]
 
 
+#: The largest scene, run or map file read (bytes): checked while reading, so a huge file or
+#: an endless one (/dev/zero) is an error, not a MemoryError (docs/limits.md).
+MAX_FILE_BYTES = 512 * 1024 * 1024
+
+
+def read_text(path: str, what: str = "file") -> str:
+    """The UTF-8 text of ``path``, at most :data:`MAX_FILE_BYTES`. OSError if it cannot be read;
+    SceneError (kind "parse") if it is too large or not UTF-8."""
+    from .errors import SceneError
+
+    with open(path, "rb") as f:
+        raw = f.read(MAX_FILE_BYTES + 1)
+    if len(raw) > MAX_FILE_BYTES:
+        raise SceneError(f"{what} is larger than {MAX_FILE_BYTES} bytes (MAX_FILE_BYTES)", kind="parse")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SceneError(f"{what} is not UTF-8 text (byte {e.start}: {raw[e.start:e.start + 1]!r})", kind="parse") from None
+
+
 class Scene:
     """A validated mapless/scene@1 scene."""
 
@@ -47,16 +67,23 @@ class Scene:
             from .errors import SceneError
 
             raise SceneError(f"expected a scene as a dict, got {type(data).__name__}", kind="parse")
-        return cls.from_json(json.dumps(data, allow_nan=True))
+        from .errors import SceneError
+
+        try:
+            text = json.dumps(data, allow_nan=True)
+        except RecursionError:
+            raise SceneError("nested too deeply (a scene is at most 128 levels deep)", kind="parse") from None
+        except (TypeError, ValueError) as e:
+            raise SceneError(f"not JSON-serialisable ({e})", kind="parse") from None
+        return cls.from_json(text)
 
     @classmethod
     def load(cls, path: PathLike) -> "Scene":
         """Read and validate a scene file. OSError if it cannot be read, SceneError if it is bad
         (the error's ``path`` attribute names the file)."""
         p = os.fspath(path)
-        with open(p, encoding="utf-8") as f:
-            text = f.read()
         try:
+            text = read_text(p, "scene")
             scene = cls.from_json(text)
         except MaplessError as e:
             e.path = p  # type: ignore[attr-defined]

@@ -9,6 +9,7 @@ pub mod adversary;
 mod bvh;
 pub mod error;
 pub mod gen;
+pub mod limits;
 pub mod geom;
 pub mod movingai;
 mod occlude;

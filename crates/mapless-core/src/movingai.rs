@@ -66,7 +66,14 @@ pub fn load_map(text: &str) -> Result<Grid> {
     if width == 0 || height == 0 {
         return Err(Error::Parse("map: width and height must be positive".into()));
     }
-    let mut blocked = Vec::with_capacity(width * height);
+    let cells = width.checked_mul(height).filter(|&c| c <= crate::limits::MAX_GRID_CELLS).ok_or_else(|| {
+        Error::Parse(format!(
+            "map: {width}x{height} is more than {} cells (MAX_GRID_CELLS)",
+            crate::limits::MAX_GRID_CELLS
+        ))
+    })?;
+    // Never reserve more than the text can hold (a header may lie about the size).
+    let mut blocked = Vec::with_capacity(cells.min(text.len()));
     for y in 0..height {
         let row = lines
             .next()

@@ -23,6 +23,7 @@ pub fn run_adversary(
     max_distance: Option<f64>,
     max_motions: Option<u64>,
 ) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
     let params = crate::parse_params(&format!("strategy {strategy}"), params_json)
         .map_err(errors::err(py))?
@@ -47,6 +48,7 @@ pub fn run_adversary(
         }
     }
     crate::result_to_py(py, &result)
+    })
 }
 
 /// The adversaries' names.
@@ -59,14 +61,18 @@ pub fn adversaries() -> Vec<&'static str> {
 /// parameter dicts as `strategies()`).
 #[pyfunction]
 pub fn adversary_infos(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    errors::entry(py, || {
     mapless_core::adversary::registry().iter().map(|a| crate::convert::to_py(py, &a.to_value())).collect()
+    })
 }
 
 /// The sensors an adversary can be run with ("tactile", "vision").
 #[pyfunction]
 pub fn adversary_sensors(py: Python<'_>, name: &str) -> PyResult<Vec<&'static str>> {
+    errors::entry(py, || {
     let s = mapless_core::adversary::sensors(name).map_err(errors::err(py))?;
     Ok(s.into_iter().map(|k| k.name()).collect())
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

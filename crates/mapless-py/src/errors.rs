@@ -53,3 +53,45 @@ pub fn to_py(py: Python<'_>, e: Error) -> PyErr {
 pub fn err(py: Python<'_>) -> impl Fn(Error) -> PyErr + '_ {
     move |e| to_py(py, e)
 }
+
+thread_local! {
+    /// The message and place of the last panic on this thread, recorded by [`quiet_panic_hook`].
+    static LAST_PANIC: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Installed once at import: a panic records its message here instead of printing a report on
+/// stderr, so that the one-line error contract holds; [`entry`] turns it into `MaplessError`.
+pub fn install_quiet_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = if let Some(s) = info.payload().downcast_ref::<&str>() {
+            s.to_string()
+        } else if let Some(s) = info.payload().downcast_ref::<String>() {
+            s.clone()
+        } else {
+            "panic".to_string()
+        };
+        let place = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        LAST_PANIC.with(|p| *p.borrow_mut() = Some(format!("{msg}{place}")));
+    }));
+}
+
+/// Every binding entry point runs its body through this, once: a Rust panic that still happens
+/// (a bug: the core returns errors for every input it can receive) becomes
+/// `mapless.MaplessError("internal error: ...")` with kind "internal", never a
+/// `PanicException` or an abort across the binding.
+pub fn entry<T>(py: Python<'_>, f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+        Ok(r) => r,
+        Err(_) => {
+            let what = LAST_PANIC.with(|p| p.borrow_mut().take()).unwrap_or_else(|| "panic".into());
+            let msg = format!("internal error (a bug in mapless, please report it): {what}");
+            let build = || -> PyResult<PyErr> {
+                let cls = py.import_bound("mapless.errors")?.getattr("MaplessError")?;
+                let exc = cls.call1((msg.clone(),))?;
+                exc.setattr("kind", "internal")?;
+                Ok(PyErr::from_value_bound(exc))
+            };
+            Err(build().unwrap_or_else(|_| PyRuntimeError::new_err(msg.clone())))
+        }
+    }
+}

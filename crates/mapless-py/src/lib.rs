@@ -41,23 +41,29 @@ pub(crate) fn parse_params(owner: &str, text: &str) -> Result<serde_json::Map<St
 /// Parse and validate a `mapless/scene@1` text; return the normalised scene as a dict.
 #[pyfunction]
 fn load_scene(py: Python<'_>, text: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, text)?;
     convert::to_py(py, &scene.to_value())
+    })
 }
 
 /// Parse and validate a `mapless/scene@1` text; raise `SceneError` naming the place if it is bad.
 #[pyfunction]
 fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
+    errors::entry(py, || {
     parse_scene(py, text).map(|_| ())
+    })
 }
 
 /// d(S): the length of a shortest obstacle-free path from the start to the target, with its
 /// kind (`exact`, `bounds` with a certified bracket, or `unreachable`) and the path itself.
 #[pyfunction]
 fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, scene_json)?;
     let opt = py.allow_threads(|| mapless_core::optimum::optimum(&scene)).map_err(errors::err(py))?;
     convert::to_py(py, &opt.to_value())
+    })
 }
 
 /// Run one strategy on one scene; return the `mapless/run@1` result as a dict whose `trace`
@@ -78,6 +84,7 @@ fn run(
     max_motions: Option<u64>,
     optimum: bool,
 ) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, scene_json)?;
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
     let params: BTreeMap<String, Value> =
@@ -110,6 +117,7 @@ fn run(
         }
     }
     result_to_py(py, &result)
+    })
 }
 
 /// A run result as a dict whose `trace` is an (N, 2) float64 numpy array.
@@ -128,7 +136,9 @@ pub(crate) fn result_to_py(py: Python<'_>, result: &mapless_core::RunResult) -> 
 /// Every registered strategy: name, summary, citation, sensors and declared parameters.
 #[pyfunction]
 fn strategies(py: Python<'_>) -> PyResult<Vec<PyObject>> {
+    errors::entry(py, || {
     mapless_core::strategies::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+    })
 }
 
 /// The theorem's bound on the ratio of `strategy` with `params` at each n in `ns`:
@@ -142,6 +152,7 @@ fn theorem_curve(
     params: Option<&Bound<'_, PyDict>>,
     ns: Vec<f64>,
 ) -> PyResult<Option<(&'static str, Vec<f64>)>> {
+    errors::entry(py, || {
     let mut given = BTreeMap::new();
     for (k, v) in params.into_iter().flat_map(|d| d.iter()) {
         let key: String = k.extract().map_err(|_| {
@@ -153,6 +164,7 @@ fn theorem_curve(
         given.insert(key, val);
     }
     mapless_core::strategies::theorem_curve(strategy, &given, &ns).map_err(errors::err(py))
+    })
 }
 
 /// The core library's version.
@@ -163,6 +175,7 @@ fn version() -> &'static str {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::install_quiet_panic_hook();
     m.add("__version__", mapless_core::VERSION)?;
     m.add_function(wrap_pyfunction!(load_scene, m)?)?;
     m.add_function(wrap_pyfunction!(validate, m)?)?;

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 #[pyfunction]
 #[pyo3(signature = (map_text, scen_text, query=None))]
 pub fn movingai_scenes(py: Python<'_>, map_text: &str, scen_text: &str, query: Option<usize>) -> PyResult<Vec<PyObject>> {
+    errors::entry(py, || {
     use mapless_core::movingai::{grid_to_scene, load_map, load_scen};
     let grid = load_map(map_text).map_err(errors::err(py))?;
     let queries = load_scen(scen_text).map_err(errors::err(py))?;
@@ -40,6 +41,7 @@ pub fn movingai_scenes(py: Python<'_>, map_text: &str, scen_text: &str, query: O
         }
     }
     chosen.iter().map(|q| convert::to_py(py, &grid_to_scene(&grid, q).to_value())).collect()
+    })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -1,6 +1,6 @@
 //! The scene family `bricks` (what it is for: its `summary` in [`info`]).
 
-use super::place::{build, common_params, Placer, rect, wall_or_point};
+use super::place::{build, common_params, rect, uniform, wall_or_point, Placer};
 use super::FamilyInfo;
 use crate::error::Result;
 use crate::geom::p2;
@@ -29,13 +29,24 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     };
     let period = p.f64("period").max(bw);
     let height = 2.0 * n;
+    // Count the bricks before placing any: a tiny brick_h would otherwise loop for ever.
+    let columns = ((n - 0.5 - 1.0) / period).ceil().max(1.0);
+    let rows = ((2.0 * height + bh) / bh).ceil();
+    if !(columns * rows <= crate::limits::MAX_GENERATED_OBSTACLES as f64) {
+        return Err(crate::error::Error::Config(format!(
+            "about {:.3e} bricks ({columns} columns of {}), more than {} (MAX_GENERATED_OBSTACLES); use a larger brick_h or period",
+            columns * rows,
+            crate::limits::show(rows),
+            crate::limits::MAX_GENERATED_OBSTACLES
+        )));
+    }
     let mut pl = Placer::for_n(n, free);
     let mut x = 1.0 + rng.gen_range(0.0..period.min(2.0));
     let mut col = 0;
-    while x + bw <= n - 0.5 {
-        let off = if col % 2 == 0 { 0.0 } else { bh / 2.0 } + rng.gen_range(0.0..bh / 4.0);
+    while x + bw <= n - 0.5 && !pl.exceeded() {
+        let off = if col % 2 == 0 { 0.0 } else { bh / 2.0 } + uniform(rng, 0.0, bh / 4.0);
         let mut y = -height - off;
-        while y < height {
+        while y < height && !pl.exceeded() {
             let b = rect(x, y, x + bw, y + bh);
             pl.try_push(b, 0.0);
             y += bh;
@@ -43,5 +54,5 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         x += period;
         col += 1;
     }
-    build(name, p2(0.0, 0.0), target, None, &pl.rects)
+    build(name, p2(0.0, 0.0), target, None, &pl)
 }

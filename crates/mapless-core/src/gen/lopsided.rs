@@ -21,7 +21,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let ratio = p.f64("ratio").max(1.0);
     let mut pl = Placer::for_n(n, free);
     let mut x = 1.0 + rng.gen_range(0.0..2.0);
-    while x + 1.0 <= n - 0.5 {
+    while x + 1.0 <= n - 0.5 && !pl.exceeded() {
         let short = rng.gen_range(1.0..(sq + 1.0));
         let long = short * ratio + rng.gen_range(0.0..n);
         let north_long = rng.gen_bool(0.5);
@@ -30,5 +30,5 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         pl.try_push(rect(x, lo, x + w, hi), 0.25);
         x += w + rng.gen_range(1.0..(sq + 1.0));
     }
-    build(name, p2(0.0, 0.0), target, None, &pl.rects)
+    build(name, p2(0.0, 0.0), target, None, &pl)
 }

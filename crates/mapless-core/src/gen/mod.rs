@@ -70,10 +70,22 @@ pub fn generate(family: &str, n: f64, seed: u64, params: &Map<String, Value>) ->
     if !(n.is_finite() && n >= 2.0) {
         return Err(Error::Config(format!("family {family}: n must be at least 2, got {n}")));
     }
+    if n > crate::limits::MAX_FAMILY_N {
+        return Err(Error::Config(format!(
+            "family {family}: n = {} is above the limit {} (MAX_FAMILY_N)",
+            crate::limits::show(n),
+            crate::limits::MAX_FAMILY_N
+        )));
+    }
     let given = params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
     let p = resolve_params(&format!("family {}", fam.name), &fam.params, &given)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6d61706c657373);
     (fam.generate)(n, &p, &mut rng, format!("{family}-n{n}-s{seed}"))
+        .map_err(|e| match e {
+            // A limit reached while placing: name the family.
+            Error::Config(m) if !m.starts_with("family ") => Error::Config(format!("family {family}: {m}")),
+            e => e,
+        })
 }
 
 #[cfg(test)]

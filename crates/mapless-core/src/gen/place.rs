@@ -2,8 +2,9 @@
 //! random ones over an area, the rectangle families' parameters, and building the validated
 //! scene.
 
-use crate::error::Result;
-use crate::geom::{p2, Aabb, P2};
+use crate::error::{Error, Result};
+use crate::limits::{MAX_GENERATED_OBSTACLES, MAX_PLACEMENT_ATTEMPTS};
+use crate::geom::{p2, Aabb, IndexedBox, P2};
 use crate::params::{ParamSpec, Params};
 use crate::scene::{Obstacle, Scene, Shape, Target, Touching};
 use rand::Rng;
@@ -28,28 +29,22 @@ pub(super) fn rect_params(density: f64) -> Vec<ParamSpec> {
     ]
 }
 
-/// Rectangles placed so far, with an overlap test.
+/// Rectangles placed so far, with an overlap test through an R-tree of their boxes (the exact
+/// interior test on the candidates it returns): O(log N) per placement, whatever the shapes
+/// (a bucket grid of n/8 cells made staircase and room-comb quadratic: > 60 s at n = 10^5).
 pub(super) struct Placer {
     pub(super) rects: Vec<Aabb>,
     keep_free: Vec<P2>,
-    /// Cell size of the bucket grid.
-    cell: f64,
-    grid: std::collections::HashMap<(i64, i64), Vec<usize>>,
+    tree: rstar::RTree<IndexedBox>,
+    attempts: usize,
+    /// Set when a limit was reached: [`build`] then returns this error instead of a scene.
+    exceeded: Option<String>,
 }
 
 impl Placer {
-    fn new(cell: f64, keep_free: Vec<P2>) -> Placer {
-        Placer { rects: vec![], keep_free, cell: cell.max(1.0), grid: Default::default() }
-    }
-    /// The placer every family uses: bucket cells of n/8 (at least 2).
-    pub(super) fn for_n(n: f64, keep_free: Vec<P2>) -> Placer {
-        Placer::new((n / 8.0).max(2.0), keep_free)
-    }
-    fn cells(&self, b: &Aabb) -> impl Iterator<Item = (i64, i64)> {
-        let c = self.cell;
-        let (x0, x1) = ((b.min.x / c).floor() as i64, (b.max.x / c).floor() as i64);
-        let (y0, y1) = ((b.min.y / c).floor() as i64, (b.max.y / c).floor() as i64);
-        (x0..=x1).flat_map(move |i| (y0..=y1).map(move |j| (i, j)))
+    /// The placer every family uses (`n` is kept for the families' call sites).
+    pub(super) fn for_n(_n: f64, keep_free: Vec<P2>) -> Placer {
+        Placer { rects: vec![], keep_free, tree: rstar::RTree::new(), attempts: 0, exceeded: None }
     }
     /// Interiors disjoint from every placed rectangle (touching allowed) and no kept-free point
     /// within `margin` of the rectangle.
@@ -59,28 +54,36 @@ impl Placer {
                 return false;
             }
         }
-        let cells: Vec<(i64, i64)> = self.cells(b).collect();
-        if cells.len() > 200_000 {
-            return self.rects.iter().all(|r| !overlap(r, b));
-        }
-        for c in cells {
-            if let Some(v) = self.grid.get(&c) {
-                if v.iter().any(|&i| overlap(&self.rects[i], b)) {
-                    return false;
-                }
-            }
-        }
-        true
+        !self.tree.locate_in_envelope_intersecting(&b.to_rstar()).any(|e| overlap(&self.rects[e.idx], b))
     }
     fn push(&mut self, b: Aabb) {
-        let i = self.rects.len();
-        let cells: Vec<(i64, i64)> = self.cells(&b).collect();
-        for c in cells {
-            self.grid.entry(c).or_default().push(i);
-        }
+        self.tree.insert(IndexedBox::new(self.rects.len(), &b));
         self.rects.push(b);
     }
+    /// True once a limit was reached: the family's loops stop, [`build`] reports it.
+    pub(super) fn exceeded(&self) -> bool {
+        self.exceeded.is_some()
+    }
     pub(super) fn try_push(&mut self, b: Aabb, margin: f64) -> bool {
+        if self.exceeded.is_some() {
+            return false;
+        }
+        self.attempts += 1;
+        if self.attempts > MAX_PLACEMENT_ATTEMPTS {
+            self.exceeded = Some(format!("gave up after {MAX_PLACEMENT_ATTEMPTS} placement attempts (the limit)"));
+            return false;
+        }
+        if !(b.min.x.is_finite() && b.min.y.is_finite() && b.max.x.is_finite() && b.max.y.is_finite()) {
+            self.exceeded = Some(format!(
+                "a rectangle's coordinates overflow ({}, {})–({}, {}); the parameters are too large",
+                b.min.x, b.min.y, b.max.x, b.max.y
+            ));
+            return false;
+        }
+        if self.rects.len() >= MAX_GENERATED_OBSTACLES {
+            self.exceeded = Some(format!("more than {MAX_GENERATED_OBSTACLES} obstacles (the limit); use a smaller n or sparser parameters"));
+            return false;
+        }
         if self.fits(&b, margin) {
             self.push(b);
             true
@@ -130,9 +133,16 @@ pub(super) fn scatter(rng: &mut ChaCha8Rng, pl: &mut Placer, area: Aabb, p: &Par
     let amax = p.f64("aspect_max").max(1.0);
     let tall = p.f64("tall");
     let target_area = density * area.width() * area.height();
+    if !target_area.is_finite() {
+        pl.exceeded = Some(format!(
+            "the area to fill ({}, {})–({}, {}) overflows; the parameters are too large",
+            area.min.x, area.min.y, area.max.x, area.max.y
+        ));
+        return;
+    }
     let mut covered = 0.0;
     let mut tries = 0;
-    while covered < target_area && tries < 20_000 {
+    while covered < target_area && tries < 20_000 && !pl.exceeded() {
         tries += 1;
         let (w, h) = random_size(rng, smin, smax, amax, tall);
         if w > area.width() || h > area.height() {
@@ -147,7 +157,12 @@ pub(super) fn scatter(rng: &mut ChaCha8Rng, pl: &mut Placer, area: Aabb, p: &Par
     }
 }
 
-pub(super) fn build(name: String, start: P2, target: Target, bounds: Option<Aabb>, rects: &[Aabb]) -> Result<Scene> {
+/// The validated scene of the placed rectangles, or the error of a limit the placer reached.
+pub(super) fn build(name: String, start: P2, target: Target, bounds: Option<Aabb>, pl: &Placer) -> Result<Scene> {
+    if let Some(why) = &pl.exceeded {
+        return Err(Error::Config(why.clone()));
+    }
+    let rects = &pl.rects;
     let scene = Scene {
         name,
         dim: 2,
@@ -167,5 +182,15 @@ pub(super) fn wall_or_point(p: &Params, n: f64) -> (Target, Vec<P2>) {
         (Target::Point(vec![n, 0.0]), vec![p2(0.0, 0.0), p2(n, 0.0)])
     } else {
         (Target::Wall { point: vec![n, 0.0], normal: vec![1.0, 0.0] }, vec![p2(0.0, 0.0)])
+    }
+}
+
+/// Uniform in [lo, hi), or `lo` when that range is empty in floating point (hi ≤ lo, e.g.
+/// `2 + 1e-300`) or too wide to sample: a parameter at an extreme never panics the sampler.
+pub(super) fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
+    if hi > lo && (hi - lo).is_finite() {
+        rng.gen_range(lo..hi)
+    } else {
+        lo
     }
 }

@@ -27,5 +27,5 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let hi = p2(s.x.max(t.x) + n / 2.0, s.y.max(t.y) + n / 2.0);
     let mut pl = Placer::for_n(n, vec![s, t]);
     scatter(rng, &mut pl, Aabb::new(lo, hi), p, n, 0.25);
-    build(name, s, Target::Point(vec![t.x, t.y]), None, &pl.rects)
+    build(name, s, Target::Point(vec![t.x, t.y]), None, &pl)
 }

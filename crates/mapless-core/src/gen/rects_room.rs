@@ -41,5 +41,5 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let mut pl = Placer::for_n(n, vec![s, t]);
     // Obstacles do not touch the walls (§3).
     scatter(rng, &mut pl, rect(0.5, 0.5, 2.0 * big - 0.5, 2.0 * n - 0.5), p, n, 0.25);
-    build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)
+    build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl)
 }

@@ -28,7 +28,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     if angle == 0.0 {
         scatter(rng, &mut pl, rect(0.5, -span, n - 0.5, span), p, n, 0.25);
         let wall = Target::Wall { point: vec![n, 0.0], normal: vec![1.0, 0.0] };
-        return build(name, p2(0.0, 0.0), wall, None, &pl.rects);
+        return build(name, p2(0.0, 0.0), wall, None, &pl);
     }
     // A tilted wall through n·u, normal u: obstacles in a box around s and the foot,
     // kept on the start's side of the wall.
@@ -38,12 +38,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let lo = p2(foot.x.min(0.0) - span / 2.0, foot.y.min(0.0) - span / 2.0);
     let hi = p2(foot.x.max(0.0) + span / 2.0, foot.y.max(0.0) + span / 2.0);
     scatter(rng, &mut pl, Aabb::new(lo, hi), p, n, 0.25);
-    let keep: Vec<Aabb> = pl
-        .rects
-        .iter()
-        .copied()
-        .filter(|r| r.corners().iter().all(|c| c.x * u.x + c.y * u.y < n - 0.5))
-        .collect();
+    pl.rects.retain(|r| r.corners().iter().all(|c| c.x * u.x + c.y * u.y < n - 0.5));
     let wall = Target::Wall { point: vec![foot.x, foot.y], normal: vec![u.x, u.y] };
-    build(name, p2(0.0, 0.0), wall, None, &keep)
+    build(name, p2(0.0, 0.0), wall, None, &pl)
 }

@@ -30,7 +30,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let hgt = p.f64("height") * n;
     let mut pl = Placer::for_n(n, vec![s, t]);
     let mut x = 1.0;
-    while x + 1.0 <= 2.0 * n - 0.5 {
+    while x + 1.0 <= 2.0 * n - 0.5 && !pl.exceeded() {
         // Bottoms near the floor (spread 0): Step 3's greedy ⟨+x,−y⟩ path runs down
         // the bar at x̂ and under all the others, so y0 stays ≈ 1, each Step 2 climbs
         // ≈ n and gains only the next bar past t̃, and Step 1 pays ≈ 2m per bar.
@@ -41,5 +41,5 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         }
         x += 2.0;
     }
-    build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl.rects)
+    build(name, s, Target::Point(vec![t.x, t.y]), Some(b), &pl)
 }

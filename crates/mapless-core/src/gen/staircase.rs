@@ -1,6 +1,6 @@
 //! The scene family `staircase` (what it is for: its `summary` in [`info`]).
 
-use super::place::{build, common_params, Placer, rect, wall_or_point};
+use super::place::{build, common_params, rect, uniform, wall_or_point, Placer};
 use super::FamilyInfo;
 use crate::error::Result;
 use crate::geom::p2;
@@ -25,13 +25,13 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let mut pl = Placer::for_n(n, free);
     let mut x = 1.0;
     let mut i = 0.0;
-    let top = rng.gen_range(2.0..(2.0 + step));
-    while x + 1.0 <= n - 0.5 {
-        let south = -(i + 1.0) * step - rng.gen_range(0.0..step / 2.0);
+    let top = uniform(rng, 2.0, 2.0 + step);
+    while x + 1.0 <= n - 0.5 && !pl.exceeded() {
+        let south = -(i + 1.0) * step - uniform(rng, 0.0, step / 2.0);
         let b = rect(x, south, x + 1.0, top + i * 0.5);
         pl.try_push(b, 0.25);
         x += 2.0 + rng.gen_range(0.0..1.0);
         i += 1.0;
     }
-    build(name, p2(0.0, 0.0), target, None, &pl.rects)
+    build(name, p2(0.0, 0.0), target, None, &pl)
 }
