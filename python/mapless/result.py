@@ -190,6 +190,19 @@ class RunResult:
             return "<RunResult>"
 
 
+def ratio_and_spl(walked: float, d: float, reached: bool) -> "tuple[Optional[float], float]":
+    """``(ratio, spl)``, defined at d(S) = 0 too (the core's ``run::ratio_and_spl``): a reached
+    target equal to the start without moving has ratio 1 and SPL 1; one reached after moving
+    has ratio None and SPL 0; not reached: None and 0."""
+    if not reached:
+        return None, 0.0
+    if d > 0:
+        return walked / d, d / max(d, walked)
+    if walked == 0:
+        return 1.0, 1.0
+    return None, 0.0
+
+
 def _is_num(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 

@@ -107,17 +107,34 @@ impl RunResult {
                 }
             }
             if let Some(d) = d {
-                if d > 0.0 && self.reached {
-                    o.insert("ratio".into(), json!(self.walked / d));
+                let (ratio, spl) = ratio_and_spl(self.walked, d, self.reached);
+                if let Some(r) = ratio {
+                    o.insert("ratio".into(), json!(r));
                 }
-                let spl = if self.reached { d / d.max(self.walked) } else { 0.0 };
-                o.insert("spl".into(), json!(if d > 0.0 || self.reached { spl } else { 0.0 }));
+                o.insert("spl".into(), json!(spl));
             }
         }
         if let Some(s) = &self.final_scene {
             o.insert("final_scene".into(), s.to_value());
         }
         v
+    }
+}
+
+/// The ratio walked / d(S) (for a reached target) and SPL, defined at d(S) = 0 too: a run
+/// that reached a target equal to its start without moving has ratio 1 and SPL 1; one that
+/// moved has no finite ratio (None) and SPL 0 (= d / max(d, walked)). Not reached: no ratio,
+/// SPL 0. `mapless.result.ratio_and_spl` is the same rule in Python.
+pub fn ratio_and_spl(walked: f64, d: f64, reached: bool) -> (Option<f64>, f64) {
+    if !reached {
+        return (None, 0.0);
+    }
+    if d > 0.0 {
+        (Some(walked / d), d / d.max(walked))
+    } else if walked == 0.0 {
+        (Some(1.0), 1.0)
+    } else {
+        (None, 0.0)
     }
 }
 

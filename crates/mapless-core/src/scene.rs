@@ -188,6 +188,32 @@ fn non_json_literal(text: &str) -> Option<&'static str> {
     None
 }
 
+/// A wall's normal scaled by a power of two so that its largest component is in [1, 2): the
+/// same direction, exactly (a power-of-two scaling changes no mantissa), and products such as
+/// (x − p)·n neither overflow ([1e308, 1e308]) nor underflow ([1e-320, 0]). Only a component
+/// more than 2^1022 times smaller than the largest one can round (to a subnormal or 0).
+pub fn scale_by_power_of_two(mut n: Vec<f64>) -> Vec<f64> {
+    let m = n.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return n;
+    }
+    let (big, small) = (2f64.powi(512), 2f64.powi(-512));
+    let mut m = m;
+    while m >= big {
+        n.iter_mut().for_each(|x| *x *= small);
+        m *= small;
+    }
+    while m < small {
+        n.iter_mut().for_each(|x| *x *= big);
+        m *= big;
+    }
+    // m is now a normal number: its binary exponent from the bits, and one exact scaling.
+    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let s = 2f64.powi(-e);
+    n.iter_mut().for_each(|x| *x *= s);
+    n
+}
+
 impl Scene {
     /// Parse and validate a scene from JSON text.
     pub fn from_json(text: &str) -> Result<Scene> {
@@ -253,7 +279,7 @@ impl Scene {
                 if n.iter().all(|x| *x == 0.0) {
                     return Err(Error::invalid("target.normal", "must not be the zero vector"));
                 }
-                Target::Wall { point: pt, normal: n }
+                Target::Wall { point: pt, normal: scale_by_power_of_two(n) }
             }
             _ => {
                 return Err(Error::invalid(

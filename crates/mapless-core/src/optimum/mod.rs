@@ -127,7 +127,8 @@ impl Default for OptimumOptions {
 
 fn num(x: f64) -> Value {
     if x.is_finite() {
-        json!(x)
+        // + 0.0 turns -0 into 0: d(S) never prints as "-0".
+        json!(x + 0.0)
     } else {
         Value::Null
     }
