@@ -22,6 +22,14 @@ pub const MAX_GRID_CELLS: usize = 1 << 26;
 /// and before validation builds any index.
 pub const MAX_SCENE_VERTICES: usize = 10_000_000;
 
+/// Largest absolute value of a scene coordinate (start, target point, bounds, vertices): 2^500
+/// (≈ 3.3e150). Differences and their products (orientations, squared lengths) then stay
+/// finite, so every predicate and d(S) is exact or correctly rounded; a scene at ±1e308, whose
+/// start–target distance overflows, is refused with this limit's name instead of being called
+/// unreachable. (A wall's normal is not a coordinate: it is rescaled exactly, see
+/// `scene::scale_by_power_of_two`.)
+pub const MAX_ABS_COORD: f64 = 3.273390607896142e150; // 2^500
+
 /// Deepest JSON nesting a scene may have: serde_json's own recursion limit (128), which turns
 /// deeper input into a parse error ("recursion limit exceeded") without using the stack.
 pub const MAX_JSON_DEPTH: usize = 128;

@@ -426,9 +426,57 @@ impl Scene {
         self.obstacles.iter().all(|o| o.holds_unit_disc())
     }
 
+    /// The declared limits ([`crate::limits`]): total vertices, coordinate magnitudes.
+    fn check_limits(&self) -> Result<()> {
+        use crate::limits::{show, MAX_ABS_COORD, MAX_SCENE_VERTICES};
+        let total: usize = self
+            .obstacles
+            .iter()
+            .map(|o| match &o.shape {
+                Shape::Rect { .. } => 4,
+                Shape::Polygon { vertices, .. } => vertices.len(),
+                Shape::Segment { .. } => 2,
+                Shape::Box { .. } => 8,
+            })
+            .sum();
+        if total > MAX_SCENE_VERTICES {
+            return Err(Error::invalid("obstacles", format!("{total} vertices in all, more than {MAX_SCENE_VERTICES} (MAX_SCENE_VERTICES)")));
+        }
+        let check = |at: String, xs: &[f64]| -> Result<()> {
+            match xs.iter().find(|x| !(x.abs() <= MAX_ABS_COORD)) {
+                Some(x) => Err(Error::invalid(at, format!("coordinate {} is beyond ±2^500 (MAX_ABS_COORD)", show(*x)))),
+                None => Ok(()),
+            }
+        };
+        check("start".into(), &self.start)?;
+        match &self.target {
+            Target::Point(t) => check("target.at".into(), t)?,
+            Target::Wall { point, .. } => check("target.point".into(), point)?,
+        }
+        if let Some((lo, hi)) = &self.bounds {
+            check("bounds.min".into(), lo)?;
+            check("bounds.max".into(), hi)?;
+        }
+        for (i, o) in self.obstacles.iter().enumerate() {
+            let at = || format!("obstacles[{i}]");
+            match &o.shape {
+                Shape::Rect { min, max } => check(at(), &[min.x, min.y, max.x, max.y])?,
+                Shape::Segment { from, to } => check(at(), &[from.x, from.y, to.x, to.y])?,
+                Shape::Box { min, max } => check(at(), &[min[0], min[1], min[2], max[0], max[1], max[2]])?,
+                Shape::Polygon { vertices, .. } => {
+                    for (k, v) in vertices.iter().enumerate() {
+                        check(format!("obstacles[{i}].vertices[{k}]"), &[v.x, v.y])?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Check everything that parsing alone does not: geometry of each obstacle, overlaps,
     /// start and target placement.
     pub fn validate(&self) -> Result<()> {
+        self.check_limits()?;
         for (i, ob) in self.obstacles.iter().enumerate() {
             validate_obstacle(ob, i, self.dim)?;
         }
