@@ -59,6 +59,7 @@ version and commit that made it).
 
 from __future__ import annotations
 
+import contextlib
 import datetime as _dt
 import json
 import os
@@ -150,32 +151,50 @@ class Store:
 
     def __init__(self, path: str, readonly: bool = False) -> None:
         self.path = path
-        if readonly:
-            if not os.path.exists(path):
-                raise FileNotFoundError(2, "No such file or directory", path)
-            self.conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=30)
-        else:
-            d = os.path.dirname(os.path.abspath(path))
-            os.makedirs(d, exist_ok=True)
-            self.conn = sqlite3.connect(path, timeout=30, isolation_level=None)  # explicit transactions
-            self.conn.execute("PRAGMA journal_mode=WAL")
-            self.conn.execute("PRAGMA synchronous=NORMAL")
-            self.conn.execute("PRAGMA foreign_keys=ON")
-        self.conn.row_factory = sqlite3.Row
+        if os.path.isdir(path):
+            raise StoreError("is a directory, not a results database")
+        if os.path.exists(path) and not os.path.isfile(path):
+            raise StoreError("is not a regular file")
+        if readonly and not os.path.exists(path):
+            raise FileNotFoundError(2, "No such file or directory", path)
+        self.conn: Optional[sqlite3.Connection] = None
         try:
-            uv = self.conn.execute("PRAGMA user_version").fetchone()[0]
-            if not readonly:
-                if uv not in (0, SCHEMA_VERSION):
-                    raise StoreError(f"schema version {uv}, this mapless reads {SCHEMA_VERSION}")
-                self.conn.executescript(SCHEMA)
-                self.conn.execute(f"PRAGMA user_version={SCHEMA_VERSION}")
+            if readonly:
+                self.conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=30)
             else:
-                have = {r[0] for r in self.conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+                d = os.path.dirname(os.path.abspath(path))
+                os.makedirs(d, exist_ok=True)
+                self.conn = sqlite3.connect(path, timeout=30, isolation_level=None)  # explicit transactions
+            self.conn.row_factory = sqlite3.Row
+            uv = self.conn.execute("PRAGMA user_version").fetchone()[0]
+            have = {r[0] for r in self.conn.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+            mine = {"experiments", "runs", "scenes"}
+            if uv not in (0, SCHEMA_VERSION):
+                raise StoreError(f"schema version {uv}, this mapless reads {SCHEMA_VERSION}")
+            if have and not {"runs", "experiments"} <= have:
+                # A foreign SQLite file: refuse rather than add mapless tables to it.
+                foreign = ", ".join(sorted(have - mine)[:5])
+                raise StoreError(f"not a mapless results database (an SQLite file with other tables: {foreign})")
+            if readonly:
                 if "runs" not in have or "experiments" not in have:
                     raise StoreError("not a mapless results database (no runs/experiments tables)")
-        except sqlite3.DatabaseError as e:
-            self.conn.close()
-            raise StoreError(f"not a mapless results database ({e})") from None
+            else:
+                self.conn.execute("PRAGMA journal_mode=WAL")
+                self.conn.execute("PRAGMA synchronous=NORMAL")
+                self.conn.execute("PRAGMA foreign_keys=ON")
+                self.conn.executescript(SCHEMA)
+                self.conn.execute(f"PRAGMA user_version={SCHEMA_VERSION}")
+        except BaseException as e:
+            if self.conn is not None:
+                self.conn.close()
+            if isinstance(e, sqlite3.DatabaseError):
+                msg = str(e)
+                if "unable to open" in msg or "readonly" in msg or "read-only" in msg:
+                    raise StoreError(f"cannot open or write the database ({msg}; is the folder writable?)") from None
+                raise StoreError(f"not a mapless results database ({msg})") from None
+            if isinstance(e, OSError) and not isinstance(e, FileNotFoundError):
+                raise StoreError(f"cannot create the database ({e.strerror or e})") from None
+            raise
 
     def close(self) -> None:
         self.conn.close()
@@ -256,16 +275,17 @@ class Store:
         columns = columns or [c for c in EXPORT_COLUMNS]
         sel = ", ".join("e.name AS experiment" if c == "experiment" else f"r.{c}" for c in columns)
         q = f"SELECT {sel} FROM runs r JOIN experiments e ON e.id = r.experiment_id {where} ORDER BY r.id"
-        for r in self.conn.execute(q, tuple(args)):
-            yield dict(r)
+        with _db_errors():
+            for r in self.conn.execute(q, tuple(args)):
+                yield dict(r)
 
     def run_result(self, run_id: int) -> Optional[Dict[str, Any]]:
         r = self.conn.execute("SELECT run FROM runs WHERE id = ?", (run_id,)).fetchone()
-        return None if r is None or r[0] is None else json.loads(zlib.decompress(r[0]))
+        return None if r is None or r[0] is None else _blob(r[0], f"runs.run of id {run_id}")
 
     def scene(self, scene_hash: str) -> Optional[Dict[str, Any]]:
         r = self.conn.execute("SELECT scene FROM scenes WHERE hash = ?", (scene_hash,)).fetchone()
-        return None if r is None else json.loads(zlib.decompress(r[0]))
+        return None if r is None else _blob(r[0], f"scenes.scene of hash {scene_hash}")
 
     def integrity(self) -> str:
         return str(self.conn.execute("PRAGMA integrity_check").fetchone()[0])
@@ -274,8 +294,10 @@ class Store:
     def export_csv(self, out: str) -> int:
         import csv
 
+        from ..atomic import atomic_write
+
         n = 0
-        with open(out, "w", newline="", encoding="utf-8") as f:
+        with _db_errors(), atomic_write(out, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=EXPORT_COLUMNS)
             w.writeheader()
             for row in self.rows():
@@ -289,7 +311,8 @@ class Store:
             import pyarrow.parquet as pq
         except ImportError:
             raise StoreError("--parquet needs pyarrow: pip install 'mapless[parquet]' (or pip install pyarrow)") from None
-        rows = list(self.rows())
+        with _db_errors():
+            rows = list(self.rows())
         types = {"id": pa.int64(), "experiment_id": pa.int64(), "n": pa.int64(), "n_obstacles": pa.int64(),
                  "seed": pa.uint64(), "reached": pa.bool_(), "contacts": pa.int64(), "motions": pa.int64()}
         for c in ("walked", "optimum", "ratio", "spl", "cpu_seconds", "optimum_seconds", "wall_seconds"):
@@ -300,7 +323,30 @@ class Store:
             t = types.get(c, pa.string())
             if c == "reached":
                 vals = [None if v is None else bool(v) for v in vals]
-            arrays.append(pa.array(vals, type=t))
+            try:
+                arrays.append(pa.array(vals, type=t))
+            except (pa.ArrowInvalid, pa.ArrowTypeError, OverflowError) as e:
+                raise StoreError(f"column {c} holds a value of the wrong type ({' '.join(str(e).split())[:120]})") from None
         table = pa.Table.from_arrays(arrays, names=EXPORT_COLUMNS)
-        pq.write_table(table, out)
+        from ..atomic import atomic_path
+
+        with atomic_path(out) as tmp:
+            pq.write_table(table, tmp)
         return len(rows)
+
+
+@contextlib.contextmanager
+def _db_errors() -> Iterator[None]:
+    """sqlite3 errors met while reading a store (corrupt pages, another schema) as StoreError."""
+    try:
+        yield
+    except sqlite3.DatabaseError as e:
+        raise StoreError(f"cannot read the database ({e})") from None
+
+
+def _blob(raw: Any, where: str) -> Dict[str, Any]:
+    """A zlib-compressed JSON blob, or StoreError naming where it is."""
+    try:
+        return json.loads(zlib.decompress(raw))
+    except (zlib.error, TypeError, ValueError, RecursionError) as e:
+        raise StoreError(f"{where}: not a compressed JSON blob ({e})") from None
