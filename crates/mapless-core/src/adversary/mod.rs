@@ -19,7 +19,8 @@ use crate::params::{resolve_params, specs_value, ParamSpec, Params};
 use crate::run::{run_adversary, RunConfig, RunResult};
 use crate::scene::Scene;
 use crate::sensor::SensorKind;
-use crate::world::{Adversary, Budget};
+use crate::motion::Budget;
+use crate::world::Adversary;
 use serde_json::{json, Map, Value};
 
 /// Every adversary, in a stable order.

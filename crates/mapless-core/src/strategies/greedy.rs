@@ -10,10 +10,10 @@
 use super::blocks::{goal_heading, goal_point, shorter_side, tactile_side};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
+use crate::motion::{Stop, Until};
 use crate::params::{ParamSpec, Params};
 use crate::strategies::{no_theorem, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
-use crate::world::{Stop, Until};
 use rand_chacha::ChaCha8Rng;
 
 pub struct Greedy {
