@@ -59,11 +59,33 @@ class InlineExecutor(Executor):
             yield execute(t)
 
 
-def _init_worker() -> None:
+def _init_worker(parent: Optional[int] = None) -> None:
     # Workers ignore Ctrl-C: the parent decides (it stops submitting, stores what finished).
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    die_with_parent(parent)
+
+
+def die_with_parent(parent: Optional[int]) -> None:
+    """Make this process die with its parent, even on the parent's kill -9: on Linux
+    ``prctl(PR_SET_PDEATHSIG, SIGKILL)``; then, in case the parent died before that call, exit
+    at once if it is already gone. With the pool workers gone, multiprocessing's resource
+    tracker sees its pipe close and exits too: a killed bench leaves no process behind."""
+    import signal
+    import sys
+
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            PR_SET_PDEATHSIG = 1
+            libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
+        except (OSError, AttributeError):
+            pass
+    if parent is not None and os.getppid() != parent:
+        os._exit(1)
 
 
 class LocalExecutor(Executor):
@@ -73,7 +95,7 @@ class LocalExecutor(Executor):
         self.workers = max(1, jobs or os.cpu_count() or 1)
         self.name = f"local:{self.workers}"
         self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=multiprocessing.get_context("spawn"),
-                                         initializer=_init_worker)
+                                         initializer=_init_worker, initargs=(os.getpid(),))
 
     def run(self, tasks: Iterable[Dict[str, Any]]) -> Iterator[Dict[str, Any]]:
         it = chunks(tasks, self.chunk)

@@ -63,9 +63,9 @@ def ratio_spl(walked: float, d: Optional[float], reached: bool) -> Tuple[Optiona
     for runs whose optimum is computed once per scene here instead of once per run there."""
     if d is None:
         return None, None
-    ratio = walked / d if (reached and d > 0) else None
-    spl = (d / max(d, walked) if reached else 0.0) if (d > 0 or reached) else 0.0
-    return ratio, spl
+    from ..result import ratio_and_spl
+
+    return ratio_and_spl(walked, d, reached)
 
 
 def _adversary_of(task: Dict[str, Any]) -> Optional[str]:

@@ -1,0 +1,114 @@
+"""Issue 19: hostile inputs through the CLI (tests/bad_inputs/expected.json: each case's argv and
+its exact one-line message, exit 2), atomic writes, and workers that die with their parent."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+import mapless
+from mapless.atomic import atomic_write
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+D = os.path.relpath(os.path.join(HERE, "..", "bad_inputs"))
+CASES = json.load(open(os.path.join(D, "expected.json")))
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_bad_input_gives_its_one_line_message(name, tmp_path):
+    case = CASES[name]
+    argv = []
+    for x in case["argv"]:
+        if x.startswith("{tmpcopy:"):
+            f = x[len("{tmpcopy:"):-1]
+            shutil.copy(os.path.join(D, f), tmp_path / f)
+            x = str(tmp_path / f)
+        argv.append(x.replace("{dir}", D).replace("{tmp}", str(tmp_path)))
+    p = subprocess.run([sys.executable, "-m", "mapless", *argv], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2, p.stderr
+    err = p.stderr.replace(D, "{dir}").replace(str(tmp_path), "{tmp}").strip()
+    assert err == case["stderr"]
+    assert "Traceback" not in p.stderr and "panicked" not in p.stderr
+
+
+def test_foreign_sqlite_is_left_untouched(tmp_path):
+    db = tmp_path / "f.sqlite"
+    shutil.copy(os.path.join(D, "foreign.sqlite"), db)
+    before = db.read_bytes()
+    subprocess.run([sys.executable, "-m", "mapless", "bench", "--default", "--db", str(db)], capture_output=True, timeout=120)
+    assert db.read_bytes() == before
+
+
+@pytest.mark.parametrize("call", [
+    lambda: mapless.generate("rects-point", 1e308),
+    lambda: mapless.generate("rects-point", 64, seed=-1),
+    lambda: mapless.generate("rects-point", 64, seed=1.5),
+    lambda: mapless.generate("bricks", 64, brick_h=1e-300),
+    lambda: mapless.run({"format": "mapless/scene@1", "start": [0, 0], "target": {"kind": "point", "at": [1, 0]},
+                         "obstacles": []}, max_motions=2**64),
+])
+def test_python_api_errors_are_mapless_errors(call):
+    with pytest.raises(mapless.MaplessError):
+        call()
+
+
+def test_deep_nesting_is_a_scene_error():
+    d: dict = {}
+    for _ in range(100_000):
+        d = {"a": d}
+    with pytest.raises(mapless.SceneError, match="nested too deeply"):
+        mapless.Scene.from_dict(d)
+
+
+def test_wall_normals_at_the_limits_are_normalised_exactly():
+    for normal, d in [([1e308, 1e308], 200 ** 0.5), ([1e-320, 0], 20.0)]:
+        sc = {"format": "mapless/scene@1", "start": [0, 0],
+              "target": {"kind": "wall", "point": [10, 10] if normal[1] else [20, 0], "normal": normal}, "obstacles": []}
+        o = mapless.optimum(sc)
+        assert o["optimum_kind"] == "exact" and o["optimum"] == pytest.approx(d, rel=1e-15)
+
+
+def test_target_equal_to_start_has_ratio_and_spl():
+    sc = {"format": "mapless/scene@1", "start": [3, 4], "target": {"kind": "point", "at": [3, 4]}, "obstacles": []}
+    r = mapless.run(sc, "bug2")
+    assert r.optimum == 0 and str(r.optimum) == "0.0" and r.ratio == 1.0 and r.get("spl") == 1.0
+
+
+def test_atomic_write_leaves_the_old_file_when_interrupted(tmp_path):
+    out = tmp_path / "o.csv"
+    out.write_text("old\n")
+    with pytest.raises(RuntimeError):
+        with atomic_write(str(out)) as f:
+            f.write("partial")
+            raise RuntimeError("killed")
+    assert out.read_text() == "old\n"
+    assert os.listdir(tmp_path) == ["o.csv"]
+
+
+def test_kill_9_of_a_local_bench_leaves_no_workers(tmp_path):
+    psutil = pytest.importorskip("psutil")
+    p = subprocess.Popen([sys.executable, "-m", "mapless", "bench", "--default", "--db", str(tmp_path / "r.sqlite"),
+                          "--jobs", "2"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    kids = []
+    while time.time() < deadline:
+        kids = psutil.Process(p.pid).children(recursive=True)
+        if len(kids) >= 3:  # resource tracker + 2 workers
+            break
+        time.sleep(0.1)
+    assert len(kids) >= 2, "the pool did not start"
+    time.sleep(1.0)
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait(timeout=30)
+    deadline = time.time() + 30
+    while time.time() < deadline and any(k.is_running() and k.status() != psutil.STATUS_ZOMBIE for k in kids):
+        time.sleep(0.2)
+    alive = [k.pid for k in kids if k.is_running() and k.status() != psutil.STATUS_ZOMBIE]
+    assert alive == [], f"orphans left: {alive}"
