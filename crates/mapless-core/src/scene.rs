@@ -676,10 +676,28 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
                 return Err(Error::invalid(at, "polygon has zero area (all vertices collinear)"));
             }
             // Simplicity: no two non-adjacent edges meet, adjacent edges meet only at their
-            // common vertex. O(n^2) for small polygons, sweep-free but exact.
+            // common vertex. Exact predicates on the candidate pairs an R-tree of the edges'
+            // boxes gives (two edges that meet have boxes that meet): O((n + k) log n) for k
+            // pairs of touching boxes, instead of all n² pairs; pairs are tested in the same
+            // (a, b) order as the quadratic loop, so the first violation reported is the same.
+            let edge_box = |k: usize| {
+                let (p, q) = (v[k], v[(k + 1) % n]);
+                Aabb::new(p2(p.x.min(q.x), p.y.min(q.y)), p2(p.x.max(q.x), p.y.max(q.y)))
+            };
+            let tree = RTree::bulk_load((0..n).map(|k| IndexedBox::new(k, &edge_box(k))).collect());
+            let mut cand: Vec<usize> = Vec::new();
             for a in 0..n {
                 let (a0, a1) = (v[a], v[(a + 1) % n]);
-                for b in (a + 1)..n {
+                cand.clear();
+                cand.extend(tree.locate_in_envelope_intersecting(&edge_box(a).to_rstar()).map(|e| e.idx).filter(|&b| b > a));
+                cand.push(a + 1); // the adjacent edges, whatever their boxes
+                if a == 0 {
+                    cand.push(n - 1);
+                }
+                cand.retain(|&b| b < n);
+                cand.sort_unstable();
+                cand.dedup();
+                for &b in &cand {
                     let (b0, b1) = (v[b], v[(b + 1) % n]);
                     let adjacent = b == a + 1 || (a == 0 && b == n - 1);
                     if adjacent {

@@ -358,5 +358,7 @@ def write_report(store: Store, out: str, fmt: str = "html") -> None:
     d = os.path.dirname(out)
     if d:
         os.makedirs(d, exist_ok=True)
-    with open(out, "w", encoding="utf-8") as f:
+    from ..atomic import atomic_write
+
+    with atomic_write(out) as f:  # the old report or the new one, never a partial file
         f.write(text)
