@@ -59,6 +59,15 @@ def test_python_api_errors_are_mapless_errors(call):
         call()
 
 
+def test_experiment_api_refuses_zero_seeds_and_jobs():
+    from mapless import experiments
+
+    with pytest.raises(mapless.MaplessError, match="seeds"):
+        experiments.growth("bug2", "rects-point", [16, 32], seeds=0)
+    with pytest.raises(mapless.MaplessError, match="jobs"):
+        experiments.compare([experiments.Entry("bug2", {})], "rects-point", [16, 32], seeds=1, jobs=0)
+
+
 def test_deep_nesting_is_a_scene_error():
     d: dict = {}
     for _ in range(100_000):

@@ -83,6 +83,8 @@ def _toml_loads(text: str) -> Dict[str, Any]:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise SpecError(None, f"not valid TOML ({e})") from None
+    except RecursionError:
+        raise SpecError(None, "not valid TOML (nested too deeply)") from None
 
 
 def _j(v: Any) -> str:

@@ -127,6 +127,17 @@ class Fit:
         return f"<Fit {self.strategy}/{self.family} exponent={self.exponent:.3f}>"
 
 
+#: Most values of n an experiment takes, and most points per doubling (docs/limits.md).
+MAX_NS = 10_000
+MAX_PER_OCTAVE = 1_000
+
+
+def _check_seeds(seeds: Any) -> int:
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
+        raise MaplessError(f"seeds must be a positive integer, got {seeds!r}", kind="config")
+    return seeds
+
+
 def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
     """``"16..65536"`` → 16, 32, …, 65536 (``per_octave`` points per doubling); ``"16,100,1000"``
     → those values."""
@@ -134,9 +145,14 @@ def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
     if ".." in spec:
         a, b = spec.split("..", 1)
         lo, hi = float(a), float(b)
-        if not (lo > 0 and hi >= lo):
-            raise ValueError(f"bad n range {spec!r}")
-        k = max(1, int(per_octave))
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo > 0 and hi >= lo):
+            raise ValueError(f"bad n range {spec!r}: expected finite LO..HI with 0 < LO <= HI")
+        if isinstance(per_octave, bool) or not isinstance(per_octave, int) or not 1 <= per_octave <= MAX_PER_OCTAVE:
+            raise ValueError(f"per_octave must be an integer in [1, {MAX_PER_OCTAVE}], got {per_octave!r}")
+        k = per_octave
+        points = k * math.log2(hi / lo) + 1
+        if points > MAX_NS:
+            raise ValueError(f"n range {spec!r} with {k} per octave is {points:.0f} values, more than {MAX_NS} (MAX_NS)")
         out = []
         i = 0
         while True:
@@ -178,7 +194,7 @@ def growth(
     ns = [float(n) for n in ns]
     params = dict(params or {})
     family_params = dict(family_params or {})
-    k = 1 if family.startswith("adversary:") else max(1, int(seeds))
+    k = 1 if family.startswith("adversary:") else _check_seeds(seeds)
     ratios: List[List[float]] = []
     failures: List[str] = []
     if runner is not None:
@@ -434,7 +450,9 @@ def compare(
     if not entries:
         raise ValueError("compare needs at least one strategy")
     family_params = dict(family_params or {})
-    k = 1 if family.startswith("adversary:") else max(1, int(seeds))
+    k = 1 if family.startswith("adversary:") else _check_seeds(seeds)
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise MaplessError(f"jobs must be a positive integer, got {jobs!r}", kind="config")
     scenes = [(i, s) for i in range(len(ns)) for s in range(k)]
     plain = [(e.strategy, dict(e.params)) for e in entries]
     t0 = time.time()
