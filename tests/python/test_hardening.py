@@ -121,3 +121,50 @@ def test_kill_9_of_a_local_bench_leaves_no_workers(tmp_path):
         time.sleep(0.2)
     alive = [k.pid for k in kids if k.is_running() and k.status() != psutil.STATUS_ZOMBIE]
     assert alive == [], f"orphans left: {alive}"
+
+
+def test_two_concurrent_resumes_split_the_work(tmp_path):
+    """Two `bench --resume` on one store at once: every run stored once, and neither bench ran
+    them all (each claims a run in the store before handing it to a worker)."""
+    import re
+    import sqlite3
+    import textwrap
+
+    spec = tmp_path / "spec.toml"
+    spec.write_text(textwrap.dedent("""
+        name = "split"
+        seeds = 24
+        [[strategies]]
+        name = "bug2"
+        [[strategies]]
+        name = "greedy"
+        [[families]]
+        name = "rects-point"
+        n = [128, 256]
+        """))
+    db = str(tmp_path / "r.sqlite")
+    cmd = [sys.executable, "-m", "mapless", "bench", str(spec), "--db", db, "--jobs", "1", "--resume"]
+    a = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    b = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    outs = [p.communicate(timeout=300) for p in (a, b)]
+    assert a.returncode == 0 and b.returncode == 0, outs
+    ran = [int(re.search(r"(\d+) runs in", out).group(1)) for out, _ in outs]
+    con = sqlite3.connect(db)
+    total, distinct = con.execute("SELECT COUNT(*), COUNT(DISTINCT key) FROM runs").fetchone()
+    assert total == distinct == 2 * 2 * 2 * 24  # strategies × n × sensors × seeds
+    assert sum(ran) == total, ran  # every run done once between the two (both would do all without claims)
+    assert con.execute("SELECT COUNT(*) FROM claims").fetchone()[0] == 0
+    con.close()
+
+
+def test_a_claim_of_a_dead_bench_is_taken_over(tmp_path):
+    from mapless.bench.store import Store
+
+    with Store(str(tmp_path / "r.sqlite")) as st:
+        import socket
+
+        dead = f"{socket.gethostname()}:{2**22 + 12345}:00"
+        assert st.claim("k1", dead)
+        assert st.claim("k2", "otherhost:1:00")
+        assert not st.claim("k2", "me:1:00")
+        assert st.claim("k1", "me:1:00")  # the dead owner's claim is taken over

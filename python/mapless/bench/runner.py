@@ -12,7 +12,7 @@ from typing import Any, Dict, List, Optional, TextIO
 
 from ..experiments.executors import make_executor
 from .spec import Spec, label
-from .store import Store
+from .store import Store, claim_owner
 from ..experiments.worker import git_commit
 
 __all__ = ["BenchError", "BenchResult", "run_bench", "summary_rows"]
@@ -90,12 +90,17 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
             show = console.is_terminal if progress is None else progress
             with _progress(console, len(todo), show) as bar:
                 task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo))
-                for row in executor.run(todo):
+                owner = claim_owner()
+                # Each run is claimed in the store just before it is handed to a worker, so two
+                # benches on one store split the work instead of both doing all of it.
+                claimed = (t for t in todo if store.claim(t["key"], owner))
+                for row in executor.run(claimed):
                     store.add_run(exp_id, row)
                     ran += 1
                     if row["reason"].startswith("error:"):
                         errors += 1
                     bar.advance(task)
+            store.release_claims(owner)
             store.end_experiment(exp_id)
             seconds = time.time() - t0
         finally:

@@ -125,6 +125,11 @@ CREATE TABLE IF NOT EXISTS runs (
     run BLOB
 );
 CREATE INDEX IF NOT EXISTS runs_cell ON runs(family, strategy, sensor, n);
+CREATE TABLE IF NOT EXISTS claims (
+    key TEXT PRIMARY KEY,
+    owner TEXT NOT NULL,
+    claimed TEXT NOT NULL
+);
 CREATE INDEX IF NOT EXISTS runs_experiment ON runs(experiment_id);
 """
 
@@ -265,6 +270,31 @@ class Store:
             raise
         return cur.rowcount == 1
 
+    # -- claims: concurrent benches on one store split the work ---------------------------------
+    def claim(self, key: str, owner: str) -> bool:
+        """Claim run ``key`` for ``owner`` (``host:pid:nonce``) in one transaction: True if this
+        caller may run it (not stored, and unclaimed or claimed by a process of this host that
+        is gone, e.g. a bench killed by kill -9); False if it is stored or a live bench has it."""
+        self.conn.execute("BEGIN IMMEDIATE")
+        try:
+            if self.conn.execute("SELECT 1 FROM runs WHERE key = ?", (key,)).fetchone():
+                ok = False
+            else:
+                r = self.conn.execute("SELECT owner FROM claims WHERE key = ?", (key,)).fetchone()
+                ok = r is None or r[0] == owner or not _owner_alive(r[0])
+                if ok:
+                    self.conn.execute("INSERT OR REPLACE INTO claims (key, owner, claimed) VALUES (?, ?, ?)",
+                                      (key, owner, now()))
+            self.conn.execute("COMMIT")
+        except BaseException:
+            self.conn.execute("ROLLBACK")
+            raise
+        return ok
+
+    def release_claims(self, owner: str) -> None:
+        """Drop ``owner``'s claims (at the end of a bench; stored runs need none)."""
+        self.conn.execute("DELETE FROM claims WHERE owner = ?", (owner,))
+
     def count(self, exp_id: Optional[int] = None) -> int:
         if exp_id is None:
             return int(self.conn.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
@@ -333,6 +363,26 @@ class Store:
         with atomic_path(out) as tmp:
             pq.write_table(table, tmp)
         return len(rows)
+
+
+def claim_owner() -> str:
+    """This process's claim owner: ``host:pid:nonce`` (the nonce tells a reused pid apart)."""
+    return f"{socket.gethostname()}:{os.getpid()}:{os.urandom(4).hex()}"
+
+
+def _owner_alive(owner: str) -> bool:
+    """Is the bench that made this claim still running? Another host's claims count as alive."""
+    host, _, rest = owner.partition(":")
+    if host != socket.gethostname():
+        return True
+    try:
+        pid = int(rest.split(":")[0])
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (ValueError, PermissionError):
+        return True
+    return True
 
 
 @contextlib.contextmanager
