@@ -47,7 +47,8 @@ def _params_json(strategy: str, params: Dict[str, Any]) -> str:
     try:
         return dumps(params, allow_nan=False)
     except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+        owner = strategy if " " in strategy else f"strategy {strategy}"
+        raise ConfigError(f"{owner}: parameters must be JSON numbers, strings or booleans ({e})") from None
 
 
 def run(
@@ -81,8 +82,8 @@ def run(
     seed = _check_seed(seed)
     if max_motions is not None:
         m = _int(max_motions)
-        if m is None or m < 0:
-            raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+        if m is None or not 0 <= m < 2**64:
+            raise ConfigError(f"max_motions must be an integer in [0, 2^64), got {max_motions!r}")
         max_motions = m
     if max_distance is not None:
         try:
@@ -158,6 +159,9 @@ def generate(family: str, n: float, seed: int = 0, **params: Any) -> Scene:
     >>> s.target["kind"]
     'wall'
     """
-    import json
-
-    return Scene.from_dict(_core.generate(family, float(n), int(seed), dumps(params)))
+    seed = _check_seed(seed)
+    try:
+        n = float(n)
+    except (TypeError, ValueError, OverflowError):
+        raise ConfigError(f"family {family}: n must be a number, got {n!r}") from None
+    return Scene.from_dict(_core.generate(family, n, seed, _params_json(f"family {family}", params)))

@@ -9,6 +9,7 @@
 pub mod adversary;
 pub mod error;
 pub mod gen;
+pub mod limits;
 pub mod geom;
 pub mod motion;
 pub mod movingai;

@@ -187,6 +187,32 @@ fn non_json_literal(text: &str) -> Option<&'static str> {
     None
 }
 
+/// A wall's normal scaled by a power of two so that its largest component is in [1, 2): the
+/// same direction, exactly (a power-of-two scaling changes no mantissa), and products such as
+/// (x − p)·n neither overflow ([1e308, 1e308]) nor underflow ([1e-320, 0]). Only a component
+/// more than 2^1022 times smaller than the largest one can round (to a subnormal or 0).
+pub fn scale_by_power_of_two(mut n: Vec<f64>) -> Vec<f64> {
+    let m = n.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return n;
+    }
+    let (big, small) = (2f64.powi(512), 2f64.powi(-512));
+    let mut m = m;
+    while m >= big {
+        n.iter_mut().for_each(|x| *x *= small);
+        m *= small;
+    }
+    while m < small {
+        n.iter_mut().for_each(|x| *x *= big);
+        m *= big;
+    }
+    // m is now a normal number: its binary exponent from the bits, and one exact scaling.
+    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let s = 2f64.powi(-e);
+    n.iter_mut().for_each(|x| *x *= s);
+    n
+}
+
 impl Scene {
     /// Parse and validate a scene from JSON text.
     pub fn from_json(text: &str) -> Result<Scene> {
@@ -252,7 +278,7 @@ impl Scene {
                 if n.iter().all(|x| *x == 0.0) {
                     return Err(Error::invalid("target.normal", "must not be the zero vector"));
                 }
-                Target::Wall { point: pt, normal: n }
+                Target::Wall { point: pt, normal: scale_by_power_of_two(n) }
             }
             _ => {
                 return Err(Error::invalid(
@@ -399,9 +425,57 @@ impl Scene {
         self.obstacles.iter().all(|o| o.holds_unit_disc())
     }
 
+    /// The declared limits ([`crate::limits`]): total vertices, coordinate magnitudes.
+    fn check_limits(&self) -> Result<()> {
+        use crate::limits::{show, MAX_ABS_COORD, MAX_SCENE_VERTICES};
+        let total: usize = self
+            .obstacles
+            .iter()
+            .map(|o| match &o.shape {
+                Shape::Rect { .. } => 4,
+                Shape::Polygon { vertices, .. } => vertices.len(),
+                Shape::Segment { .. } => 2,
+                Shape::Box { .. } => 8,
+            })
+            .sum();
+        if total > MAX_SCENE_VERTICES {
+            return Err(Error::invalid("obstacles", format!("{total} vertices in all, more than {MAX_SCENE_VERTICES} (MAX_SCENE_VERTICES)")));
+        }
+        let check = |at: String, xs: &[f64]| -> Result<()> {
+            match xs.iter().find(|x| !(x.abs() <= MAX_ABS_COORD)) {
+                Some(x) => Err(Error::invalid(at, format!("coordinate {} is beyond ±2^500 (MAX_ABS_COORD)", show(*x)))),
+                None => Ok(()),
+            }
+        };
+        check("start".into(), &self.start)?;
+        match &self.target {
+            Target::Point(t) => check("target.at".into(), t)?,
+            Target::Wall { point, .. } => check("target.point".into(), point)?,
+        }
+        if let Some((lo, hi)) = &self.bounds {
+            check("bounds.min".into(), lo)?;
+            check("bounds.max".into(), hi)?;
+        }
+        for (i, o) in self.obstacles.iter().enumerate() {
+            let at = || format!("obstacles[{i}]");
+            match &o.shape {
+                Shape::Rect { min, max } => check(at(), &[min.x, min.y, max.x, max.y])?,
+                Shape::Segment { from, to } => check(at(), &[from.x, from.y, to.x, to.y])?,
+                Shape::Box { min, max } => check(at(), &[min[0], min[1], min[2], max[0], max[1], max[2]])?,
+                Shape::Polygon { vertices, .. } => {
+                    for (k, v) in vertices.iter().enumerate() {
+                        check(format!("obstacles[{i}].vertices[{k}]"), &[v.x, v.y])?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Check everything that parsing alone does not: geometry of each obstacle, overlaps,
     /// start and target placement.
     pub fn validate(&self) -> Result<()> {
+        self.check_limits()?;
         for (i, ob) in self.obstacles.iter().enumerate() {
             validate_obstacle(ob, i, self.dim)?;
         }
@@ -602,10 +676,28 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
                 return Err(Error::invalid(at, "polygon has zero area (all vertices collinear)"));
             }
             // Simplicity: no two non-adjacent edges meet, adjacent edges meet only at their
-            // common vertex. O(n^2) for small polygons, sweep-free but exact.
+            // common vertex. Exact predicates on the candidate pairs an R-tree of the edges'
+            // boxes gives (two edges that meet have boxes that meet): O((n + k) log n) for k
+            // pairs of touching boxes, instead of all n² pairs; pairs are tested in the same
+            // (a, b) order as the quadratic loop, so the first violation reported is the same.
+            let edge_box = |k: usize| {
+                let (p, q) = (v[k], v[(k + 1) % n]);
+                Aabb::new(p2(p.x.min(q.x), p.y.min(q.y)), p2(p.x.max(q.x), p.y.max(q.y)))
+            };
+            let tree = RTree::bulk_load((0..n).map(|k| IndexedBox::new(k, &edge_box(k))).collect());
+            let mut cand: Vec<usize> = Vec::new();
             for a in 0..n {
                 let (a0, a1) = (v[a], v[(a + 1) % n]);
-                for b in (a + 1)..n {
+                cand.clear();
+                cand.extend(tree.locate_in_envelope_intersecting(&edge_box(a).to_rstar()).map(|e| e.idx).filter(|&b| b > a));
+                cand.push(a + 1); // the adjacent edges, whatever their boxes
+                if a == 0 {
+                    cand.push(n - 1);
+                }
+                cand.retain(|&b| b < n);
+                cand.sort_unstable();
+                cand.dedup();
+                for &b in &cand {
                     let (b0, b1) = (v[b], v[(b + 1) % n]);
                     let adjacent = b == a + 1 || (a == 0 && b == n - 1);
                     if adjacent {

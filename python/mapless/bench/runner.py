@@ -13,7 +13,7 @@ from typing import Any, Dict, List, Optional, TextIO
 from ..experiments.executors import make_executor
 from .eta import EtaModel, format_seconds
 from .spec import Spec, label
-from .store import Store
+from .store import Store, claim_owner
 from ..experiments.worker import git_commit
 
 __all__ = ["BenchError", "BenchResult", "run_bench", "summary_rows"]
@@ -92,7 +92,11 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
             by_key = {t["key"]: t for t in todo}
             with _progress(console, len(todo), show) as bar:
                 task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo), eta=format_seconds(None))
-                for row in executor.run(todo):
+                owner = claim_owner()
+                # Each run is claimed in the store just before it is handed to a worker, so two
+                # benches on one store split the work instead of both doing all of it.
+                claimed = (t for t in todo if store.claim(t["key"], owner))
+                for row in executor.run(claimed):
                     store.add_run(exp_id, row)
                     ran += 1
                     if row["reason"].startswith("error:"):
@@ -100,6 +104,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
                     if row.get("key") in by_key:
                         eta.done(by_key[row["key"]], row.get("wall_seconds"))
                     bar.update(task, advance=1, eta=format_seconds(eta.seconds_left(time.time() - t0)))
+            store.release_claims(owner)
             store.end_experiment(exp_id)
             seconds = time.time() - t0
         finally:
