@@ -1,6 +1,6 @@
 """Type stubs for the native module ``mapless._core`` (crates/mapless-py)."""
 
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 __version__: str
 
@@ -34,17 +34,111 @@ def optimum(scene_json: str) -> Dict[str, Any]:
 def strategies() -> List[Dict[str, Any]]:
     """Every registered strategy with its citation, sensors and declared parameters."""
 
+def theorem_curve(strategy: str, params: Optional[Dict[str, Any]], ns: List[float]) -> Optional[Tuple[str, List[float]]]:
+    """The theorem's bound on the ratio of ``strategy`` (with ``params``, defaults filled) at each n:
+    ``(label, values)`` (``"sqrt(n)"``, ``"2^sqrt(3 log n)"``), or None for a baseline. Raises
+    ConfigError for an unknown strategy or a bad parameter."""
+
 def version() -> str:
     """The core library's version."""
 
 def random_rects(n: int, coverage: float = 0.25, seed: int = 0) -> Dict[str, Any]:
     """A seeded scene of ``n`` random axis-parallel rectangles (normalised mapless/scene@1 dict)."""
 def movingai_scenes(map_text: str, scen_text: str, query: Optional[int] = None) -> List[Dict[str, Any]]: ...
-def families() -> List[Dict[str, Any]]: ...
+def families() -> List[Dict[str, Any]]:
+    """Every scene family: name, summary and declared parameters (same dicts as ``strategies()``)."""
 def generate(family: str, n: float, seed: int = 0, params_json: str = "{}") -> Dict[str, Any]: ...
 def run_adversary(
     name: str, n: float, strategy: str, sensor: str = "tactile", params_json: str = "{}", seed: int = 0, optimum: bool = True,
     max_distance: Optional[float] = None, max_motions: Optional[int] = None,
 ) -> Dict[str, Any]: ...
-def adversaries() -> List[str]: ...
+def adversaries() -> List[str]:
+    """The adversaries' names (``py-wall``)."""
+
+def adversary_infos() -> List[Dict[str, Any]]:
+    """Every adversary: name, summary, sensors and declared parameters (same dicts as ``strategies()``)."""
 def adversary_sensors(name: str) -> List[str]: ...
+def resolve_params(owner: str, specs_json: str, given_json: str) -> Dict[str, Any]:
+    """Check parameters against declarations written in Python (the core's ParamSpec shape)."""
+def property_scene(seed: int, grid: Optional[bool] = None) -> Dict[str, Any]:
+    """The core property tests' seeded random scene ``seed`` (for cross-language tests)."""
+
+class World:
+    """The hidden world of one run (python/mapless/world.py); exposes no obstacle."""
+    def __init__(self, scene_json: str, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
+                 max_motions: Optional[int] = None) -> None: ...
+    @staticmethod
+    def adversary(name: str, n: float, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
+                  max_motions: Optional[int] = None) -> "World": ...
+    def robot(self) -> "Robot": ...
+    @property
+    def scene_name(self) -> str: ...
+    @property
+    def finished(self) -> bool: ...
+    def finish(self, strategy: str, params_json: str = "{}", kind: str = "reached", why: str = "",
+               optimum: bool = True) -> Dict[str, Any]: ...
+
+class Robot:
+    """The strategy's door: the core Robot's methods."""
+    position: Any
+    target: Dict[str, Any]
+    target_point: Any
+    bounds: Any
+    sensor: str
+    walked: float
+    contacts: int
+    motions: int
+    reached: bool
+    budget_exhausted: bool
+    distance_left: float
+    trace: Any
+    in_contact: bool
+    def move_to(self, q: Any) -> "Stop": ...
+    def follow(self, side: str, until: List["Until"]) -> "Stop": ...
+    def free_toward(self, q: Any) -> bool: ...
+    def into_touched(self, q: Any) -> bool: ...
+    def touch(self) -> Optional["Touch"]: ...
+    def look(self) -> List["Known"]: ...
+    def known(self) -> List["Known"]: ...
+    def ray_distances(self, k: int, max_range: float) -> Any: ...
+    def occupancy(self, p: int, cell: float) -> Any: ...
+
+class Until:
+    kind: str
+    @staticmethod
+    def corner() -> "Until": ...
+    @staticmethod
+    def x(v: float) -> "Until": ...
+    @staticmethod
+    def y(v: float) -> "Until": ...
+    @staticmethod
+    def line(p: Any, q: Any) -> "Until": ...
+    @staticmethod
+    def point(p: Any) -> "Until": ...
+    @staticmethod
+    def opens_toward(p: Any) -> "Until": ...
+    @staticmethod
+    def opens_dir(d: Any) -> "Until": ...
+    @staticmethod
+    def full_loop() -> "Until": ...
+    @staticmethod
+    def distance(d: float) -> "Until": ...
+
+class Stop:
+    kind: str
+    touch: Optional["Touch"]
+    index: Optional[int]
+    until: Optional[Until]
+
+class Touch:
+    point: Any
+    tangent: Any
+    normal: Any
+    at_corner: bool
+    wall: bool
+    obstacle: Optional["Known"]
+
+class Known:
+    id: int
+    outline: Any
+    is_segment: bool

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import numbers
 import os
 from typing import Any, Dict, List, Optional, Union
 
-from . import _core
+from . import _core, pystrategy
+from ._json import dumps
 from .errors import ConfigError, SceneError
 from .result import RunResult
 from .scene import PathLike, Scene
@@ -27,16 +29,26 @@ def as_scene(scene: SceneLike) -> Scene:
     raise SceneError(f"expected a Scene, a dict or a path, got {type(scene).__name__}", kind="parse")
 
 
-def _check_seed(seed: Any) -> None:
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+def _int(x: Any) -> Optional[int]:
+    """x as a Python int if it is an integer (numpy integers too), else None."""
+    if isinstance(x, bool) or not isinstance(x, numbers.Integral):
+        return None
+    return int(x)
+
+
+def _check_seed(seed: Any) -> int:
+    s = _int(seed)
+    if s is None or not 0 <= s < 2**64:
         raise ConfigError(f"seed must be a non-negative integer, got {seed!r}")
+    return s
 
 
 def _params_json(strategy: str, params: Dict[str, Any]) -> str:
     try:
-        return json.dumps(params, allow_nan=False)
+        return dumps(params, allow_nan=False)
     except (TypeError, ValueError) as e:
-        raise ConfigError(f"strategy {strategy}: parameters must be JSON numbers, strings or booleans ({e})") from None
+        owner = strategy if " " in strategy else f"strategy {strategy}"
+        raise ConfigError(f"{owner}: parameters must be JSON numbers, strings or booleans ({e})") from None
 
 
 def run(
@@ -51,6 +63,9 @@ def run(
 ) -> RunResult:
     """Run ``strategy`` on ``scene`` with the given sensor (``"vision"`` or ``"tactile"``).
 
+    ``strategy`` is a registered name (``mapless.strategies()``) or a Python strategy
+    reference, ``module:Class`` or ``path/to/file.py:Class`` (:mod:`mapless.world`).
+
     Strategy parameters go as keyword arguments; they are checked against the strategy's
     declarations (``mapless.strategies()``), so an unknown name or a value out of range raises
     :class:`mapless.ConfigError`. ``max_distance`` and ``max_motions`` override the default
@@ -64,16 +79,19 @@ def run(
     (True, 2, [0.0, 0.0])
     """
     sc = as_scene(scene)
-    _check_seed(seed)
-    if max_motions is not None and (isinstance(max_motions, bool) or not isinstance(max_motions, int) or max_motions < 0):
-        raise ConfigError(f"max_motions must be a non-negative integer, got {max_motions!r}")
+    seed = _check_seed(seed)
+    if max_motions is not None:
+        m = _int(max_motions)
+        if m is None or not 0 <= m < 2**64:
+            raise ConfigError(f"max_motions must be an integer in [0, 2^64), got {max_motions!r}")
+        max_motions = m
     if max_distance is not None:
         try:
             max_distance = float(max_distance)
         except (TypeError, ValueError):
             raise ConfigError(f"max_distance must be a number, got {max_distance!r}") from None
     params_json = _params_json(strategy, params)
-    d = _core.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
+    d = pystrategy.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
     return RunResult(d, scene=sc)
 
 
@@ -98,13 +116,13 @@ def run_adversary(
     >>> r.reached, len(r.scene) > 0, abs(mapless.run(r.scene, "wall-sweep").walked - r.walked) < 1e-6
     (True, True, True)
     """
-    _check_seed(seed)
+    seed = _check_seed(seed)
     try:
         n = float(n)
     except (TypeError, ValueError):
         raise ConfigError(f"n must be a number, got {n!r}") from None
     params_json = _params_json(strategy, params)
-    d = _core.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
+    d = pystrategy.run_adversary(adversary, n, strategy, sensor, params_json, seed, bool(optimum))
     final = d.get("final_scene")
     return RunResult(d, scene=Scene.from_dict(final) if final else None)
 
@@ -148,6 +166,9 @@ def generate(family: str, n: float, seed: int = 0, **params: Any) -> Scene:
     >>> s.target["kind"]
     'wall'
     """
-    import json
-
-    return Scene.from_dict(_core.generate(family, float(n), int(seed), json.dumps(params)))
+    seed = _check_seed(seed)
+    try:
+        n = float(n)
+    except (TypeError, ValueError, OverflowError):
+        raise ConfigError(f"family {family}: n must be a number, got {n!r}") from None
+    return Scene.from_dict(_core.generate(family, n, seed, _params_json(f"family {family}", params)))

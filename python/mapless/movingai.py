@@ -4,6 +4,11 @@ A ``.map`` file (``type octile``, ``height H``, ``width W``, ``map``, then H row
 ``.scen`` file of queries become one scene per query: blocked cells merged into few maximal
 rectangles, ``bounds`` the map's rectangle, ``"touching": "sealed"`` (the grid-map convention),
 and start and goal the query's lattice points. See ``shared/maps/README.md`` for the conventions.
+
+Orientation: the scene keeps the map as MovingAI's viewers draw it, row 0 at the top. The file's
+grid has y south (row 0 first); scenes have y north, so grid point (x, y) is scene point
+(x, H - y) and the blocked cell in column x, row y is the square [x, x+1] x [H-y-1, H-y]. A
+reflection: every length, d(S) included, is the published one (``crates/mapless-core/src/movingai.rs``).
 """
 
 from __future__ import annotations
@@ -27,12 +32,15 @@ def default_scen_path(map_path: str) -> Optional[str]:
 
 def load_movingai(map_path: str, scen_path: Optional[str] = None, query: Optional[int] = None) -> List[Scene]:
     """Scenes for one query (``query``, 0-based) or all queries of a scenario file."""
-    with open(map_path, encoding="utf-8") as f:
-        map_text = f.read()
+    from .errors import ConfigError
+    from .scene import read_text
+
+    if query is not None and (isinstance(query, bool) or not isinstance(query, int) or query < 0):
+        raise ConfigError(f"query must be a non-negative integer, got {query!r}")
+    map_text = read_text(map_path, "map")
     if scen_path is None:
         scen_path = default_scen_path(map_path)
         if scen_path is None:
             raise FileNotFoundError(2, "no scenario file beside the map (give --scen)", map_path)
-    with open(scen_path, encoding="utf-8") as f:
-        scen_text = f.read()
+    scen_text = read_text(scen_path, "scenario")
     return [Scene.from_dict(d) for d in _core.movingai_scenes(map_text, scen_text, query)]

@@ -5,8 +5,11 @@ use crate::geom::P2;
 use crate::robot::Robot;
 use crate::scene::Scene;
 use crate::sensor::SensorKind;
-use crate::strategy::{find, Outcome};
-use crate::world::{Budget, Reveal, World};
+use crate::motion::Budget;
+use crate::strategies::find;
+use crate::strategy::Outcome;
+use crate::world::{Adversary, LookCheck, Reveal, World, WorldOptions};
+use std::sync::Arc;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde_json::{json, Value};
@@ -61,6 +64,8 @@ pub struct RunResult {
     pub reason: String,
     pub walked: f64,
     pub contacts: u64,
+    /// The trace index of each contact, in order (`contacts` of them).
+    pub contact_indices: Vec<usize>,
     pub motions: u64,
     pub trace: Vec<P2>,
     pub reveals: Vec<Reveal>,
@@ -94,6 +99,7 @@ impl RunResult {
             "reason": self.reason,
             "walked": self.walked,
             "contacts": self.contacts,
+            "contact_indices": self.contact_indices,
             "motions": self.motions,
             "assumptions_met": self.assumptions_met,
             "assumptions_broken": self.assumptions_broken,
@@ -109,11 +115,11 @@ impl RunResult {
                 }
             }
             if let Some(d) = d {
-                if d > 0.0 && self.reached {
-                    o.insert("ratio".into(), json!(self.walked / d));
+                let (ratio, spl) = ratio_and_spl(self.walked, d, self.reached);
+                if let Some(r) = ratio {
+                    o.insert("ratio".into(), json!(r));
                 }
-                let spl = if self.reached { d / d.max(self.walked) } else { 0.0 };
-                o.insert("spl".into(), json!(if d > 0.0 || self.reached { spl } else { 0.0 }));
+                o.insert("spl".into(), json!(spl));
             }
         }
         if let Some(s) = &self.final_scene {
@@ -123,20 +129,44 @@ impl RunResult {
     }
 }
 
+/// The ratio walked / d(S) (for a reached target) and SPL, defined at d(S) = 0 too: a run
+/// that reached a target equal to its start without moving has ratio 1 and SPL 1; one that
+/// moved has no finite ratio (None) and SPL 0 (= d / max(d, walked)). Not reached: no ratio,
+/// SPL 0. `mapless.result.ratio_and_spl` is the same rule in Python.
+pub fn ratio_and_spl(walked: f64, d: f64, reached: bool) -> (Option<f64>, f64) {
+    if !reached {
+        return (None, 0.0);
+    }
+    if d > 0.0 {
+        (Some(walked / d), d / d.max(walked))
+    } else if walked == 0.0 {
+        (Some(1.0), 1.0)
+    } else {
+        (None, 0.0)
+    }
+}
+
 /// Run a strategy on a scene.
 pub fn run(scene: &Scene, cfg: &RunConfig) -> Result<RunResult> {
-    run_with(scene, cfg, None)
+    run_with(scene, cfg, None, WorldOptions::default())
 }
 
 /// Run a strategy on a scene that an online adversary builds while the robot moves (the
 /// lower-bound constructions, [`crate::adversary`]). The result carries the scene as it ended
 /// (`final_scene`: the committed obstacles), so d(S) is computed offline and the run replays as a
 /// static scene.
-pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn crate::world::Adversary>) -> Result<RunResult> {
-    run_with(scene, cfg, Some(adversary))
+pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn Adversary>) -> Result<RunResult> {
+    run_with(scene, cfg, Some(adversary), WorldOptions::default())
 }
 
-fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::world::Adversary>>) -> Result<RunResult> {
+/// Testing only: [`run`] or [`run_adversary`] with every look compared against the reference
+/// look, counted in `check` (the differential test `tests/world_look_diff.rs`).
+#[doc(hidden)]
+pub fn run_look_checked(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, check: Arc<LookCheck>) -> Result<RunResult> {
+    run_with(scene, cfg, adversary, WorldOptions { look_check: Some(check) })
+}
+
+fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, opts: WorldOptions) -> Result<RunResult> {
     let info = find(&cfg.strategy)?;
     if !info.sensors.contains(&cfg.sensor) {
         return Err(Error::Config(format!(
@@ -148,53 +178,124 @@ fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn crate::wor
     let params = info.resolve(&cfg.params)?;
     // Preconditions on the scene, before the first motion (the strategy never sees the scene).
     let assumptions_broken = crate::precondition::gate(info.name, scene, info.preconditions)?;
-    let budget = cfg.budget.unwrap_or_else(|| default_budget(scene));
-    let mut world = World::new(scene, cfg.sensor, budget)?;
-    let adversarial = adversary.is_some();
-    if let Some(a) = adversary {
-        world = world.with_adversary(a);
-    }
+    let mut session = Session::with_options(scene, cfg.sensor, cfg.seed, cfg.budget, adversary, opts)?;
+    session.assumptions_broken = assumptions_broken;
     let mut strategy = (info.build)(&params);
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let outcome = {
-        let mut robot = Robot::new(&mut world);
+        let mut robot = session.robot();
         if robot.reached() {
             Outcome::Reached
         } else {
             strategy.navigate(&mut robot, &mut rng)
         }
     };
-    // The world is the judge of arrival: a strategy cannot claim it.
-    let reached = world.reached();
-    let reason = match (&outcome, reached) {
-        (_, true) => "reached".to_string(),
-        (Outcome::Reached, false) => "failed: strategy stopped before the target".to_string(),
-        (o, false) if world.budget_hit() && !matches!(o, Outcome::Budget(_)) => {
-            format!("budget: exhausted ({})", o.reason())
+    Ok(session.finish(info.name, params.to_value(), &outcome))
+}
+
+/// One run in progress: the hidden world and what its result will record. [`run`] drives it
+/// with a registered strategy; the Python binding drives it with a strategy written in Python
+/// (through the same [`Robot`]), and both end it with [`Session::finish`], so both are judged
+/// and recorded alike.
+pub struct Session {
+    scene: Scene,
+    world: World,
+    seed: u64,
+    budget: Budget,
+    adversarial: bool,
+    /// The strategy's `Assume` preconditions that the scene breaks (set by the runner from
+    /// [`crate::precondition::gate`] before the first motion; empty for a Python strategy).
+    pub assumptions_broken: Vec<String>,
+}
+
+impl Session {
+    /// The world of `scene` under `sensor`; `budget` `None` is [`default_budget`].
+    pub fn new(
+        scene: &Scene,
+        sensor: SensorKind,
+        seed: u64,
+        budget: Option<Budget>,
+        adversary: Option<Box<dyn Adversary>>,
+    ) -> Result<Session> {
+        Session::with_options(scene, sensor, seed, budget, adversary, WorldOptions::default())
+    }
+
+    /// [`Session::new`] with the world's options (the look check of the differential tests).
+    pub fn with_options(
+        scene: &Scene,
+        sensor: SensorKind,
+        seed: u64,
+        budget: Option<Budget>,
+        adversary: Option<Box<dyn Adversary>>,
+        opts: WorldOptions,
+    ) -> Result<Session> {
+        let budget = budget.unwrap_or_else(|| default_budget(scene));
+        let mut world = World::with_options(scene, sensor, budget, opts)?;
+        let adversarial = adversary.is_some();
+        if let Some(a) = adversary {
+            world = world.with_adversary(a);
         }
-        (o, false) => o.reason(),
-    };
-    Ok(RunResult {
-        scene: scene.name.clone(),
-        strategy: info.name.to_string(),
-        sensor: cfg.sensor,
-        seed: cfg.seed,
-        params: params.to_value(),
-        budget,
-        reached,
-        reason,
-        walked: world.walked(),
-        contacts: world.contacts(),
-        motions: world.motions(),
-        trace: world.trace().to_vec(),
-        reveals: world.reveals().to_vec(),
-        assumptions_met: scene.assumptions_met() && assumptions_broken.is_empty(),
-        assumptions_broken,
-        optimum: None,
-        final_scene: adversarial.then(|| {
-            let mut fs = scene.clone();
-            fs.obstacles = world.committed().to_vec();
-            fs
-        }),
-    })
+        Ok(Session { scene: scene.clone(), world, seed, budget, adversarial, assumptions_broken: vec![] })
+    }
+
+    /// The strategy's door (the only one).
+    pub fn robot(&mut self) -> Robot<'_> {
+        Robot::new(&mut self.world)
+    }
+
+    /// The run's budget.
+    pub fn budget(&self) -> Budget {
+        self.budget
+    }
+
+    /// The scene's name (no geometry).
+    pub fn scene_name(&self) -> &str {
+        &self.scene.name
+    }
+
+    /// The scene as it ends: the given scene, or the obstacles an adversary committed. For the
+    /// offline optimum and the record, after the run; never for a strategy.
+    pub fn final_scene(&self) -> Scene {
+        let mut fs = self.scene.clone();
+        if self.adversarial {
+            fs.obstacles = self.world.committed().to_vec();
+        }
+        fs
+    }
+
+    /// The world's verdict and the record. The world, not the strategy, decides whether the
+    /// target was reached; a strategy that claims arrival short of it has failed, and a run that
+    /// ran out of budget says so whatever the strategy answered.
+    pub fn finish(&self, strategy: &str, params: Value, outcome: &Outcome) -> RunResult {
+        let world = &self.world;
+        let reached = world.reached();
+        let reason = match (outcome, reached) {
+            (_, true) => "reached".to_string(),
+            (Outcome::Reached, false) => "failed: strategy stopped before the target".to_string(),
+            (o, false) if world.budget_hit() && !matches!(o, Outcome::Budget(_)) => {
+                format!("budget: exhausted ({})", o.reason())
+            }
+            (o, false) => o.reason(),
+        };
+        RunResult {
+            scene: self.scene.name.clone(),
+            strategy: strategy.to_string(),
+            sensor: world.sensor(),
+            seed: self.seed,
+            params,
+            budget: self.budget,
+            reached,
+            reason,
+            walked: world.walked(),
+            contacts: world.contacts(),
+            contact_indices: world.contact_indices().to_vec(),
+            motions: world.motions(),
+            trace: world.trace().to_vec(),
+            reveals: world.reveals().to_vec(),
+            assumptions_met: self.scene.assumptions_met() && self.assumptions_broken.is_empty(),
+            assumptions_broken: self.assumptions_broken.clone(),
+            optimum: None,
+            final_scene: self.adversarial.then(|| self.final_scene()),
+        }
+    }
 }

@@ -137,7 +137,7 @@ struct Run {
 fn tactile_overhead_on_a_tall_rectangle() {
     let s = wall([0.0, 0.0], 1.0, &[[0.0, -1000.0, 1.0, 2000.0]]);
     let go = |sensor| {
-        let mut w = mapless_core::world::World::new(&s, sensor, mapless_core::world::Budget { max_distance: 1e6, max_motions: 100_000 }).unwrap();
+        let mut w = mapless_core::world::World::new(&s, sensor, mapless_core::motion::Budget { max_distance: 1e6, max_motions: 100_000 }).unwrap();
         let (out, st) = mapless_core::strategies::wall_sweep::navigate_stats(&mut mapless_core::robot::Robot::new(&mut w), 0.0);
         assert!(w.reached(), "{sensor:?}: {}", out.reason());
         (w.walked(), st)

@@ -80,7 +80,7 @@ fn check_lists_each_declared_precondition() {
         r#"{"format":"mapless/scene@1","dim":2,"start":[0,0],"target":{"kind":"point","at":[5,0]},"touching":"sealed",
             "obstacles":[{"kind":"rect","min":[1,-1],"max":[2,1]},{"kind":"rect","min":[2,-1],"max":[2.5,0.5]}]}"#,
     );
-    let info = strategy::find("wall-sweep").unwrap();
+    let info = strategies::find("wall-sweep").unwrap();
     let c = check(&s, info.preconditions);
     assert_eq!(c.len(), info.preconditions.len());
     let broken: Vec<_> = c.iter().filter(|c| c.broken.is_some()).map(|c| c.precondition).collect();

@@ -79,7 +79,7 @@ fn shifted_and_scaled_scenes_walk_the_same_path() {
             for strategy in strategies {
                 for sensor in [SensorKind::Vision, SensorKind::Tactile] {
                     let mut cfg = RunConfig::new(strategy, sensor);
-                    cfg.budget = Some(world::Budget { max_distance: 1e15, max_motions: 20_000 });
+                    cfg.budget = Some(mapless_core::motion::Budget { max_distance: 1e15, max_motions: 20_000 });
                     let base = run(scene, &cfg).unwrap();
                     for &d in &shifts {
                         for (dx, dy) in [(d, 0.0), (0.0, -d), (d, d)] {

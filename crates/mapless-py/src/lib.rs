@@ -10,6 +10,8 @@ mod errors;
 mod adversary;
 mod gen;
 mod movingai;
+mod robot;
+mod testscenes;
 
 use mapless_core::run::{default_budget, RunConfig};
 use mapless_core::{Error, Scene, SensorKind};
@@ -19,33 +21,40 @@ use pyo3::types::PyDict;
 use serde_json::Value;
 use std::collections::BTreeMap;
 
-fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
+pub(crate) fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
     py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
 }
 
-fn parse_params(text: &str) -> Result<BTreeMap<String, Value>, Error> {
+/// A `params_json` argument: empty, or a JSON object. `owner` ("strategy bug2", "family
+/// bricks") names whose parameters they are in the error. One parser for every binding
+/// function; the values are checked by the core's `params::resolve_params`.
+pub(crate) fn parse_params(owner: &str, text: &str) -> Result<serde_json::Map<String, Value>, Error> {
     if text.trim().is_empty() {
-        return Ok(BTreeMap::new());
+        return Ok(serde_json::Map::new());
     }
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| Error::Config(format!("parameters are not valid JSON ({e})")))?;
+    let v: Value = serde_json::from_str(text)
+        .map_err(|e| Error::Config(format!("{owner}: parameters are not valid JSON ({e})")))?;
     match v {
-        Value::Object(o) => Ok(o.into_iter().collect()),
-        other => Err(Error::Config(format!("parameters must be a JSON object, got {other}"))),
+        Value::Object(o) => Ok(o),
+        other => Err(Error::Config(format!("{owner}: parameters must be a JSON object, got {other}"))),
     }
 }
 
 /// Parse and validate a `mapless/scene@1` text; return the normalised scene as a dict.
 #[pyfunction]
 fn load_scene(py: Python<'_>, text: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, text)?;
     convert::to_py(py, &scene.to_value())
+    })
 }
 
 /// Parse and validate a `mapless/scene@1` text; raise `SceneError` naming the place if it is bad.
 #[pyfunction]
 fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
+    errors::entry(py, || {
     parse_scene(py, text).map(|_| ())
+    })
 }
 
 /// The declared preconditions of a strategy on a scene: a list of {name, severity, holds,
@@ -62,9 +71,11 @@ fn check(py: Python<'_>, scene_json: &str, strategy: &str) -> PyResult<PyObject>
 /// kind (`exact`, `bounds` with a certified bracket, or `unreachable`) and the path itself.
 #[pyfunction]
 fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, scene_json)?;
     let opt = py.allow_threads(|| mapless_core::optimum::optimum(&scene)).map_err(errors::err(py))?;
     convert::to_py(py, &opt.to_value())
+    })
 }
 
 /// Run one strategy on one scene; return the `mapless/run@1` result as a dict whose `trace`
@@ -85,9 +96,11 @@ fn run(
     max_motions: Option<u64>,
     optimum: bool,
 ) -> PyResult<PyObject> {
+    errors::entry(py, || {
     let scene = parse_scene(py, scene_json)?;
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
-    let params = parse_params(params_json).map_err(errors::err(py))?;
+    let params: BTreeMap<String, Value> =
+        parse_params(&format!("strategy {strategy}"), params_json).map_err(errors::err(py))?.into_iter().collect();
     if let Some(d) = max_distance {
         if !(d.is_finite() && d > 0.0) {
             return Err(errors::to_py(py, Error::Config(format!("max_distance must be a positive number, got {d}"))));
@@ -116,6 +129,7 @@ fn run(
         }
     }
     result_to_py(py, &result)
+    })
 }
 
 /// A run result as a dict whose `trace` is an (N, 2) float64 numpy array.
@@ -134,7 +148,35 @@ pub(crate) fn result_to_py(py: Python<'_>, result: &mapless_core::RunResult) -> 
 /// Every registered strategy: name, summary, citation, sensors and declared parameters.
 #[pyfunction]
 fn strategies(py: Python<'_>) -> PyResult<Vec<PyObject>> {
-    mapless_core::strategy::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+    errors::entry(py, || {
+    mapless_core::strategies::registry().iter().map(|s| convert::to_py(py, &s.to_value())).collect()
+    })
+}
+
+/// The theorem's bound on the ratio of `strategy` with `params` at each n in `ns`:
+/// `(label, values)`, e.g. `("sqrt(n)", [...])`, or None for a strategy with no theorem
+/// (the baselines). `ConfigError` for an unknown strategy or a bad parameter.
+#[pyfunction]
+#[pyo3(signature = (strategy, params, ns))]
+fn theorem_curve(
+    py: Python<'_>,
+    strategy: &str,
+    params: Option<&Bound<'_, PyDict>>,
+    ns: Vec<f64>,
+) -> PyResult<Option<(&'static str, Vec<f64>)>> {
+    errors::entry(py, || {
+    let mut given = BTreeMap::new();
+    for (k, v) in params.into_iter().flat_map(|d| d.iter()) {
+        let key: String = k.extract().map_err(|_| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter names must be strings, got {k}")))
+        })?;
+        let val = convert::from_py(&v).ok_or_else(|| {
+            errors::to_py(py, Error::Config(format!("strategy {strategy}: parameter {key}: unsupported value {v}")))
+        })?;
+        given.insert(key, val);
+    }
+    mapless_core::strategies::theorem_curve(strategy, &given, &ns).map_err(errors::err(py))
+    })
 }
 
 /// The core library's version.
@@ -145,6 +187,7 @@ fn version() -> &'static str {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::install_quiet_panic_hook();
     m.add("__version__", mapless_core::VERSION)?;
     m.add_function(wrap_pyfunction!(load_scene, m)?)?;
     m.add_function(wrap_pyfunction!(validate, m)?)?;
@@ -152,9 +195,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
+    m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
     adversary::register(m)?;
     movingai::register(m)?;
+    robot::register(m)?;
+    testscenes::register(m)?;
     Ok(())
 }

@@ -10,10 +10,11 @@ import time
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, TextIO
 
-from .executors import make_executor
+from ..experiments.executors import make_executor
+from .eta import EtaModel, format_seconds
 from .spec import Spec, label
-from .store import Store
-from .worker import git_commit
+from .store import Store, claim_owner
+from ..experiments.worker import git_commit
 
 __all__ = ["BenchError", "BenchResult", "run_bench", "summary_rows"]
 
@@ -38,8 +39,7 @@ class BenchResult:
 
 
 def _progress(console: Any, total: int, enabled: bool):
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, ProgressColumn, TextColumn,
-                               TimeElapsedColumn, TimeRemainingColumn)
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, ProgressColumn, TextColumn, TimeElapsedColumn
     from rich.text import Text
 
     class RateColumn(ProgressColumn):
@@ -48,7 +48,7 @@ def _progress(console: Any, total: int, enabled: bool):
             return Text(f"{speed:.1f} runs/s" if speed else "- runs/s", style="progress.data.speed")
 
     return Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), RateColumn(),
-                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), console=console,
+                    TimeElapsedColumn(), TextColumn("ETA {task.fields[eta]}"), console=console,
                     disable=not enabled, transient=False)
 
 
@@ -56,7 +56,7 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
               progress: Optional[bool] = None, out: Optional[TextIO] = None, err: Optional[TextIO] = None,
               limit: Optional[int] = None, dask_timeout: float = 30.0, executor: Any = None) -> BenchResult:
     """Run ``spec`` into the store at ``db``. ``limit`` stops after that many new runs (tests);
-    ``executor`` (an :class:`~mapless.bench.executors.Executor`, closed here) overrides
+    ``executor`` (an :class:`~mapless.experiments.executors.Executor`, closed here) overrides
     ``jobs``/``dask``."""
     from rich.console import Console
 
@@ -88,14 +88,23 @@ def run_bench(spec: Spec, db: str, jobs: Optional[int] = None, dask: Optional[st
             t0 = time.time()
             ran = errors = 0
             show = console.is_terminal if progress is None else progress
+            eta = EtaModel(todo)  # learns each cell's cost as runs finish (bench/eta.py)
+            by_key = {t["key"]: t for t in todo}
             with _progress(console, len(todo), show) as bar:
-                task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo))
-                for row in executor.run(todo):
+                task = bar.add_task(f"{spec.name} ({executor.name})", total=len(todo), eta=format_seconds(None))
+                owner = claim_owner()
+                # Each run is claimed in the store just before it is handed to a worker, so two
+                # benches on one store split the work instead of both doing all of it.
+                claimed = (t for t in todo if store.claim(t["key"], owner))
+                for row in executor.run(claimed):
                     store.add_run(exp_id, row)
                     ran += 1
                     if row["reason"].startswith("error:"):
                         errors += 1
-                    bar.advance(task)
+                    if row.get("key") in by_key:
+                        eta.done(by_key[row["key"]], row.get("wall_seconds"))
+                    bar.update(task, advance=1, eta=format_seconds(eta.seconds_left(time.time() - t0)))
+            store.release_claims(owner)
             store.end_experiment(exp_id)
             seconds = time.time() - t0
         finally:

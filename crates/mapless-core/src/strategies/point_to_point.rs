@@ -22,7 +22,9 @@ use crate::geom::{p2, P2};
 use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 
 pub struct PointToPoint {
@@ -41,6 +43,7 @@ pub fn info() -> StrategyInfo {
             "recursive",
             "the room algorithm's version (§3)",
         )],
+        theorem: |_| Some(SQRT_N),
         build: |p: &Params| Box::new(PointToPoint { version: Version::parse(p.str("version")) }),
         preconditions: &[Pre::PointTarget, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::NoRoom],
     }

@@ -39,8 +39,10 @@ use crate::geom::{p2, Aabb, P2};
 use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::Side;
+use crate::motion::Side;
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, TWO_SQRT_3_LOG_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,6 +81,7 @@ pub fn info() -> StrategyInfo {
             ),
             ParamSpec::float("n", 0.0, Some(0.0), None, "the paper's n for m (0: the room's smaller half-side)"),
         ],
+        theorem: |p: &Params| Some(if p.str("version") == "nonrecursive" { SQRT_N } else { TWO_SQRT_3_LOG_N }),
         build: |p: &Params| Box::new(RoomFind { version: Version::parse(p.str("version")), n: p.f64("n") }),
         preconditions: &[Pre::PointTarget, Pre::Room, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::StartAtCorner, Pre::TargetAtCentre],
     }

@@ -41,14 +41,16 @@
 //!   Theorem 2.1 keeps its order.
 
 use super::kit::{doubling_resume, fail, Doubling, greedy, outcome_of, side_toward, Compass, Halt, Frame, Limits, MoveEnd, FramedRobot, HaltOr};
-use crate::world::Side;
+use crate::motion::Side;
 use crate::geom::{p2, P2};
 use crate::precondition::Precondition as Pre;
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::SensorKind;
-use crate::strategy::{Outcome, ParamSpec, Params, Strategy, StrategyInfo};
-use crate::world::Until;
+use crate::motion::Until;
+use crate::params::{ParamSpec, Params};
+use crate::strategies::{SQRT_N, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 
 pub struct WallSweep {
@@ -68,6 +70,7 @@ pub fn info() -> StrategyInfo {
             None,
             "the paper's n (0: the distance from the start to the wall)",
         )],
+        theorem: |_| Some(SQRT_N),
         build: |p: &Params| Box::new(WallSweep { n: p.f64("n") }),
         preconditions: &[Pre::WallTarget, Pre::OrientedRects, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::NoRoom],
     }

@@ -5,7 +5,8 @@ use mapless_core::robot::Robot;
 use mapless_core::strategies::point_to_point::P2pStats;
 use mapless_core::strategies::room_find::{m_of, RoomStats, Version};
 use mapless_core::strategies::wall_sweep::SweepStats;
-use mapless_core::world::{Budget, World};
+use mapless_core::motion::Budget;
+use mapless_core::world::World;
 use mapless_core::*;
 
 // ---- §2, wall-sweep (Theorems 2.1, 2.2)

@@ -4,7 +4,7 @@ use super::doubling::doubling_corner;
 use super::frame::Compass;
 use super::framed_robot::{side_toward, FramedRobot, MoveEnd};
 use super::halt::{fail, HaltOr};
-use crate::world::Until;
+use crate::motion::Until;
 
 
 /// How a brute-force path ended.

@@ -3,7 +3,7 @@
 use super::frame::Compass;
 use super::framed_robot::{side_toward, FramedRobot};
 use super::halt::{fail, Halt, HaltOr};
-use crate::world::{Side, Until};
+use crate::motion::{Side, Until};
 
 
 /// A corner found by the doubling walk.

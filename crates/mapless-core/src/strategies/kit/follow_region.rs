@@ -3,7 +3,7 @@
 use super::framed_robot::{FramedRobot, MoveEnd};
 use super::halt::{fail, HaltOr};
 use crate::geom::Aabb;
-use crate::world::{Side, Until};
+use crate::motion::{Side, Until};
 
 
 /// How [`follow_to_region`] ended.

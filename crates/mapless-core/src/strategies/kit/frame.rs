@@ -6,7 +6,7 @@
 //! directions of a local frame.
 
 use crate::geom::{p2, Aabb, P2};
-use crate::world::{Heading, Side, Until};
+use crate::motion::{Heading, Side, Until};
 
 /// A signed permutation of the axes: world = M · local, M orthogonal with entries 0, ±1.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,7 +6,7 @@ use super::halt::{fail, Halt, HaltOr};
 use crate::geom::{p2, Aabb, P2};
 use crate::robot::Robot;
 use crate::sensor::SensorKind;
-use crate::world::{Side, Stop, Until};
+use crate::motion::{Side, Stop, Until};
 
 /// What the robot feels at a contact, in the local frame.
 #[derive(Clone, Debug)]

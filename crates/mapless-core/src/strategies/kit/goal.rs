@@ -5,7 +5,7 @@ use crate::geom::{orient_i, P2};
 use crate::robot::Robot;
 use crate::scene::Target;
 use crate::sensor::KnownObstacle;
-use crate::world::{Heading, Side};
+use crate::motion::{Heading, Side};
 
 /// The point the robot heads for: the target point, or the foot of the perpendicular from `from`
 /// on the target wall.
@@ -14,7 +14,7 @@ pub fn goal_point(robot: &Robot, from: P2) -> P2 {
         Target::Point(t) => crate::geom::p2(t[0], t[1]),
         Target::Wall { point, normal } => {
             let n = crate::geom::p2(normal[0], normal[1]);
-            let s = crate::world::wall_side(from, point, normal) / n.norm_2();
+            let s = crate::motion::wall_side(from, point, normal) / n.norm_2();
             from.sub(n.scale(s))
         }
     }

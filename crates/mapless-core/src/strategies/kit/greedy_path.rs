@@ -5,7 +5,7 @@ use super::framed_robot::{side_toward, FramedRobot, MoveEnd};
 use super::halt::{fail, HaltOr};
 use super::polyline::{first_hit, nearest_seg};
 use crate::geom::P2;
-use crate::world::{Heading, Until};
+use crate::motion::{Heading, Until};
 
 /// Where a greedy path stopped.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,0 +1,207 @@
+"""Subcommand ``mapless experiment growth`` (registered in mapless.cli): fit how a strategy's ratio
+grows with n, with a confidence interval, and draw it beside the theorem's curve."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+
+from . import command
+from .common import EXIT_FAIL, CliError, parse_params, write_text
+from ..errors import MaplessError
+from ..experiments.executors import ExecutorError
+
+
+def _experiment_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("kind", choices=["growth"], help="the experiment")
+    p.add_argument("--strategy", required=True)
+    p.add_argument("--family", required=True, help="a scene family, or adversary:py-wall")
+    p.add_argument("--n", required=True, help="values of n: 16..65536 (doublings) or 16,64,256")
+    p.add_argument("--per-octave", type=int, default=1, help="points per doubling of n for a range")
+    p.add_argument("--seeds", type=int, default=5, help="scenes per n (adversaries: one run per n)")
+    p.add_argument("--sensor", default="tactile", choices=["tactile", "vision"])
+    p.add_argument("--param", "-p", action="append", default=[], metavar="K=V", help="a strategy parameter")
+    p.add_argument("--family-param", action="append", default=[], metavar="K=V", help="a family parameter")
+    p.add_argument("--level", type=float, default=0.95, help="confidence level of the exponent's interval")
+    p.add_argument("--versus", action="append", default=[], metavar="NAME[:K=V,...]",
+                   help="another strategy on the same scenes (d(S) computed once per scene): fits both "
+                        "and reports walked/walked per n; repeatable")
+    p.add_argument("--jobs", type=int, default=1, help="local processes for the scenes (with --versus)")
+    p.add_argument("--max-distance", type=float, help="budget per run: distance (default: the core's for the scene)")
+    p.add_argument("--max-motions", type=int, help="budget per run: motions")
+    p.add_argument("-o", "--out", help="the plot (.png or .svg)")
+    p.add_argument("--json", dest="json_out", help="write the fit as JSON")
+
+
+@command("experiment", "growth: fit the exponent of ratio against n, plot it beside the theorem", _experiment_args)
+def cmd_experiment(args: argparse.Namespace) -> int:
+    from .. import experiments as experiment
+
+    try:
+        ns = experiment.parse_ns(args.n, args.per_octave)
+    except ValueError as e:
+        raise CliError("--n", str(e)) from None
+    if len(set(ns)) < 2:
+        raise CliError("--n", f"an exponent needs at least two values of n, got {args.n}")
+    from ..api import strategies
+
+    known = [s["name"] for s in strategies()]
+    if not _known(args.strategy, known, "--strategy"):
+        raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
+    params = parse_params(args.param)
+    fparams = parse_params(args.family_param)
+    if args.family.startswith("adversary:") and fparams:
+        raise CliError("--family-param", f"{args.family} takes no parameters (got {', '.join(sorted(fparams))})")
+    _check_family(args.family, ns, fparams)
+    budget = {k: v for k, v in (("max_distance", args.max_distance), ("max_motions", args.max_motions)) if v is not None}
+    for k, v in budget.items():
+        if not v > 0:
+            raise CliError("--" + k.replace("_", "-"), f"expected a positive number, got {v:g}")
+    if args.versus:
+        return _compare(args, ns, known, params, fparams, budget)
+    _check_params([experiment.Entry(args.strategy, params)], args.sensor, args.family, ns, fparams)
+    try:
+        fit = experiment.growth(args.strategy, args.family, ns, seeds=args.seeds, sensor=args.sensor,
+                                params=params, family_params=fparams, level=args.level, budget=budget or None)
+    except MaplessError as e:
+        raise CliError(args.family, str(e)) from None
+    except ExecutorError as e:  # a worker process died (runs that fail are kept in fit.failures)
+        print(f"mapless: {e}")
+        return EXIT_FAIL
+    print(fit.summary())
+    for w in fit.windows():
+        th = f" (theorem {w['theorem_exponent']:.3f})" if w["theorem_exponent"] is not None else ""
+        print(f"  exponent on n = {w['n_lo']:g}..{w['n_hi']:g}: {w['exponent']:.3f} [{w['ci'][0]:.3f}, {w['ci'][1]:.3f}]{th}")
+    print("n, mean ratio, local exponent to the next n:")
+    means = [sum(r) / len(r) if r else float("nan") for r in fit.ratios]
+    for i, n in enumerate(fit.ns):
+        loc = f"{fit.local_exponents[i]:.3f}" if i < len(fit.local_exponents) else ""
+        print(f"  {n:g}\t{means[i]:.4g}\t{loc}")
+    code = _save(args, fit.to_dict(), lambda path: experiment.plot(fit, path), math.isfinite(fit.exponent))
+    return _report_failures(fit.failures, code)
+
+
+def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> int:
+    from .. import experiments as experiment
+
+    entries = [experiment.Entry(args.strategy, params)]
+    for spec in args.versus:
+        try:
+            e = experiment.Entry.parse(spec)
+        except ValueError as err:
+            raise CliError("--versus", str(err)) from None
+        if not _known(e.strategy, known, "--versus"):
+            raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
+        entries.append(e)
+    _check_params(entries, args.sensor, args.family, ns, fparams)
+    if args.jobs < 1:
+        raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
+
+    def progress(done: int, total: int) -> None:
+        if done == total or done % max(1, total // 10) == 0:
+            print(f"  scenes done: {done}/{total}", flush=True)
+
+    try:
+        cmp = experiment.compare(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
+                                 family_params=fparams, level=args.level, jobs=args.jobs, progress=progress,
+                                 budget=budget or None)
+    except MaplessError as e:
+        raise CliError(args.family, str(e)) from None
+    except ExecutorError as e:
+        print(f"mapless: {e}")
+        return EXIT_FAIL
+    print(cmp.summary())
+    head = "n\t" + "\t".join(f"ratio {e.label}" for e in entries) + "".join(
+        f"\twalked {entries[0].label} / {e.label}" for e in entries[1:])
+    print(head)
+    for i, n in enumerate(cmp.ns):
+        cells = [f"{sum(r) / len(r):.4g}" if r else "nan" for r in (f.ratios[i] for f in cmp.fits)]
+        for e in range(1, len(entries)):
+            q = [a / b for a, b in zip(cmp.walked[0][i], cmp.walked[e][i]) if a is not None and b]
+            cells.append(f"{sum(q) / len(q):.3f}" if q else "nan")
+        print(f"{n:g}\t" + "\t".join(cells))
+    print(f"{cmp.seconds:.0f} s")
+    code = _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path),
+                 any(math.isfinite(f.exponent) for f in cmp.fits))
+    return _report_failures(cmp.failures, code)
+
+
+def _known(name: str, registered, opt: str) -> bool:
+    """A registered strategy, or a Python strategy reference that loads (module:Class)."""
+    from .. import pystrategy
+    from ..errors import ConfigError
+
+    try:
+        return pystrategy.known(name, registered)
+    except ConfigError as e:
+        raise CliError(opt, str(e)) from None
+
+
+def _check_family(family: str, ns, fparams) -> None:
+    """A bad family or family parameter fails here, before any run: its declared parameters,
+    then the smallest scene."""
+    from ..experiments import families
+
+    try:
+        fam = families.get(family)
+        if not fam.adversary:
+            fam.generate(float(min(ns)), 0, fparams)
+    except families.FamilyError as e:
+        raise CliError(family, e.line) from None
+    except MaplessError as e:
+        raise CliError(family, str(e)) from None
+
+
+def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
+    """Every entry's parameters against the strategy's declarations, and that it can run on the
+    family at all: a strategy that refuses the smallest scene without moving (e.g. wall-sweep on
+    a point target) is bad input, not a run that failed."""
+    from .. import _core, pystrategy
+    from ..api import strategies
+    from ..experiments import ParamError, check_params
+
+    infos = {s["name"]: s for s in strategies()}
+    small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
+    for k, e in enumerate(entries):
+        opt = "--param" if k == 0 else "--versus"
+        info = infos[e.strategy] if e.strategy in infos else pystrategy.info(e.strategy)
+        try:
+            check_params(f"strategy {e.strategy}", info["params"], e.params)
+        except ParamError as err:
+            raise CliError(opt, err.line()) from None
+        if sensor not in info["sensors"]:
+            raise CliError(opt if k else "--strategy", f"strategy {e.strategy} does not take the {sensor} sensor "
+                                                       f"(it takes: {', '.join(info['sensors'])})")
+        if small is not None:
+            try:
+                r = pystrategy.run(small, e.strategy, sensor, json.dumps(e.params), 0, None, None, False)
+            except MaplessError as err:
+                raise CliError(opt if k else "--strategy", str(err)) from None
+            if not r.get("reached") and r.get("motions", 0) == 0:
+                raise CliError(opt if k else "--strategy", f"{e.label} cannot run on {family}: {r.get('reason')}")
+
+
+def _save(args: argparse.Namespace, data, draw, drawable: bool = True) -> int:
+    """--json and -o of both modes (no plot when too few runs reached to fit anything)."""
+    if args.json_out:
+        write_text(args.json_out, json.dumps(data, indent=2))
+    if args.out and not drawable:
+        print(f"no plot ({args.out}): too few runs reached the target to fit")
+    elif args.out:
+        try:
+            draw(args.out)
+        except OSError as e:
+            raise CliError(args.out, e.strerror or str(e)) from None
+        print(f"plot: {args.out}")
+    return 0
+
+
+def _report_failures(failures, code: int) -> int:
+    """Runs that did not reach the target were left out of the fits: list them, exit 1."""
+    for f in failures:
+        print(f"failed: {f}")
+    if failures:
+        print(f"mapless: {len(failures)} run(s) did not reach the target; the fits use the others")
+        return EXIT_FAIL
+    return code
