@@ -61,10 +61,12 @@ fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
 /// detail} (`refuse`: a run raises UnsupportedError; `assume`: it runs with assumptions_met false).
 #[pyfunction]
 fn check(py: Python<'_>, scene_json: &str, strategy: &str) -> PyResult<PyObject> {
-    let scene = parse_scene(py, scene_json)?;
-    let info = mapless_core::strategy::find(strategy).map_err(errors::err(py))?;
-    let checked = mapless_core::precondition::check(&scene, info.preconditions);
-    convert::to_py(py, &Value::Array(checked.iter().map(|c| c.to_value()).collect()))
+    errors::entry(py, || {
+        let scene = parse_scene(py, scene_json)?;
+        let info = mapless_core::strategies::find(strategy).map_err(errors::err(py))?;
+        let checked = mapless_core::precondition::check(&scene, info.preconditions);
+        convert::to_py(py, &Value::Array(checked.iter().map(|c| c.to_value()).collect()))
+    })
 }
 
 /// d(S): the length of a shortest obstacle-free path from the start to the target, with its
