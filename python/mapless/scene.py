@@ -73,7 +73,7 @@ class Scene:
         from .errors import SceneError
 
         try:
-            text = json.dumps(data, allow_nan=True)
+            text = dumps(data, allow_nan=True)
         except RecursionError:
             raise SceneError("nested too deeply (a scene is at most 128 levels deep)", kind="parse") from None
         except (TypeError, ValueError) as e:

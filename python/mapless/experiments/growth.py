@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -133,9 +134,9 @@ MAX_PER_OCTAVE = 1_000
 
 
 def _check_seeds(seeds: Any) -> int:
-    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
+    if isinstance(seeds, bool) or not isinstance(seeds, numbers.Integral) or seeds < 1:
         raise MaplessError(f"seeds must be a positive integer, got {seeds!r}", kind="config")
-    return seeds
+    return int(seeds)
 
 
 def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
@@ -147,7 +148,7 @@ def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
         lo, hi = float(a), float(b)
         if not (math.isfinite(lo) and math.isfinite(hi) and lo > 0 and hi >= lo):
             raise ValueError(f"bad n range {spec!r}: expected finite LO..HI with 0 < LO <= HI")
-        if isinstance(per_octave, bool) or not isinstance(per_octave, int) or not 1 <= per_octave <= MAX_PER_OCTAVE:
+        if isinstance(per_octave, bool) or not isinstance(per_octave, numbers.Integral) or not 1 <= per_octave <= MAX_PER_OCTAVE:
             raise ValueError(f"per_octave must be an integer in [1, {MAX_PER_OCTAVE}], got {per_octave!r}")
         k = per_octave
         points = k * math.log2(hi / lo) + 1
@@ -453,8 +454,9 @@ def compare(
         raise ValueError("compare needs at least one strategy")
     family_params = dict(family_params or {})
     k = 1 if family.startswith("adversary:") else _check_seeds(seeds)
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+    if isinstance(jobs, bool) or not isinstance(jobs, numbers.Integral) or jobs < 1:
         raise MaplessError(f"jobs must be a positive integer, got {jobs!r}", kind="config")
+    jobs = int(jobs)
     scenes = [(i, s) for i in range(len(ns)) for s in range(k)]
     plain = [(e.strategy, dict(e.params)) for e in entries]
     t0 = time.time()
