@@ -141,6 +141,19 @@ fn modes(mut scene: Scene) -> impl Iterator<Item = (Scene, Option<bool>, f64)> {
     })
 }
 
+/// The checks every run gets: inside the paper's model (`reachable` known) it reaches iff the
+/// optimum reaches, and in or out of the model its trace is clean under the independent validator.
+/// True when the proof's bounds apply (inside the model, and reached).
+fn reach_and_clean(scene: &Scene, reachable: Option<bool>, reached: bool, reason: &str, trace: &[(f64, f64)]) -> bool {
+    if let Some(reachable) = reachable {
+        assert!(reached == reachable, "reachable {reachable}, run: {reason}");
+    }
+    if let Some(p) = common::penetration(scene, trace, 1e-9) {
+        panic!("trace: {p}");
+    }
+    reachable.is_some() && reached
+}
+
 #[test]
 fn lattice_wall_sweep() {
     quiet();
@@ -158,15 +171,7 @@ fn lattice_wall_sweep() {
                     t.worst(format!("wall-sweep {}", sensor.name()), r.walked / b);
                 }
                 t.check(&name, || {
-                    if let Some(reachable) = reachable {
-                        assert!(r.reached == reachable, "reachable {reachable}, run: {}", r.reason);
-                    } else {
-                        return common::penetration(&scene, &r.trace, 1e-9).map_or((), |p| panic!("trace: {p}"));
-                    }
-                    if let Some(p) = common::penetration(&scene, &r.trace, 1e-9) {
-                        panic!("trace: {p}");
-                    }
-                    if r.reached {
+                    if reach_and_clean(&scene, reachable, r.reached, &r.reason, &r.trace) {
                         check_theorem_2_1(&name, n, &r, sensor);
                         check_theorem_2_2(&name, n, d, &r.st);
                     }
@@ -199,15 +204,7 @@ fn lattice_room_find() {
                     t.worst(format!("room-find {version:?} {}", sensor.name()), walked / b);
                 }
                 t.check(&name, || {
-                    if let Some(reachable) = reachable {
-                        assert!(reached == reachable, "reachable {reachable}, run: {reason}");
-                    } else {
-                        return common::penetration(&scene, &trace, 1e-9).map_or((), |p| panic!("trace: {p}"));
-                    }
-                    if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
-                        panic!("trace: {p}");
-                    }
-                    if reached {
+                    if reach_and_clean(&scene, reachable, reached, &reason, &trace) {
                         check_iterations(&name, &st, version, tactile);
                         assert!(walked <= b, "walked {walked} > bound {b}");
                     }
@@ -232,15 +229,7 @@ fn lattice_point_to_point() {
                 let name = format!("{} point-to-point {sensor:?} {:?} [{tie}]", scene.name, scene.touching);
                 let (reached, reason, walked, trace, st) = run_p2p(&scene, sensor, Version::Recursive);
                 t.check(&name, || {
-                    if let Some(reachable) = reachable {
-                        assert!(reached == reachable, "reachable {reachable}, run: {reason}");
-                    } else {
-                        return common::penetration(&scene, &trace, 1e-9).map_or((), |p| panic!("trace: {p}"));
-                    }
-                    if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
-                        panic!("trace: {p}");
-                    }
-                    if reached {
+                    if reach_and_clean(&scene, reachable, reached, &reason, &trace) {
                         check_theorem_4_1(&name, scene.n(), d, walked, &st, tactile);
                     }
                 });
