@@ -8,32 +8,11 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 use common::bounds::*;
-use common::lattice::{point_scene, room_scene, wall_scene};
+use common::lattice::{point_scene, room_scene, scaled, wall_scene};
 use mapless_core::optimum::{optimum, OptimumKind};
 use mapless_core::strategies::room_find::Version;
 use mapless_core::*;
 use std::collections::BTreeMap;
-
-fn scaled(s: &Scene, k: f64) -> Scene {
-    let mut t = s.clone();
-    for v in [&mut t.start] {
-        v.iter_mut().for_each(|x| *x *= k);
-    }
-    match &mut t.target {
-        Target::Point(p) => p.iter_mut().for_each(|x| *x *= k),
-        Target::Wall { point, .. } => point.iter_mut().for_each(|x| *x *= k),
-    }
-    if let Some((a, b)) = &mut t.bounds {
-        a.iter_mut().chain(b.iter_mut()).for_each(|x| *x *= k);
-    }
-    for o in &mut t.obstacles {
-        if let Shape::Rect { min, max } = &mut o.shape {
-            *min = min.scale(k);
-            *max = max.scale(k);
-        }
-    }
-    t
-}
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();

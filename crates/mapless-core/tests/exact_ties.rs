@@ -148,3 +148,92 @@ fn tactile_overhead_on_a_tall_rectangle() {
     // The constant: the doubling walk's +2 per search, and one unit of the first leg.
     assert!(t.walked <= 9.0 * v.walked + 2.0 * t.st.searches as f64 + 1.0, "tactile {} > 9 × {} + c", t.walked, v.walked);
 }
+
+/// One room run checked as the lattice test checks it: reached (the optimum reaches: squeeze lets
+/// the robot through the seam), clean trace, the iteration counts and the proof's bound.
+fn room_run_in_model(name: &str, s: &Scene, version: Version, sensor: SensorKind) {
+    let reachable = optimum(s).unwrap().kind != mapless_core::optimum::OptimumKind::Unreachable;
+    let tactile = sensor == SensorKind::Tactile;
+    let (reached, reason, walked, trace, st) = run_room(s, sensor, version);
+    let name = format!("{name} {version:?} {sensor:?}");
+    assert_eq!(reached, reachable, "{name}: reachable {reachable}, run: {reason}");
+    assert!(common::penetration(s, &trace, 1e-9).is_none(), "{name}: penetration");
+    if reached {
+        check_iterations(&name, &st, version, tactile);
+        let b = match version {
+            Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, tactile),
+            Version::Recursive => recursive_bound(st.n_long, st.n_short, tactile),
+        };
+        assert!(walked <= b, "{name}: walked {walked} > {b}");
+    }
+}
+
+/// Tactile Step 3's "followed the border of a single obstacle" criterion under squeeze, with the
+/// target on an obstacle's edge that a touching neighbour meets (the fuzzer's one failure class,
+/// 9 of 10^6 scenes, e.g. `lattice-room-72521`): the greedy path ran down the neighbour's edge,
+/// round its corner, and met the target's rectangle by a zero-length blocked move at the corner
+/// where the two touch; that second contact was not counted, so the walk along the target
+/// rectangle's far edge "ran along one obstacle" and the run ended OnObstacle beside a t it could
+/// reach through the seam. Now any contact after the first motion is another obstacle. The
+/// issue's scene in its four mirror images (the start at each corner), then the neighbour moved
+/// along the shared edge x = 6 (every lattice span crossing the target's row), with and without
+/// the third rectangle that makes the seam at x = 7.
+#[test]
+fn room_target_on_an_edge_a_touching_neighbour_meets() {
+    let (w, h) = (10i64, 12i64);
+    let mirror = |k: u64, x: i64, y: i64| (if k & 1 != 0 { w - x } else { x }, if k & 2 != 0 { h - y } else { y });
+    let mut scenes = 0;
+    for lo in 0..6i64 {
+        for hi in 7..12i64 {
+            for third in [false, true] {
+                let mut rects = vec![[1, 2, 6, 6], [6, lo, 7, hi], [9, 7, 10, 8]];
+                if third {
+                    rects.push([7, 5, 8, 10]);
+                }
+                for k in 0..4u64 {
+                    let obs: Vec<String> = rects
+                        .iter()
+                        .map(|r| {
+                            let (a, b) = (mirror(k, r[0], r[1]), mirror(k, r[2], r[3]));
+                            format!(r#"{{"kind":"rect","min":[{},{}],"max":[{},{}]}}"#, a.0.min(b.0), a.1.min(b.1), a.0.max(b.0), a.1.max(b.1))
+                        })
+                        .collect();
+                    let st = mirror(k, 10, 0);
+                    let s = scene(&format!(
+                        r#"{{"format":"mapless/scene@1","dim":2,"start":[{},{}],"target":{{"kind":"point","at":[5,6]}},
+                            "bounds":{{"min":[0,0],"max":[{w},{h}]}},"touching":"squeeze","obstacles":[{}]}}"#,
+                        st.0,
+                        st.1,
+                        obs.join(",")
+                    ));
+                    let name = format!("neighbour [6,{lo}]-[7,{hi}] third {third} mirror {k}");
+                    for version in [Version::Recursive, Version::NonRecursive] {
+                        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                            room_run_in_model(&name, &s, version, sensor);
+                        }
+                    }
+                    scenes += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(scenes, 240);
+}
+
+/// The fuzzer's nine failures of that class, as it ran them (squeeze, the `half` ones scaled by
+/// 1.5; `bench/fuzz/run.sh`): lattice-room-51047, 72521, 142880, 172721, 210567, 232703, 261503,
+/// 283267, 314665.
+#[test]
+fn room_fuzz_failures_touching_neighbour_at_the_target_edge() {
+    for j in [51047u64, 72521, 142880, 172721, 210567, 232703, 261503, 283267, 314665] {
+        let (mut s, _) = common::lattice::room_scene(j);
+        if (j / 7) % 2 == 1 {
+            s = common::lattice::scaled(&s, 1.5);
+        }
+        s.touching = Touching::Squeeze;
+        let version = if j % 2 == 0 { Version::Recursive } else { Version::NonRecursive };
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            room_run_in_model(&s.name.clone(), &s, version, sensor);
+        }
+    }
+}

@@ -5,7 +5,7 @@
 //! high probability, then puts the whole scene through one of the eight signed axis
 //! permutations (exact in binary), so every orientation of every tie is met.
 use super::Rng;
-use mapless_core::Scene;
+use mapless_core::{Scene, Shape, Target};
 use serde_json::{json, Value};
 
 /// An integer rectangle [x0, x1] × [y0, y1].
@@ -255,4 +255,26 @@ pub fn point_scene(seed: u64) -> (Scene, &'static str) {
     let v = json!({"format": "mapless/scene@1", "name": format!("lattice-point-{seed}"), "dim": 2, "start": [0, 0],
         "target": {"kind": "point", "at": [t.0, t.1]}, "obstacles": obstacles(&rects, k)});
     (Scene::from_value(&v).expect("lattice point scene"), tie)
+}
+
+/// The scene scaled by k about the origin (the fuzzer's half-lattice scenes: k = 1.5).
+pub fn scaled(s: &Scene, k: f64) -> Scene {
+    let mut t = s.clone();
+    for v in [&mut t.start] {
+        v.iter_mut().for_each(|x| *x *= k);
+    }
+    match &mut t.target {
+        Target::Point(p) => p.iter_mut().for_each(|x| *x *= k),
+        Target::Wall { point, .. } => point.iter_mut().for_each(|x| *x *= k),
+    }
+    if let Some((a, b)) = &mut t.bounds {
+        a.iter_mut().chain(b.iter_mut()).for_each(|x| *x *= k);
+    }
+    for o in &mut t.obstacles {
+        if let Shape::Rect { min, max } = &mut o.shape {
+            *min = min.scale(k);
+            *max = max.scale(k);
+        }
+    }
+    t
 }

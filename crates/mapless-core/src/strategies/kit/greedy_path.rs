@@ -34,9 +34,9 @@ pub struct GreedyRun {
     pub end: GreedyEnd,
     /// The path walked, from where the greedy path started to where it stopped (local).
     pub points: Vec<P2>,
-    /// No straight motion of positive length through free space: the whole path ran along the
-    /// border of the obstacle the robot touched at its start (Step 3's "followed the border of a
-    /// single obstacle").
+    /// No straight motion of positive length through free space, and no contact but the one at
+    /// its start: the whole path ran along the border of the obstacle the robot touched at its
+    /// start (Step 3's "followed the border of a single obstacle").
     pub border_only: bool,
 }
 
@@ -87,6 +87,7 @@ pub fn greedy(nav: &mut FramedRobot, a: Compass, b: Compass, lim: Limits) -> Hal
                 hit = Some(k);
             }
         }
+        let first_motion = guard == 1;
         match nav.move_to(q)? {
             MoveEnd::Arrived => {
                 if nav.pos() != p {
@@ -97,7 +98,12 @@ pub fn greedy(nav: &mut FramedRobot, a: Compass, b: Compass, lim: Limits) -> Hal
                 }
             }
             MoveEnd::Contact(f) => {
-                if nav.pos() != p {
+                // A contact after the first motion is another obstacle, even when the motion has
+                // length 0: the motion leaves the previous rectangle at its far corner in
+                // direction a, so it cannot meet that rectangle again; a zero-length block there
+                // is a neighbour touching it (squeeze, §1.1), and the path no longer runs along
+                // the border of a single obstacle.
+                if nav.pos() != p || !first_motion {
                     border_only = false;
                 }
                 if let Some(k) = hit {
