@@ -40,8 +40,8 @@ fn transform(s: &Scene, f: &dyn Fn(f64, usize) -> f64) -> Scene {
 /// points had to be compared approximately.
 /// `exact`: every point whose image is exact in binary must be walked exactly (the paper's
 /// strategies move only along the axes: their points are input or derived coordinates);
-/// otherwise (bug2's oblique m-lines, the rounded sums origin + τ) within 1e-9 relative.
-fn same_path(name: &str, base: &RunResult, moved: &RunResult, map: &dyn Fn(P2) -> P2, unmap: &dyn Fn(P2) -> P2, exact: bool) -> usize {
+/// otherwise (bug2's oblique m-lines, the rounded sums origin + τ) within `tol` of the image.
+fn same_path(name: &str, base: &RunResult, moved: &RunResult, map: &dyn Fn(P2) -> P2, unmap: &dyn Fn(P2) -> P2, exact: bool, tol: &dyn Fn(P2) -> f64) -> usize {
     assert_eq!(base.reached, moved.reached, "{name}: reached {} vs {} ({})", base.reached, moved.reached, moved.reason);
     assert_eq!(base.trace.len(), moved.trace.len(), "{name}: {} vs {} path points ({})", base.trace.len(), moved.trace.len(), moved.reason);
     let mut approx = 0;
@@ -56,10 +56,14 @@ fn same_path(name: &str, base: &RunResult, moved: &RunResult, map: &dyn Fn(P2) -
         // its rounding only.
         let exact_image = [a.x, a.y].iter().all(|c| c.fract() == 0.0) && unmap(m) == a;
         assert!(!(exact && exact_image), "{name}: point {i}: {a:?} maps exactly to {m:?}, walked {b:?}");
-        let tol = 1e-9 * m.x.abs().max(m.y.abs()).max(1.0);
-        assert!(m.dist(b) <= tol, "{name}: point {i}: {b:?} is {} from {m:?}", m.dist(b));
+        assert!(m.dist(b) <= tol(m), "{name}: point {i}: {b:?} is {} from {m:?}", m.dist(b));
     }
     approx
+}
+
+/// The issue's allowance for a rounded point: 1e-9 relative (for shifts up to 10^9).
+fn rel_1e9(m: P2) -> f64 {
+    1e-9 * m.x.abs().max(m.y.abs()).max(1.0)
 }
 
 #[test]
@@ -86,7 +90,7 @@ fn shifted_and_scaled_scenes_walk_the_same_path() {
                             let s = transform(scene, &|x, i| x + if i == 0 { dx } else { dy });
                             let r = run(&s, &cfg).unwrap();
                             let name = format!("{} {strategy} {sensor:?} shift ({dx}, {dy})", scene.name);
-                            approx += same_path(&name, &base, &r, &|p| p2(p.x + dx, p.y + dy), &|p| p2(p.x - dx, p.y - dy), *strategy != "bug2");
+                            approx += same_path(&name, &base, &r, &|p| p2(p.x + dx, p.y + dy), &|p| p2(p.x - dx, p.y - dy), *strategy != "bug2", &rel_1e9);
                             runs += 1;
                         }
                     }
@@ -94,7 +98,7 @@ fn shifted_and_scaled_scenes_walk_the_same_path() {
                         let s = transform(scene, &|x, _| x * k);
                         let r = run(&s, &cfg).unwrap();
                         let name = format!("{} {strategy} {sensor:?} scale {k}", scene.name);
-                        approx += same_path(&name, &base, &r, &|p| p.scale(k), &|p| p.scale(1.0 / k), false);
+                        approx += same_path(&name, &base, &r, &|p| p.scale(k), &|p| p.scale(1.0 / k), false, &rel_1e9);
                         runs += 1;
                     }
                 }
@@ -102,4 +106,87 @@ fn shifted_and_scaled_scenes_walk_the_same_path() {
         }
     }
     eprintln!("{runs} transformed runs; {approx} path points compared within 1e-9 relative, the rest exactly");
+}
+
+/// Far from the origin (issue 19's reproducer failed at 2^40 and 2^52). Every strategy on the
+/// lattice scenes shifted by 2^40 (every lattice coordinate stays exact; the unit in the last
+/// place is 2^-12): the same path, a rounded point (a crossing of an oblique line, origin + τ)
+/// within 16 units in the last place of the shift, and the lattice points exactly (but bug2's:
+/// a contact reached along the oblique m-line from a rounded crossing is rounded too). Shifted by 2^52 (integers exact, the unit in
+/// the last place is 1; a derived coordinate such as τ, m or an oblique crossing rounds to an
+/// integer): every strategy reaches exactly when it reached at the origin, on a path clean under
+/// the independent validator (checked on the path shifted back, exact here); bug2 and greedy,
+/// which use input coordinates only, walk the same path whenever the base path is all integers.
+#[test]
+fn far_shifts_walk_the_same_path() {
+    let (mut runs, mut same_at_52, mut rounded) = (0, 0, 0);
+    for seed in 0..60u64 {
+        let cases = [
+            (wall_scene(seed).0, vec!["wall-sweep", "bug2", "greedy"]),
+            (room_scene(seed).0, vec!["room-find", "bug2", "greedy"]),
+            (point_scene(seed).0, vec!["point-to-point", "bug2", "greedy"]),
+        ];
+        for (scene, strategies) in &cases {
+            for strategy in strategies {
+                for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                    let mut cfg = RunConfig::new(strategy, sensor);
+                    cfg.budget = Some(mapless_core::motion::Budget { max_distance: 1e18, max_motions: 20_000 });
+                    let base = run(scene, &cfg).unwrap();
+                    let integral = base.trace.iter().all(|p| p.x.fract() == 0.0 && p.y.fract() == 0.0);
+                    for k in [40, 52] {
+                        let d = 2f64.powi(k);
+                        for (dx, dy) in [(d, 0.0), (0.0, -d), (d, d)] {
+                            let s = transform(scene, &|x, i| x + if i == 0 { dx } else { dy });
+                            let r = run(&s, &cfg).unwrap();
+                            let name = format!("{} {strategy} {sensor:?} shift (2^{k}·{}, 2^{k}·{})", scene.name, dx / d, dy / d);
+                            runs += 1;
+                            assert_eq!(base.reached, r.reached, "{name}: reached {} vs {} ({})", base.reached, r.reached, r.reason);
+                            let back: Vec<(f64, f64)> = r.trace.iter().map(|p| (p.x - dx, p.y - dy)).collect();
+                            assert!(back.iter().zip(&r.trace).all(|(b, p)| b.0 + dx == p.x && b.1 + dy == p.y), "{name}: shift back inexact");
+                            if let Some(p) = common::penetration(scene, &back, 1e-9) {
+                                panic!("{name}: {p}");
+                            }
+                            if k == 40 {
+                                // Lattice points exactly; a rounded point (an oblique crossing)
+                                // within 16 units in the last place of the shift (2^-8).
+                                rounded += same_path(&name, &base, &r, &|p| p2(p.x + dx, p.y + dy), &|p| p2(p.x - dx, p.y - dy), *strategy != "bug2", &|_| 16.0 * d * f64::EPSILON);
+                            } else if integral && matches!(*strategy, "bug2" | "greedy") {
+                                assert_eq!(same_path(&name, &base, &r, &|p| p2(p.x + dx, p.y + dy), &|p| p2(p.x - dx, p.y - dy), true, &|_| 0.0), 0);
+                                same_at_52 += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{runs} far-shifted runs; at 2^40 {rounded} rounded points within 2^-8, the rest exact; at 2^52 {same_at_52} runs the same path exactly");
+    assert_eq!(runs, 6480);
+}
+
+/// Issue 19's reproducer: two rectangles [5,7]×[−3,4] and [12,14]×[−5,2], s = (0, 0),
+/// t = (20, 0), all shifted by (2^k, 2^k): bug2 and greedy called the target unreachable at
+/// k = 40 and 52 (the far side of an obstacle "was" the hit point within 1e-9·|p|).
+#[test]
+fn issue_19_two_rectangles_far_from_the_origin() {
+    let base = Scene::from_json(
+        r#"{"format":"mapless/scene@1","dim":2,"start":[0,0],"target":{"kind":"point","at":[20,0]},
+        "obstacles":[{"kind":"rect","min":[5,-3],"max":[7,4]},{"kind":"rect","min":[12,-5],"max":[14,2]}]}"#,
+    )
+    .unwrap();
+    for strategy in ["bug2", "greedy", "point-to-point"] {
+        for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+            let cfg = RunConfig::new(strategy, sensor);
+            let r0 = run(&base, &cfg).unwrap();
+            assert!(r0.reached, "{strategy} {sensor:?} at the origin: {}", r0.reason);
+            for k in [30, 40, 52] {
+                let d = 2f64.powi(k);
+                let s = transform(&base, &|x, _| x + d);
+                let r = run(&s, &cfg).unwrap();
+                assert!(r.reached, "{strategy} {sensor:?} at 2^{k}: {}", r.reason);
+                let name = format!("issue 19 {strategy} {sensor:?} 2^{k}");
+                same_path(&name, &r0, &r, &|p| p2(p.x + d, p.y + d), &|p| p2(p.x - d, p.y - d), strategy != "bug2", &|_| 16.0 * d * f64::EPSILON);
+            }
+        }
+    }
 }

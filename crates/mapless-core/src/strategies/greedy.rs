@@ -51,9 +51,14 @@ impl Strategy for Greedy {
                     continue;
                 }
                 Stop::Contact(touch) => {
+                    // A loop is the same contact point exactly. Exact equality is enough: the
+                    // robot leaves a boundary only at a vertex (`Opens` is met at vertices, which
+                    // are input coordinates), so going round a loop it starts the same motion
+                    // from the same point towards the same goal, and the world computes the same
+                    // contact bit for bit. (A relative allowance, 1e-9·|x|, made far-apart hits
+                    // "the same" once |x| ≈ 2^40.)
                     let x = touch.point;
-                    let tol = 1e-9 * x.mag();
-                    if hits.iter().any(|h| h.dist(x) <= tol) {
+                    if hits.contains(&x) {
                         return Outcome::Failed("loop: hit the same point twice".into());
                     }
                     if hits.len() as i64 >= self.max_hits {

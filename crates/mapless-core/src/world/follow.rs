@@ -310,7 +310,10 @@ impl World {
                 Until::Line(a, b) => {
                     let sx = orient_i(a, b, x);
                     let sz = orient_i(a, b, z);
-                    if sx != 0 && (sz == 0 || sz != sx) {
+                    if sx != 0 && sz == 0 {
+                        // The piece's end lies on the line (exact): the crossing is that point.
+                        Some(1.0)
+                    } else if sx != 0 && sz != sx {
                         let t = crate::geom::line_param(x, z, a, b);
                         if t.is_finite() { Some(t.clamp(0.0, 1.0)) } else { Some(1.0) }
                     } else {
