@@ -1,7 +1,8 @@
 """Run every strategy (both sensors) on seeded scenes (every family, squeeze and sealed, and
 random mixed scenes of rects, triangles, L shapes and segments on a small integer grid, so that
 many touch); print one JSON line per run with the outcome, a hash of trace+reveals, and each
-scene's optimum (to compare two builds)."""
+scene's optimum (to compare two builds). `dump.py OUT [MIXED]`: MIXED random mixed scenes (default
+120)."""
 import hashlib, json, random, sys
 import mapless
 
@@ -51,7 +52,7 @@ def scenes():
                     yield (fam, n, seed, "sealed"), mapless.Scene.from_dict(d)
                 except Exception:
                     pass
-    for seed in range(120):
+    for seed in range(int(sys.argv[2]) if len(sys.argv) > 2 else 120):
         yield ("mixed", 0, seed, seed % 2), mixed(seed, seed % 2 == 1, seed % 3 == 0)
 
 for key, sc in scenes():

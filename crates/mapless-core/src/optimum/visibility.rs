@@ -4,9 +4,9 @@
 //! decision is an [`orient`] sign or an exact coordinate comparison; floating point only
 //! measures lengths.
 
-use crate::geom::{on_segment, orient, orient_i, same_dir, Orientation, P2};
+use crate::geom::{on_segment, orient, orient_i, Orientation, P2};
 use crate::scene::{Scene, Shape, Touching};
-use crate::space::local::{arc_contains, fit_arc, sector_meets_left, Sector};
+use crate::space::local::{arc_contains, fit_arc, sealed_passes, Sector};
 use crate::space::{Solid, SolidKind};
 use rstar::{RTree, RTreeObject, AABB};
 use std::collections::HashMap;
@@ -216,33 +216,8 @@ impl Domain {
         if !self.sealed {
             return true;
         }
-        match (back, fwd) {
-            (Some(b), Some(f)) => {
-                // Passing through x: one whole open side must be free of every obstacle.
-                let left_free = !sec.iter().any(|s| sector_meets_left(x, s, f));
-                let right_free = !sec.iter().any(|s| sector_meets_left(x, s, b));
-                left_free || right_free
-            }
-            (Some(r), None) | (None, Some(r)) => {
-                // Ending or starting at x: the ray must border free directions on some side.
-                let mut ccw_free = true;
-                let mut cw_free = true;
-                for s in sec.iter() {
-                    if let Sector::Arc(b1, b2) = *s {
-                        if arc_contains(x, b1, b2, r, false) {
-                            if !same_dir(x, b2, r) {
-                                ccw_free = false;
-                            }
-                            if !same_dir(x, b1, r) {
-                                cw_free = false;
-                            }
-                        }
-                    }
-                }
-                ccw_free || cw_free
-            }
-            (None, None) => true,
-        }
+        // The one sealed pinch rule (space::local).
+        sealed_passes(x, back, fwd, sec)
     }
 
     /// Is x inside the closed bounds (when the scene has them)?

@@ -182,25 +182,6 @@ pub fn in_open_arc(x: P2, a: P2, b: P2, u: P2) -> bool {
     cmp_from(x, a, u, b) == Ordering::Less
 }
 
-/// Is there solid material in the open arc from x→a counter-clockwise to x→b?
-pub fn material_in_arc(x: P2, a: P2, b: P2, rays: &[Ray], wedges: &[Wedge]) -> bool {
-    // Zero-width walls: a ray strictly inside the arc.
-    for r in rays {
-        if in_open_arc(x, a, b, r.to) {
-            return true;
-        }
-    }
-    for w in wedges {
-        if in_open_arc(x, w.r1, w.r2, a) || in_open_arc(x, w.r1, w.r2, b) {
-            return true;
-        }
-        if same_dir(x, w.r1, a) && same_dir(x, w.r2, b) {
-            return true;
-        }
-    }
-    false
-}
-
 /// Is direction x→r in the counter-clockwise arc from x→b1 to x→b2 (closed, or open when
 /// `strict`)? The arc is never of zero size here (b1, b2 not in the same direction).
 pub fn arc_contains(x: P2, b1: P2, b2: P2, r: P2, strict: bool) -> bool {
@@ -240,6 +221,70 @@ pub fn sector_meets_left(x: P2, s: &Sector, f: P2) -> bool {
         }
         Sector::Rays(a, b) => orient(x, f, a) == Orientation::Ccw || b.map_or(false, |b| orient(x, f, b) == Orientation::Ccw),
     }
+}
+
+/// Does the sector meet the open arc of directions from x→a counter-clockwise to x→b (a and b
+/// not the same direction)? Exact. A straight arc (b opposite a) is the open half-plane left of
+/// x→a, [`sector_meets_left`].
+pub fn sector_meets_open_arc(x: P2, s: &Sector, a: P2, b: P2) -> bool {
+    if orient(x, a, b) == Orientation::Collinear && !same_way(x, a, b) {
+        return sector_meets_left(x, s, a);
+    }
+    match *s {
+        Sector::Arc(r1, r2) => {
+            in_open_arc(x, a, b, r1)
+                || in_open_arc(x, a, b, r2)
+                || in_open_arc(x, r1, r2, a)
+                || in_open_arc(x, r1, r2, b)
+                || (same_dir(x, r1, a) && same_dir(x, r2, b))
+        }
+        Sector::Rays(u, v) => in_open_arc(x, a, b, u) || v.map_or(false, |v| in_open_arc(x, a, b, v)),
+    }
+}
+
+/// The sealed pinch rule, stated once (`sealed`, §1.1 read strictly: obstacles that touch are
+/// one solid), for the world's straight motions and the optimum's legs. `sec` is everything
+/// solid at x (the outside of the bounds counting as a solid). A path through x, coming from
+/// the direction x→`back` and going on towards x→`fwd`, passes when one of the two open sides
+/// of it is free of every sector: the open arc from fwd counter-clockwise to back, or from back
+/// to fwd (for a straight pass, the open half-planes left and right of it). So it never passes
+/// through a point where two solids touch, nor runs along an edge two solids share. A path
+/// that starts or ends at x (one direction `r` only) must border free directions on some side:
+/// it is blocked only when r is the clockwise end of one interior arc and the counter-clockwise
+/// end of another (running along a shared edge), or strictly inside an arc. Zero-width walls
+/// block only through the first rule. Exact (orientation signs).
+pub fn sealed_passes(x: P2, back: Option<P2>, fwd: Option<P2>, sec: &[Sector]) -> bool {
+    match (back, fwd) {
+        (Some(b), Some(f)) => {
+            !sec.iter().any(|s| sector_meets_open_arc(x, s, f, b)) || !sec.iter().any(|s| sector_meets_open_arc(x, s, b, f))
+        }
+        (Some(r), None) | (None, Some(r)) => {
+            let mut ccw_free = true;
+            let mut cw_free = true;
+            for s in sec {
+                if let Sector::Arc(b1, b2) = *s {
+                    if arc_contains(x, b1, b2, r, false) {
+                        if !same_dir(x, b2, r) {
+                            ccw_free = false;
+                        }
+                        if !same_dir(x, b1, r) {
+                            cw_free = false;
+                        }
+                    }
+                }
+            }
+            ccw_free || cw_free
+        }
+        (None, None) => true,
+    }
+}
+
+/// The world's local geometry at x ([`Ray`]s and [`Wedge`]s) as the optimum's [`Sector`]s: a
+/// wedge is the arc r1→r2, a ray with solid on both sides a zero-width wall's direction.
+pub fn sectors_of(rays: &[Ray], wedges: &[Wedge], out: &mut Vec<Sector>) {
+    out.clear();
+    out.extend(wedges.iter().map(|w| Sector::Arc(w.r1, w.r2)));
+    out.extend(rays.iter().filter(|r| r.solid_left && r.solid_right).map(|r| Sector::Rays(r.to, None)));
 }
 
 /// Sealed scenes: the smallest arc [s, e] (< 180°) holding every sector at x, if any.

@@ -6,7 +6,7 @@ use super::World;
 use crate::geom::{on_segment, p2, same_dir, Aabb, P2};
 use crate::motion::{wall_side, Stop};
 use crate::scene::{Target, Touching};
-use crate::space::local::material_in_arc;
+use crate::space::local::{sealed_passes, sectors_of};
 use crate::space::Feature;
 
 /// A blocking event along a straight motion.
@@ -85,6 +85,7 @@ impl World {
         }
         points.push((0.0, p, usize::MAX, Feature::Vertex(0)));
         points.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        let mut sec = vec![];
         for &(t, x, si, f) in &points {
             let (mut rays, mut wedges) = (vec![], vec![]);
             for &i in near {
@@ -100,11 +101,11 @@ impl World {
                 // motion runs over the path just walked, which was free (both arcs would be the
                 // full turn, and each holds material).
                 Some(bk) if same_dir(x, q, bk) => false,
-                Some(bk) => material_in_arc(x, q, bk, &rays, &wedges) && material_in_arc(x, bk, q, &rays, &wedges),
-                None => {
-                    // No history: blocked when running along a shared edge.
-                    let same = |u: P2| same_dir(x, q, u);
-                    wedges.iter().any(|w| same(w.r1)) && wedges.iter().any(|w| same(w.r2))
+                // The one sealed pinch rule (space::local): through x from bk on to q, or
+                // starting at x with no history.
+                _ => {
+                    sectors_of(&rays, &wedges, &mut sec);
+                    !sealed_passes(x, back, Some(q), &sec)
                 }
             };
             if blocked {
