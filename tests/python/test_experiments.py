@@ -3,6 +3,7 @@ parameters checked against their declarations, old family names, one CLI registr
 
 from __future__ import annotations
 
+import json
 import math
 import subprocess
 import sys
@@ -109,3 +110,25 @@ def test_the_docs_example_spec_is_valid():
     block = re.search(r"```toml\n(.*?)```", text, re.S).group(1)
     spec = parse_spec(block, path=os.path.join(repo, "spec.toml"))  # its scene path is relative to the repo
     assert {t["family"] for t in spec.tasks} >= {"rects-wall", "adversary:py-wall"}
+
+
+def test_check_params_asks_the_core(monkeypatch):
+    """The declared-parameter rule lives in the core (`_core.check_params`); Python only words
+    the answer for spec keys: each refusal kind, the defaults, and that the core is asked."""
+    from mapless import _core
+    calls = []
+    real = _core.check_params
+    monkeypatch.setattr(_core, "check_params", lambda *a: calls.append(a) or real(*a))
+    greedy = {s["name"]: s for s in mapless.strategies()}["greedy"]["params"]
+    assert check_params("strategy greedy", greedy, {}) == {"max_hits": 100000}
+    assert check_params("strategy greedy", greedy, {"max_hits": 3}) == {"max_hits": 3}
+    for bad, why in [({"max_hits": 0}, "0 is out of range [1, inf]"), ({"max_hits": "3"}, 'expected an integer, got "3"'),
+                     ({"max_hits": 2.5}, "expected an integer, got 2.5"), ({"max_hits": float("nan")}, "expected an integer, got NaN"),
+                     ({"hits": 1}, 'strategy greedy has no parameter "hits" (known: max_hits)')]:
+        with pytest.raises(ParamError) as e:
+            check_params("strategy greedy", greedy, bad)
+        assert e.value.message == why and "\n" not in e.value.line()
+    assert len(calls) == 7
+    # The raw answer: data, not a message.
+    assert real("strategy greedy", json.dumps(greedy), '{"max_hits": -1}')["problem"] == {
+        "key": "max_hits", "kind": "range", "value": -1.0, "min": 1.0, "max": None, "below": True}

@@ -53,53 +53,106 @@ impl ParamSpec {
     /// Check and normalise a user-supplied value (numbers may come as strings from the CLI).
     /// `owner` names who declares it in errors ("strategy bug2", "family bricks").
     pub fn check(&self, owner: &str, v: &Value) -> Result<Value> {
-        let bad = |why: String| Error::Config(format!("{owner}: parameter {}: {why}", self.name));
+        self.problem(v, true).map_err(|p| Error::Config(p.line(owner)))
+    }
+
+    /// The one rule for a given value: the normalised value, or what is wrong with it. `text`:
+    /// numbers and booleans may come as text (the CLI's `-p k=v`); without it only JSON numbers
+    /// (an integer for an int) and booleans are accepted (spec files, Python calls).
+    pub fn problem(&self, v: &Value, text: bool) -> std::result::Result<Value, ParamProblem> {
+        let key = self.name.to_string();
+        let wrong = |expected: String, got: String| ParamProblem::Type { key: key.clone(), expected, got };
         let as_num = |v: &Value| -> Option<f64> {
             match v {
                 Value::Number(n) => n.as_f64(),
-                Value::String(s) => s.trim().parse::<f64>().ok(),
+                Value::String(s) if text => s.trim().parse::<f64>().ok(),
                 _ => None,
             }
         };
         let out = match &self.kind {
             ParamKind::Float => {
-                let x = as_num(v).filter(|x| x.is_finite()).ok_or_else(|| bad(format!("expected a number, got {v}")))?;
+                let x = as_num(v).filter(|x| x.is_finite()).ok_or_else(|| wrong("a number".into(), v.to_string()))?;
                 json!(x)
             }
             ParamKind::Int => {
-                let x = as_num(v).ok_or_else(|| bad(format!("expected an integer, got {v}")))?;
-                if x.fract() != 0.0 {
-                    return Err(bad(format!("expected an integer, got {x}")));
+                let x = as_num(v).ok_or_else(|| wrong("an integer".into(), v.to_string()))?;
+                let typed_int = matches!(v, Value::Number(n) if n.is_i64() || n.is_u64());
+                if x.fract() != 0.0 || (!text && !typed_int) {
+                    return Err(wrong("an integer".into(), if text { x.to_string() } else { v.to_string() }));
                 }
                 json!(x as i64)
             }
             ParamKind::Bool => match v {
                 Value::Bool(b) => json!(b),
-                Value::String(s) if ["true", "1", "yes"].contains(&s.as_str()) => json!(true),
-                Value::String(s) if ["false", "0", "no"].contains(&s.as_str()) => json!(false),
-                _ => return Err(bad(format!("expected true or false, got {v}"))),
+                Value::String(s) if text && ["true", "1", "yes"].contains(&s.as_str()) => json!(true),
+                Value::String(s) if text && ["false", "0", "no"].contains(&s.as_str()) => json!(false),
+                _ => return Err(wrong("true or false".into(), v.to_string())),
             },
             ParamKind::Choice(opts) => {
-                let s = v.as_str().ok_or_else(|| bad(format!("expected one of {opts:?}, got {v}")))?;
+                let one_of = format!("one of {}", opts.join(", "));
+                let s = v.as_str().ok_or_else(|| wrong(one_of.clone(), v.to_string()))?;
                 if !opts.contains(&s) {
-                    return Err(bad(format!("expected one of {opts:?}, got {s:?}")));
+                    return Err(wrong(one_of, format!("{s:?}")));
                 }
                 json!(s)
             }
         };
         if let Some(x) = out.as_f64() {
-            if let Some(lo) = self.min {
-                if x < lo {
-                    return Err(bad(format!("{x} is below the minimum {lo}")));
-                }
+            let range = |below: bool| ParamProblem::Range { key: key.clone(), value: x, min: self.min, max: self.max, below };
+            if self.min.map_or(false, |lo| x < lo) {
+                return Err(range(true));
             }
-            if let Some(hi) = self.max {
-                if x > hi {
-                    return Err(bad(format!("{x} is above the maximum {hi}")));
-                }
+            if self.max.map_or(false, |hi| x > hi) {
+                return Err(range(false));
             }
         }
         Ok(out)
+    }
+}
+
+/// What is wrong with one given parameter: the structured form of [`resolve_params`]' error
+/// (the binding's `check_params` hands it to Python, which words spec errors its own way).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamProblem {
+    /// No parameter of that name; `known` are the declared names.
+    Unknown { key: String, known: Vec<String> },
+    /// Not of the declared type: `expected` ("a number", "one of left, right"), `got` the value.
+    Type { key: String, expected: String, got: String },
+    /// Outside the declared range (below the minimum, or above the maximum).
+    Range { key: String, value: f64, min: Option<f64>, max: Option<f64>, below: bool },
+}
+
+impl ParamProblem {
+    pub fn key(&self) -> &str {
+        match self {
+            ParamProblem::Unknown { key, .. } | ParamProblem::Type { key, .. } | ParamProblem::Range { key, .. } => key,
+        }
+    }
+
+    /// The one-line error: "strategy bug2: parameter turn: expected one of left, right, got \"up\"".
+    pub fn line(&self, owner: &str) -> String {
+        match self {
+            ParamProblem::Unknown { key, known } => format!(
+                "{owner}: unknown parameter {key:?} (known: {})",
+                if known.is_empty() { "none".to_string() } else { known.join(", ") }
+            ),
+            ParamProblem::Type { key, expected, got } => format!("{owner}: parameter {key}: expected {expected}, got {got}"),
+            ParamProblem::Range { key, value, min, max, below } => match (below, min, max) {
+                (true, Some(lo), _) => format!("{owner}: parameter {key}: {value} is below the minimum {lo}"),
+                (_, _, Some(hi)) => format!("{owner}: parameter {key}: {value} is above the maximum {hi}"),
+                _ => format!("{owner}: parameter {key}: {value} is out of range"),
+            },
+        }
+    }
+
+    pub fn to_value(&self) -> Value {
+        match self {
+            ParamProblem::Unknown { key, known } => json!({"key": key, "kind": "unknown", "known": known}),
+            ParamProblem::Type { key, expected, got } => json!({"key": key, "kind": "type", "expected": expected, "got": got}),
+            ParamProblem::Range { key, value, min, max, below } => {
+                json!({"key": key, "kind": "range", "value": value, "min": min, "max": max, "below": below})
+            }
+        }
     }
 }
 
@@ -128,19 +181,21 @@ impl Params {
 /// Check given parameters against declarations (names, types, ranges) and fill defaults.
 /// `owner` names the declarer in errors: "strategy bug2", "family bricks".
 pub fn resolve_params(owner: &str, specs: &[ParamSpec], given: &BTreeMap<String, Value>) -> Result<Params> {
+    check_params(specs, given, true).map_err(|p| Error::Config(p.line(owner)))
+}
+
+/// [`resolve_params`] with the problem as data: unknown names first, then each declared
+/// parameter in order. `text`: see [`ParamSpec::problem`].
+pub fn check_params(specs: &[ParamSpec], given: &BTreeMap<String, Value>, text: bool) -> std::result::Result<Params, ParamProblem> {
     for k in given.keys() {
         if !specs.iter().any(|p| p.name == k) {
-            let known: Vec<&str> = specs.iter().map(|p| p.name).collect();
-            return Err(Error::Config(format!(
-                "{owner}: unknown parameter {k:?} (known: {})",
-                if known.is_empty() { "none".to_string() } else { known.join(", ") }
-            )));
+            return Err(ParamProblem::Unknown { key: k.clone(), known: specs.iter().map(|p| p.name.to_string()).collect() });
         }
     }
     let mut out = BTreeMap::new();
     for p in specs {
         let v = match given.get(p.name) {
-            Some(v) => p.check(owner, v)?,
+            Some(v) => p.problem(v, text)?,
             None => p.default.clone(),
         };
         out.insert(p.name.to_string(), v);

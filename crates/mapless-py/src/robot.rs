@@ -558,7 +558,26 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyTouch>()?;
     m.add_class::<PyKnown>()?;
     m.add_function(wrap_pyfunction!(resolve_params, m)?)?;
+    m.add_function(wrap_pyfunction!(check_params, m)?)?;
     Ok(())
+}
+
+/// The core's parameter rule for Python callers that word their own errors (bench specs,
+/// `experiment growth`, families): `given` (a JSON object of JSON values, no numeric text)
+/// against `specs` (a JSON list of declarations, as `strategies()`/`families()` give them).
+/// Returns `{"params": {...}}` (every declared name, defaults filled) or `{"problem": {"key",
+/// "kind": "unknown" | "type" | "range", ...}}` (`ParamProblem::to_value`).
+#[pyfunction]
+pub fn check_params(py: Python<'_>, owner: &str, specs_json: &str, given_json: &str) -> PyResult<PyObject> {
+    crate::errors::entry(py, || {
+        let specs = params::specs_of(owner, specs_json).map_err(errors::err(py))?;
+        let given = crate::parse_params(owner, given_json).map_err(errors::err(py))?.into_iter().collect();
+        let v = match mapless_core::params::check_params(&specs, &given, false) {
+            Ok(p) => serde_json::json!({"params": p.to_value()}),
+            Err(problem) => serde_json::json!({"problem": problem.to_value()}),
+        };
+        convert::to_py(py, &v)
+    })
 }
 
 /// Check `given` (a JSON object) against parameter declarations written in Python (`specs`: a

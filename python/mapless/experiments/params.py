@@ -1,6 +1,8 @@
 """Parameters checked against their declarations (``_core.strategies()`` and
 ``_core.families()``: name, type, default, range, choices), before anything runs: the bench's
-specs, ``mapless experiment growth`` and the families all check through :func:`check_params`."""
+specs, ``mapless experiment growth`` and the families all check through :func:`check_params`,
+which asks the core (``_core.check_params``, the rule every run applies) and only words the
+answer."""
 
 from __future__ import annotations
 
@@ -42,29 +44,40 @@ def _range(lo: Optional[float], hi: Optional[float]) -> str:
     return f"[{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}]"
 
 
+def _finite_or_text(v: Any) -> Any:
+    """JSON has no NaN or infinity: send those as text, which the core's number rule refuses."""
+    if isinstance(v, float) and v != v or v in (float("inf"), float("-inf")):
+        return repr(v)
+    return v
+
+
 def check_params(owner: str, declared: Sequence[Dict[str, Any]], given: Dict[str, Any]) -> Dict[str, Any]:
     """Check ``given`` against ``declared`` (dicts with name, type, default, min, max, choices)
-    and return it with the defaults filled in. Raises :class:`ParamError`."""
-    decl = {p["name"]: p for p in declared}
-    for k, v in given.items():
-        if k not in decl:
-            known = list(decl)
-            raise ParamError(owner, k, f"{owner} has no parameter {_j(k)} (known: {', '.join(known) or 'none'})", known)
-        p = decl[k]
-        t = p["type"]
-        bad = None
-        if t == "int" and (isinstance(v, bool) or not isinstance(v, int)):
-            bad = "an integer"
-        elif t == "float" and (isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or v in (float("inf"), float("-inf"))):
-            bad = "a number"
-        elif t == "bool" and not isinstance(v, bool):
-            bad = "true or false"
-        elif t == "choice" and v not in (p.get("choices") or []):
-            bad = f"one of {', '.join(p.get('choices') or [])}"
-        if bad:
-            raise ParamError(owner, k, f"expected {bad}, got {_j(v)}")
-        if isinstance(v, (int, float)) and not isinstance(v, bool):
-            lo, hi = p.get("min"), p.get("max")
-            if (lo is not None and v < lo) or (hi is not None and v > hi):
-                raise ParamError(owner, k, f"{_j(v)} is out of range {_range(lo, hi)}")
-    return {name: given.get(name, p["default"]) for name, p in decl.items()}
+    by the core's rule (``_core.check_params``: JSON numbers, an integer for an int, booleans,
+    one of the choices, within the range; no numeric text) and return it with the defaults
+    filled in. Raises :class:`ParamError`, worded for spec keys."""
+    from .. import _core
+
+    try:
+        payload = json.dumps({k: _finite_or_text(v) for k, v in given.items()})
+    except (TypeError, ValueError):
+        payload = None
+    if payload is None:
+        # Not JSON at all (a Python object): the first such value is the problem.
+        for k, v in given.items():
+            try:
+                json.dumps(v)
+            except (TypeError, ValueError):
+                raise ParamError(owner, k, f"expected a number, string or boolean, got {_j(v)}") from None
+    r = _core.check_params(owner, json.dumps(list(declared), default=str), payload)
+    if "params" in r:
+        return {p["name"]: r["params"][p["name"]] for p in declared}
+    pr = r["problem"]
+    k = pr["key"]
+    if pr["kind"] == "unknown":
+        known = list(pr["known"])
+        raise ParamError(owner, k, f"{owner} has no parameter {_j(k)} (known: {', '.join(known) or 'none'})", known)
+    v = given[k]
+    if pr["kind"] == "type":
+        raise ParamError(owner, k, f"expected {pr['expected']}, got {_j(v)}")
+    raise ParamError(owner, k, f"{_j(v)} is out of range {_range(pr['min'], pr['max'])}")
