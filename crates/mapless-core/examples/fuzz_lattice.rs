@@ -71,10 +71,7 @@ fn main() {
                                 return (String::new(), 0.0);
                             }
                             check_iterations(&name, &st, v, tactile);
-                            let b = match v {
-                                Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, tactile),
-                                Version::Recursive => recursive_bound(st.n_long, st.n_short, tactile),
-                            };
+                            let b = room_bound(v, st.n_long, st.n_short, tactile);
                             assert!(walked <= b, "walked {walked} > {b}");
                             (format!("room-find {v:?} {}", sensor.name()), walked / b)
                         }

@@ -160,10 +160,7 @@ fn room_run_in_model(name: &str, s: &Scene, version: Version, sensor: SensorKind
     assert!(common::penetration(s, &trace, 1e-9).is_none(), "{name}: penetration");
     if reached {
         check_iterations(&name, &st, version, tactile);
-        let b = match version {
-            Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, tactile),
-            Version::Recursive => recursive_bound(st.n_long, st.n_short, tactile),
-        };
+        let b = room_bound(version, st.n_long, st.n_short, tactile);
         assert!(walked <= b, "{name}: walked {walked} > {b}");
     }
 }

@@ -196,10 +196,7 @@ fn lattice_room_find() {
                 let tactile = sensor == SensorKind::Tactile;
                 let name = format!("{} room-find {version:?} {sensor:?} {:?} [{tie}]", scene.name, scene.touching);
                 let (reached, reason, walked, trace, st) = run_room(&scene, sensor, version);
-                let b = match version {
-                    Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, tactile),
-                    Version::Recursive => recursive_bound(st.n_long, st.n_short, tactile),
-                };
+                let b = room_bound(version, st.n_long, st.n_short, tactile);
                 if reached && reachable.is_some() {
                     t.worst(format!("room-find {version:?} {}", sensor.name()), walked / b);
                 }

@@ -37,10 +37,7 @@ fn evidence_on(family: &str, params: Map<String, serde_json::Value>, start: &str
                 worst_parts[k] = worst_parts[k].max(f[k]);
             }
             let (big_n, n) = (st.n_long, st.n_short);
-            let bound = match version {
-                Version::NonRecursive => nonrecursive_bound(big_n, n, tactile),
-                Version::Recursive => recursive_bound(big_n, n, tactile),
-            } + to_corner;
+            let bound = room_bound(version, big_n, n, tactile) + to_corner;
             assert!(walked <= bound, "{name}: walked {walked} > bound {bound} ({st:?})");
             assert!(d >= half * 2f64.sqrt() * (1.0 - 1e-9) || start != "corner", "{name}: d(S) = {d} < n√2");
             worst = worst.max(walked / bound);
@@ -90,10 +87,7 @@ fn room_find_comb_large_n() {
                     panic!("{name}: {p}");
                 }
                 let _ = check_iterations(&name, &st, version, true);
-                let b = match version {
-                    Version::NonRecursive => nonrecursive_bound(st.n_long, st.n_short, true),
-                    Version::Recursive => recursive_bound(st.n_long, st.n_short, true),
-                };
+                let b = room_bound(version, st.n_long, st.n_short, true);
                 assert!(walked <= b, "{name}: walked {walked} > {b}");
             }
         }
@@ -172,10 +166,7 @@ fn room_find_rectangular_rooms() {
                 let tactile = sensor == SensorKind::Tactile;
                 let _ = check_iterations(&name, &_st, version, tactile);
                 let (big_n, n) = (_st.n_long, _st.n_short);
-                let b = match version {
-                    Version::NonRecursive => nonrecursive_bound(big_n, n, tactile),
-                    Version::Recursive => recursive_bound(big_n, n, tactile),
-                };
+                let b = room_bound(version, big_n, n, tactile);
                 assert!(walked <= b, "{name}: walked {walked} > {b}");
                 worst = worst.max(walked / b);
             }

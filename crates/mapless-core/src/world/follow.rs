@@ -27,13 +27,11 @@ struct Follow<'u> {
     near: Vec<usize>,
 }
 
-/// The tolerance of `Until::Point` and `FullLoop` at p.
+/// The tolerance of `Until::Point` and `FullLoop` at p: the world's rounding allowance (axis-
+/// parallel pieces are exact: `point_param`, exact `X`/`Y` crossings).
 #[inline]
 fn tol(p: P2) -> f64 {
-    // Rounding allowance for points computed on oblique pieces: 1e-12·|p| (about 4,500 ulps;
-    // 1e-9·|p| was a whole unit at |p| = 1e9). Axis-parallel pieces are exact (point_param,
-    // exact `X`/`Y` crossings).
-    1e-12 * p.mag()
+    super::rounding_at(p)
 }
 
 impl World {
@@ -349,11 +347,11 @@ impl World {
                 // the coordinate gives no crossing at all), so any t > 0 is away; the
                 // relative allowance is for rounded starts on oblique pieces only.
                 let exact_cross = matches!(u, Until::X(_) | Until::Y(_)) && (x.x == z.x || x.y == z.y);
-                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > 1e-9 * x.mag() };
+                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > super::rounding_at(x) };
                 // A return to a point wins over any other condition met within the
                 // tolerance of it (a hit point is also on the line it was hit from).
                 let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
-                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= 1e-9 * x.mag().max(z.mag());
+                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= super::ROUNDING * x.mag().max(z.mag());
                 let cur_return = stop_what.map_or(false, |(_, w)| matches!(w, Until::Point(_) | Until::FullLoop));
                 let better = if close && is_return != cur_return { is_return } else { t < stop_t };
                 if away && (t > 0.0 || (f.pieces > 1 && !is_return)) && better {

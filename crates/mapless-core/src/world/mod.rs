@@ -33,6 +33,20 @@ mod look;
 mod straight;
 
 pub use adversary::Adversary;
+
+/// The world's one rounding allowance, for points computed on oblique pieces only (a crossing
+/// of an oblique line, a contact interpolated on an oblique edge and nudged out of the solid):
+/// such a point is within `ROUNDING·|p|` of where exact arithmetic puts it (|p| the larger
+/// coordinate magnitude, at least 1; 1e-12 is about 4,500 units in the last place). Every
+/// decision on an axis-parallel piece, and every decision about input points, is exact and does
+/// not use it. Three of its four uses had 1e-9·|p| (a whole unit at |p| = 1e9, 1,100 at 2^40).
+pub(crate) const ROUNDING: f64 = 1e-12;
+
+/// [`ROUNDING`] at p.
+#[inline]
+pub(crate) fn rounding_at(p: P2) -> f64 {
+    ROUNDING * p.mag()
+}
 /// The world's truth, which an adversary writes through [`Adversary`].
 pub use crate::space::SolidSet;
 use crate::space::{Feature, SolidKind};

@@ -38,6 +38,8 @@ impl World {
             let a = p.lerp(q, t0);
             let b = p.lerp(q, t1);
             let mut bb = Aabb::of_points(&[a, b]);
+            // Broad phase only (which solids to test exactly): the chunk's box widened so that the
+            // rounded chunk ends cannot drop a solid the segment touches; no decision uses it.
             let pad = 1e-9 * a.mag().max(b.mag());
             bb.min = bb.min.sub(p2(pad, pad));
             bb.max = bb.max.add(p2(pad, pad));
@@ -236,8 +238,8 @@ impl World {
     }
 
     /// Can the robot start moving towards q from where it stands? A local test (what a
-    /// tactile robot feels at its contact): blocked only if the motion is blocked within a
-    /// relative 1e-9 of its start. Costs no distance and no motion.
+    /// tactile robot feels at its contact): blocked only if the motion is blocked within the
+    /// world's rounding allowance of its start ([`super::ROUNDING`]; exact when axis-parallel). Costs no distance and no motion.
     pub fn free_toward(&mut self, q: P2) -> bool {
         let p = self.pos;
         if p == q {
@@ -250,7 +252,7 @@ impl World {
             // Axis-parallel probes are decided exactly (contacts on axis-parallel edges are
             // exact); the relative allowance is for rounded starts on oblique boundaries.
             Some(b) if p.x == q.x || p.y == q.y => b.t > 0.0,
-            Some(b) => b.t * len > 1e-9 * p.mag(),
+            Some(b) => b.t * len > super::rounding_at(p),
         }
     }
 }

@@ -124,6 +124,13 @@ pub fn nonrecursive_bound(big_n: f64, n: f64, tactile: bool) -> f64 {
     let m = m_of(Version::NonRecursive, n);
     iterations_bound(n, m) as f64 * (step1_bound(big_n, n, m, tactile) + steps23_bound(big_n, n))
 }
+/// The bound of `version` for a room of sides N ≥ n.
+pub fn room_bound(version: Version, big_n: f64, n: f64, tactile: bool) -> f64 {
+    match version {
+        Version::NonRecursive => nonrecursive_bound(big_n, n, tactile),
+        Version::Recursive => recursive_bound(big_n, n, tactile),
+    }
+}
 /// The recursive version: the paper's recurrence T(n, r) ≤ 2⌈n/m⌉ [T(m, r) + 8nr] (§3, with
 /// Step 1's walk, final obstacle and Steps 2-3 as above instead of the rounded 8nr), evaluated
 /// numerically rather than through the closed form c·n·2^√(3 log n) (c = 16(2 + √2)), which is
