@@ -68,7 +68,8 @@ pub enum Stop {
     Met(usize, Until),
     /// The distance or motion budget ran out.
     Budget,
-    /// `follow` was called while the robot touches nothing.
+    /// `follow` was called while the robot touches nothing (or, under `sealed`, stands inside
+    /// the union of touching solids, where there is no free direction to follow from).
     NotInContact,
 }
 

@@ -21,6 +21,7 @@
 mod common;
 use common::bounds::*;
 use common::lattice::{point_scene, room_scene, wall_scene};
+use common::tuples;
 use mapless_core::optimum::{optimum, OptimumKind};
 use mapless_core::strategies::room_find::Version;
 use mapless_core::*;
@@ -235,6 +236,38 @@ fn lattice_point_to_point() {
         }
     }
     t.finish("lattice point scenes", t0);
+}
+
+/// Sealed scenes whose rectangles touch are outside §1.1's model, so no strategy owes a reach
+/// there; but none may reach a target the optimum calls unreachable (the world and the optimum
+/// share one sealed rule). A start on a seam of two touching rectangles used to slide along it:
+/// before the fix 453 runs of the paper's strategy and bug2 on these seeds reached such a target
+/// (`lattice-point-38` the first). 3,000 seeds of each kind, the paper's strategy for the kind,
+/// bug2 and greedy, both sensors (30,102 runs).
+#[test]
+fn lattice_sealed_touching_never_reaches_the_unreachable() {
+    quiet();
+    let mut runs = 0;
+    for seed in 0..3_000u64 {
+        for (scene, paper) in [(wall_scene(seed).0, "wall-sweep"), (room_scene(seed).0, "room-find"), (point_scene(seed).0, "point-to-point")] {
+            let mut s = scene;
+            s.touching = Touching::Sealed;
+            if !touching(&s) {
+                continue;
+            }
+            let reachable = optimum(&s).unwrap().kind != OptimumKind::Unreachable;
+            for strategy in [paper, "bug2", "greedy"] {
+                for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                    let r = run(&s, &RunConfig::new(strategy, sensor)).unwrap();
+                    runs += 1;
+                    assert!(reachable || !r.reached, "{} {strategy} {sensor:?}: reached a target the optimum calls unreachable", s.name);
+                    assert!(common::penetration(&s, &tuples(&r), 1e-9).is_none(), "{} {strategy} {sensor:?}: trace", s.name);
+                }
+            }
+        }
+    }
+    eprintln!("{runs} sealed touching runs");
+    assert!(runs > 10_000, "{runs}");
 }
 
 /// `LATTICE_DUMP=wall:24 cargo test --release --test lattice dump -- --nocapture` prints a scene.

@@ -537,3 +537,33 @@ fn sealed_retracing_the_last_motion_along_an_edge_is_free() {
     assert_eq!(w.position(), p2(2., 9.));
     no_penetration(&s, &w);
 }
+
+/// Sealed, a start on the seam of two touching rectangles (`lattice-point-38`): the start is
+/// inside their union. The straight motions were already blocked there (the sealed rule), but
+/// following slid along the seam, so bug2, greedy and point-to-point reached a target the optimum
+/// calls unreachable. Now `follow` finds no free direction and stops (NotInContact): no strategy
+/// moves, and world and optimum agree. Under squeeze the seam is passable and both say reachable.
+#[test]
+fn sealed_start_on_a_seam_is_enclosed() {
+    let text = |touching: &str| {
+        format!(
+            r#"{{"format":"mapless/scene@1","dim":2,"start":[0,0],"target":{{"kind":"point","at":[1,-6]}},"touching":"{touching}",
+            "obstacles":[{{"kind":"rect","min":[-1,0],"max":[3,4]}},{{"kind":"rect","min":[2,-6],"max":[6,-3]}},
+                         {{"kind":"rect","min":[-1,-9],"max":[1,-6]}},{{"kind":"rect","min":[-2,-3],"max":[2,0]}}]}}"#
+        )
+    };
+    for (touching, reachable) in [("sealed", false), ("squeeze", true)] {
+        let s = Scene::from_json(&text(touching)).unwrap();
+        let o = mapless_core::optimum::optimum(&s).unwrap();
+        assert_eq!(o.kind != mapless_core::optimum::OptimumKind::Unreachable, reachable, "{touching}: optimum");
+        for strategy in ["bug2", "greedy", "point-to-point"] {
+            for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                let r = run(&s, &RunConfig::new(strategy, sensor)).unwrap();
+                assert_eq!(r.reached, reachable, "{touching} {strategy} {sensor:?}: {}", r.reason);
+                if !reachable {
+                    assert_eq!(r.walked, 0.0, "{strategy} {sensor:?} moved from inside the sealed union");
+                }
+            }
+        }
+    }
+}

@@ -279,6 +279,16 @@ pub fn sealed_passes(x: P2, back: Option<P2>, fwd: Option<P2>, sec: &[Sector]) -
     }
 }
 
+/// Is there a free direction at x, an open range of directions outside every solid sector?
+/// False when x is interior to the union of the solids touching it (a seam of two touching
+/// rectangles under `sealed`). Exact: the range just counter-clockwise of some arc's end is free
+/// when no arc holds that end strictly inside and none starts there.
+pub fn free_direction_at(x: P2, sec: &[Sector]) -> bool {
+    let arcs: Vec<(P2, P2)> = sec.iter().filter_map(|s| if let Sector::Arc(b1, b2) = *s { Some((b1, b2)) } else { None }).collect();
+    arcs.is_empty()
+        || arcs.iter().any(|&(_, e)| arcs.iter().all(|&(b1, b2)| !same_dir(x, b1, e) && !arc_contains(x, b1, b2, e, true)))
+}
+
 /// The world's local geometry at x ([`Ray`]s and [`Wedge`]s) as the optimum's [`Sector`]s: a
 /// wedge is the arc r1→r2, a ray with solid on both sides a zero-width wall's direction.
 pub fn sectors_of(rays: &[Ray], wedges: &[Wedge], out: &mut Vec<Sector>) {

@@ -6,7 +6,7 @@ use super::World;
 use crate::geom::{on_segment, orient, orient_i, p2, project_param, same_dir, Aabb, Orientation, P2};
 use crate::motion::{Heading, Side, Stop, Until};
 use crate::scene::Touching;
-use crate::space::local::{cmp_from, in_open_arc, Ray, Wedge};
+use crate::space::local::{cmp_from, free_direction_at, in_open_arc, sectors_of, Ray, Wedge};
 use crate::space::Feature;
 use std::cmp::Ordering;
 
@@ -156,6 +156,18 @@ impl World {
             Some(b) => b,
             None => return Stop::NotInContact,
         };
+        if self.touching == Touching::Sealed {
+            // Standing inside the union of the solids that touch here (on a seam of two touching
+            // rectangles): no free direction, nothing to follow. The straight motions are blocked
+            // there too (the one sealed rule), and the optimum calls the target unreachable.
+            self.follow_rays(self.pos, &mut f.rays, &mut f.wedges, &mut f.near);
+            let mut sec = vec![];
+            sectors_of(&f.rays, &f.wedges, &mut sec);
+            if !free_direction_at(self.pos, &sec) {
+                self.motions -= 1;
+                return Stop::NotInContact;
+            }
+        }
         loop {
             f.pieces += 1;
             if f.pieces > 10_000_000 {
