@@ -1,17 +1,24 @@
 """Type stubs for the native module ``mapless._core`` (crates/mapless-py)."""
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 __version__: str
 
 def load_scene(text: str) -> Dict[str, Any]:
     """Parse and validate mapless/scene@1 text; return the normalised scene. Raises SceneError."""
 
+class SceneHandle:
+    """A parsed, validated scene held by the core (``mapless.Scene.handle``); pass it wherever a
+    scene's JSON text is accepted to skip the second parse."""
+
+def load_scene_handle(text: str) -> Tuple[Dict[str, Any], SceneHandle]:
+    """Parse and validate once: the normalised scene and a handle on the same parsed scene."""
+
 def validate(text: str) -> None:
     """Parse and validate mapless/scene@1 text. Raises SceneError naming the place."""
 
 def run(
-    scene_json: str,
+    scene: Union[str, SceneHandle],
     strategy: str,
     sensor: str = "tactile",
     params_json: str = "{}",
@@ -23,11 +30,11 @@ def run(
     """Run a strategy; return the mapless/run@1 result, ``trace`` as an (N, 2) float64 array.
     With ``optimum``, d(S) is attached (``optimum``, ``optimum_kind``, ``ratio``, ...)."""
 
-def check(scene_json: str, strategy: str) -> List[Dict[str, Any]]:
+def check(scene: Union[str, SceneHandle], strategy: str) -> List[Dict[str, Any]]:
     """The strategy's declared preconditions on the scene: ``name``, ``severity`` (refuse/assume),
     ``holds``, ``detail``."""
 
-def optimum(scene_json: str) -> Dict[str, Any]:
+def optimum(scene: Union[str, SceneHandle]) -> Dict[str, Any]:
     """d(S): ``optimum``, ``optimum_kind`` (exact/bounds/unreachable), ``optimum_lower``,
     ``optimum_upper`` and ``path`` (list of [x, y]). Raises UnsupportedError for 3-D scenes."""
 
@@ -65,7 +72,7 @@ def property_scene(seed: int, grid: Optional[bool] = None) -> Dict[str, Any]:
 
 class World:
     """The hidden world of one run (python/mapless/world.py); exposes no obstacle."""
-    def __init__(self, scene_json: str, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
+    def __init__(self, scene: Union[str, SceneHandle], sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,
                  max_motions: Optional[int] = None) -> None: ...
     @staticmethod
     def adversary(name: str, n: float, sensor: str = "tactile", seed: int = 0, max_distance: Optional[float] = None,

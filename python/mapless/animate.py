@@ -93,7 +93,11 @@ def _write_gif(path: str, images: List[bytes], size: "tuple[int, int]", fps: int
     ms = max(20, int(round(1000 / fps)))
     durations = [ms] * len(frames)
     durations[-1] = ms * (1 + max(0, int(hold)))  # hold the last frame
-    frames[0].save(path, save_all=True, append_images=frames[1:], duration=durations, loop=0, optimize=False)
+    from .atomic import atomic_path
+
+    with atomic_path(path) as tmp:
+        frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:], duration=durations, loop=0,
+                       optimize=False)
 
 
 def _write_mp4(path: str, images: List[bytes], size: "tuple[int, int]", fps: int) -> None:
@@ -105,11 +109,14 @@ def _write_mp4(path: str, images: List[bytes], size: "tuple[int, int]", fps: int
     w, h = size
     # libx264 with yuv420p needs even sizes: pad by a pixel if needed
     cmd = [exe, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgba", "-s", f"{w}x{h}", "-r", str(fps),
-           "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", path]
-    proc = subprocess.run(cmd, input=b"".join(images), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    if proc.returncode != 0:
-        msg = proc.stderr.decode("utf-8", "replace").strip().splitlines()
-        raise ConfigError(f"ffmpeg failed: {msg[-1] if msg else 'exit code ' + str(proc.returncode)}")
+           "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", "-c:v", "libx264", "-f", "mp4"]
+    from .atomic import atomic_path
+
+    with atomic_path(path) as tmp:
+        proc = subprocess.run(cmd + [tmp], input=b"".join(images), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        if proc.returncode != 0:
+            msg = proc.stderr.decode("utf-8", "replace").strip().splitlines()
+            raise ConfigError(f"ffmpeg failed: {msg[-1] if msg else 'exit code ' + str(proc.returncode)}")
 
 
 def _figure(tl: Timeline, frames: int, hold: int, show_hidden: bool, width: float):
@@ -162,7 +169,7 @@ def _figure(tl: Timeline, frames: int, hold: int, show_hidden: bool, width: floa
     handles += [trace_line, contacts, robot]
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, framealpha=0.8)
     title = ax.set_title("", fontsize=9, loc="left")
-    ax.set_xlabel(f"{scene.name or 'scene'}: {run.strategy}/{run.sensor} seed {run.seed}", fontsize=8)
+    ax.set_xlabel(f"{scene.label()}: {run.strategy}/{run.sensor} seed {run.seed}", fontsize=8)
     fig.tight_layout()
 
     moments = tl.frame_steps(frames)

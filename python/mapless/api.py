@@ -91,7 +91,7 @@ def run(
         except (TypeError, ValueError):
             raise ConfigError(f"max_distance must be a number, got {max_distance!r}") from None
     params_json = _params_json(strategy, params)
-    d = pystrategy.run(sc.to_json(indent=None), strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
+    d = pystrategy.run(sc.handle, strategy, sensor, params_json, seed, max_distance, max_motions, bool(optimum))
     return RunResult(d, scene=sc)
 
 
@@ -139,14 +139,14 @@ def optimum(scene: SceneLike) -> Dict[str, Any]:
     ``optimum_kind`` is ``"exact"``, ``"bounds"`` (a certified bracket) or ``"unreachable"``
     (then the lengths are ``None``); ``path`` is the list of [x, y] vertices of the path.
     """
-    return _core.optimum(as_scene(scene).to_json(indent=None))
+    return _core.optimum(as_scene(scene).handle)
 
 
 def check(scene: SceneLike, strategy: str) -> List[Dict[str, Any]]:
     """Which of the strategy's declared preconditions hold on the scene: a list of dicts with
     ``name``, ``severity`` (``refuse``: :func:`run` raises UnsupportedError; ``assume``: the run
     goes ahead with ``assumptions_met`` false), ``holds`` and ``detail`` (why not)."""
-    return _core.check(as_scene(scene).to_json(indent=None), strategy)
+    return _core.check(as_scene(scene).handle, strategy)
 
 
 def strategies() -> List[Dict[str, Any]]:

@@ -16,7 +16,7 @@ import os
 import tempfile
 from typing import IO, Any, Iterator
 
-__all__ = ["atomic_write", "atomic_path"]
+__all__ = ["atomic_write", "atomic_path", "atomic_savefig"]
 
 
 def _temp_beside(path: str) -> str:
@@ -58,3 +58,12 @@ def atomic_write(path: str, mode: str = "w", **kwargs: Any) -> Iterator[IO[Any]]
             yield f
             f.flush()
             os.fsync(f.fileno())
+
+
+def atomic_savefig(fig: Any, path: str, **kwargs: Any) -> None:
+    """``fig.savefig(path, **kwargs)`` through :func:`atomic_path`; the format comes from ``path``'s
+    suffix (the temporary file's own suffix is ``.tmp``)."""
+    path = os.fspath(path)
+    kwargs.setdefault("format", os.path.splitext(path)[1].lstrip(".").lower() or None)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, **kwargs)

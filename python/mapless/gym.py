@@ -157,7 +157,7 @@ class NavigateEnv(gymnasium.Env):
         else:
             n = self.ns[int(self.np_random.integers(0, len(self.ns)))]
             self.scene = generate(self.family, n, seed=scene_seed, **self.family_params)
-        self._world = _core.World(self.scene.to_json(indent=None), self.sensor, scene_seed, self.max_distance, None)
+        self._world = _core.World(self.scene.handle, self.sensor, scene_seed, self.max_distance, None)
         self._robot = self._world.robot()
         self._steps = 0
         self._done_info = None

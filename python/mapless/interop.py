@@ -186,7 +186,9 @@ def to_geojson(scene: Scene, path: Optional[PathLike] = None, indent: Optional[i
     if path is not None:
         import os
 
-        with open(os.fspath(path), "w", encoding="utf-8") as f:
+        from .atomic import atomic_write
+
+        with atomic_write(os.fspath(path)) as f:
             f.write(text + "\n")
     return text
 

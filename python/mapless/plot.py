@@ -96,7 +96,7 @@ def plot_scene(
     ax.set_aspect("equal")
     ax.grid(True, lw=0.3, alpha=0.5)
     if title is None:
-        title = scene.name or "scene"
+        title = scene.label()
         if run is not None:
             title += f" — {'reached' if run.reached else run.reason}"
     ax.set_title(title, fontsize=10)
@@ -260,5 +260,7 @@ def save_plot(
     plot_scene(scene, run=run, ax=ax, optimum_path=optimum_path, title=title)
     fig.tight_layout()
     declutter_ticks(ax)  # again: the layout changed the axes' size
-    fig.savefig(p, dpi=120 if ext == ".png" else None)
+    from .atomic import atomic_savefig
+
+    atomic_savefig(fig, p, dpi=120 if ext == ".png" else None)
     return p

@@ -160,9 +160,10 @@ def known(name: str, registered) -> bool:
     return name in registered
 
 
-def run(scene_json: str, strategy: str, sensor: str = "tactile", params_json: str = "{}", seed: int = 0,
+def run(scene_json: Any, strategy: str, sensor: str = "tactile", params_json: str = "{}", seed: int = 0,
         max_distance: Optional[float] = None, max_motions: Optional[int] = None, optimum: bool = True) -> Dict[str, Any]:
-    """``_core.run`` for a registered name or a Python reference: the mapless/run@1 dict."""
+    """``_core.run`` for a registered name or a Python reference: the mapless/run@1 dict.
+    ``scene_json`` is JSON text or a ``_core.SceneHandle`` (``Scene.handle``: no second parse)."""
     if not is_ref(strategy):
         return _core.run(scene_json, strategy, sensor, params_json, seed, max_distance, max_motions, optimum)
     from .world import run_strategy

@@ -127,7 +127,9 @@ class RunResult:
         return dumps(self.to_dict(), indent=indent)
 
     def save(self, path: PathLike) -> None:
-        with open(os.fspath(path), "w", encoding="utf-8") as f:
+        from .atomic import atomic_write
+
+        with atomic_write(os.fspath(path)) as f:
             f.write(self.to_json())
             f.write("\n")
 

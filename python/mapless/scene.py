@@ -48,18 +48,39 @@ def read_text(path: str, what: str = "file") -> str:
 class Scene:
     """A validated mapless/scene@1 scene."""
 
-    __slots__ = ("_d", "path")
+    __slots__ = ("_d", "path", "_h")
 
-    def __init__(self, data: Dict[str, Any], path: Optional[str] = None) -> None:
+    def __init__(self, data: Dict[str, Any], path: Optional[str] = None, handle: Any = None) -> None:
         # `data` must already be the core's normalised dict; use the constructors below.
+        # `handle` is the core's parsed copy of the same scene (a `_core.SceneHandle`): runs,
+        # optima and checks use it, so a scene is parsed and validated once, not once per call.
         self._d = data
         self.path = path
+        self._h = handle
+
+    def __getstate__(self) -> Dict[str, Any]:
+        # The handle lives in this process's core; a pickled scene (a worker's task) travels as
+        # its dict and makes its own handle when first used.
+        return {"_d": self._d, "path": self.path}
+
+    def __setstate__(self, state: Dict[str, Any]) -> None:
+        self._d = state["_d"]
+        self.path = state.get("path")
+        self._h = None
+
+    @property
+    def handle(self) -> Any:
+        """The core's parsed scene (``_core.SceneHandle``), made once and kept."""
+        if self._h is None:
+            self._h = _core.load_scene_handle(self.to_json(indent=None))[1]
+        return self._h
 
     # -- constructors -------------------------------------------------------------------------
     @classmethod
     def from_json(cls, text: str) -> "Scene":
         """Parse and validate JSON text. Raises :class:`mapless.SceneError` naming the place."""
-        return cls(_core.load_scene(text))
+        data, handle = _core.load_scene_handle(text)
+        return cls(data, handle=handle)
 
     @classmethod
     def from_dict(cls, data: Dict[str, Any]) -> "Scene":
@@ -149,11 +170,19 @@ class Scene:
         return json.dumps(self._d, indent=indent)
 
     def save(self, path: PathLike) -> None:
-        with open(os.fspath(path), "w", encoding="utf-8") as f:
+        from .atomic import atomic_write
+
+        with atomic_write(os.fspath(path)) as f:
             f.write(self.to_json())
             f.write("\n")
 
     # -- fields -------------------------------------------------------------------------------
+    def label(self, limit: int = 80) -> str:
+        """The name for a title or a caption: ``"scene"`` if empty, cut to ``limit`` characters with an
+        ellipsis (a 10 MB name is a valid scene; drawing it whole would take minutes)."""
+        name = self.name or "scene"
+        return name if len(name) <= limit else name[: max(1, limit - 1)] + "…"
+
     @property
     def name(self) -> str:
         return str(self._d.get("name", ""))

@@ -56,7 +56,7 @@ def _scene_data(scene: Scene, box: Tuple[float, float, float, float]) -> Dict[st
     else:
         target = {"kind": "point", "at": list(t["at"][:2])}
     return {
-        "name": scene.name,
+        "name": scene.label(200),
         "bounds": (list(b["min"][:2]) + list(b["max"][:2])) if b else None,
         "obstacles": [{"kind": "seg" if k == "segment" else "poly", "pts": [list(p) for p in pts]}
                       for k, pts in scene.outlines()],
@@ -164,6 +164,8 @@ def write_page(path: PathLike, text: str) -> str:
     d = os.path.dirname(p)
     if d:
         os.makedirs(d, exist_ok=True)
-    with open(p, "w", encoding="utf-8") as f:
+    from .atomic import atomic_write
+
+    with atomic_write(p) as f:
         f.write(text)
     return p

@@ -198,7 +198,7 @@ class World:
 
         seed = _check_seed(seed)
         sc = as_scene(scene)
-        self._w = _core.World(sc.to_json(indent=None), sensor, seed, max_distance, max_motions)
+        self._w = _core.World(sc.handle, sensor, seed, max_distance, max_motions)
         self._sensor = sensor
         self._seed = seed
         self._scene_name = sc.name

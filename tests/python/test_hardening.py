@@ -168,3 +168,113 @@ def test_a_claim_of_a_dead_bench_is_taken_over(tmp_path):
         assert st.claim("k2", "otherhost:1:00")
         assert not st.claim("k2", "me:1:00")
         assert st.claim("k1", "me:1:00")  # the dead owner's claim is taken over
+
+
+# -- kill -9 while an output is being written: the old file or the whole new one, never a part --
+
+_KILL_SPEC = """
+name = "killed-outputs"
+seeds = 6
+[[strategies]]
+name = "bug2"
+[[strategies]]
+name = "greedy"
+[[families]]
+name = "rects-point"
+n = [64, 128]
+"""
+
+
+@pytest.fixture(scope="module")
+def small_store(tmp_path_factory):
+    d = tmp_path_factory.mktemp("killstore")
+    (d / "spec.toml").write_text(_KILL_SPEC)
+    db = str(d / "r.sqlite")
+    p = subprocess.run([sys.executable, "-m", "mapless", "bench", str(d / "spec.toml"), "--db", db, "--jobs", "1"],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    return db
+
+
+def _kill_while_writing(argv, out, tmp_path, settle=0.0):
+    """Start `mapless ARGV`, kill -9 it as soon as its temporary output file appears (plus
+    `settle` seconds), and return whether the kill landed before the process finished."""
+    p = subprocess.Popen([sys.executable, "-m", "mapless", *argv], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    prefix = "." + os.path.basename(out) + "."
+    deadline = time.time() + 120
+    while time.time() < deadline and p.poll() is None:
+        if any(f.startswith(prefix) for f in os.listdir(tmp_path)):
+            if settle:
+                time.sleep(settle)
+            break
+        time.sleep(0.002)
+    landed = p.poll() is None
+    if landed:
+        os.kill(p.pid, signal.SIGKILL)
+    p.wait(timeout=30)
+    return landed
+
+
+@pytest.mark.parametrize("kind", ["report-html", "report-md", "csv", "parquet"])
+def test_kill_9_while_writing_leaves_the_old_output_or_the_whole_new_one(kind, small_store, tmp_path):
+    ext = {"report-html": "html", "report-md": "md", "csv": "csv", "parquet": "parquet"}[kind]
+    out = str(tmp_path / f"out.{ext}")
+    argv = (["report", small_store, "-o", out] if kind.startswith("report")
+            else ["export", small_store, f"--{ext}", out])
+    # the whole output, written once without a kill
+    subprocess.run([sys.executable, "-m", "mapless", *argv], check=True, capture_output=True, timeout=300)
+    whole = open(out, "rb").read()
+    landed = 0
+    for trial, settle in enumerate([0.0, 0.0, 0.01, 0.05, 0.2, 0.5]):
+        with open(out, "wb") as f:
+            f.write(b"OLD")
+        landed += _kill_while_writing(argv, out, tmp_path, settle)
+        got = open(out, "rb").read()
+        if kind == "report-html":  # the page embeds the time it was made: compare its shape
+            assert got == b"OLD" or (got.startswith(whole[:15]) and got.rstrip().endswith(b"</html>")), (trial, got[-80:])
+        elif kind == "report-md":
+            assert got == b"OLD" or len(got) == len(whole), (trial, len(got), len(whole))
+        else:
+            assert got in (b"OLD", whole), (trial, len(got), len(whole))
+    assert landed >= 3, "the kills all came too late to test anything"
+
+
+def test_plot_of_a_scene_with_a_10_mb_name_is_quick_and_cut(tmp_path):
+    d = mapless.Scene.load(os.path.join(HERE, "..", "..", "examples", "scenes", "wall.json")).to_dict()
+    d["name"] = "n" * 10_000_000
+    f = tmp_path / "big-name.json"
+    f.write_text(json.dumps(d))
+    # a hang guard, not a timing test: before the cut this ran for minutes
+    p = subprocess.run([sys.executable, "-m", "mapless", "plot", str(f), "-o", str(tmp_path / "p.svg")],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    svg = (tmp_path / "p.svg").read_text()
+    assert "n" * 79 + "…" in svg or "…" in svg
+    assert "n" * 200 not in svg
+
+
+def test_a_scene_is_parsed_once_per_run(monkeypatch):
+    """Scene.load parses and validates in the core once; run, optimum, check and World use the
+    parsed scene's handle, not a second parse of its JSON."""
+    from mapless import _core
+
+    calls = {"n": 0}
+    real = _core.load_scene_handle
+
+    def counting(text):
+        calls["n"] += 1
+        return real(text)
+
+    monkeypatch.setattr(_core, "load_scene_handle", counting)
+    sc = mapless.Scene.load(os.path.join(HERE, "..", "..", "examples", "scenes", "wall.json"))
+    assert calls["n"] == 1
+    r = mapless.run(sc, "bug2", sensor="vision")
+    mapless.optimum(sc)
+    mapless.check(sc, "wall-sweep")
+    mapless.World(sc).robot()
+    assert calls["n"] == 1
+    assert r.walked == mapless.run(sc.to_dict(), "bug2", sensor="vision").walked
+    import pickle
+
+    again = pickle.loads(pickle.dumps(sc))  # a worker's copy: the dict travels, a handle is made there
+    assert again == sc and mapless.run(again, "bug2", sensor="vision").walked == r.walked

@@ -20,9 +20,30 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde_json::Value;
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 pub(crate) fn parse_scene(py: Python<'_>, text: &str) -> PyResult<Scene> {
     py.allow_threads(|| Scene::from_json(text)).map_err(errors::err(py))
+}
+
+/// A parsed, validated scene held on the Rust side (`mapless.Scene` keeps one), so that a run,
+/// an optimum or a check on it does not serialise and parse the scene again.
+#[pyclass(frozen, name = "SceneHandle", module = "mapless._core")]
+pub(crate) struct SceneHandle(pub(crate) Arc<Scene>);
+
+/// A scene argument: a [`SceneHandle`] (no parse) or `mapless/scene@1` JSON text (parsed and
+/// validated here).
+pub(crate) fn scene_arg(py: Python<'_>, scene: &Bound<'_, PyAny>) -> PyResult<Arc<Scene>> {
+    if let Ok(h) = scene.downcast::<SceneHandle>() {
+        return Ok(h.get().0.clone());
+    }
+    match scene.downcast::<pyo3::types::PyString>() {
+        Ok(text) => parse_scene(py, &text.to_cow()?).map(Arc::new),
+        Err(_) => Err(errors::to_py(
+            py,
+            Error::Config(format!("expected a scene as JSON text or a SceneHandle, got {}", scene.get_type().name()?)),
+        )),
+    }
 }
 
 /// A `params_json` argument: empty, or a JSON object. `owner` ("strategy bug2", "family
@@ -49,6 +70,17 @@ fn load_scene(py: Python<'_>, text: &str) -> PyResult<PyObject> {
     })
 }
 
+/// Parse and validate a `mapless/scene@1` text once: the normalised scene as a dict and a
+/// [`SceneHandle`] on the same parsed scene.
+#[pyfunction]
+fn load_scene_handle(py: Python<'_>, text: &str) -> PyResult<(PyObject, SceneHandle)> {
+    errors::entry(py, || {
+    let scene = parse_scene(py, text)?;
+    let dict = convert::to_py(py, &scene.to_value())?;
+    Ok((dict, SceneHandle(Arc::new(scene))))
+    })
+}
+
 /// Parse and validate a `mapless/scene@1` text; raise `SceneError` naming the place if it is bad.
 #[pyfunction]
 fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
@@ -60,9 +92,9 @@ fn validate(py: Python<'_>, text: &str) -> PyResult<()> {
 /// The declared preconditions of a strategy on a scene: a list of {name, severity, holds,
 /// detail} (`refuse`: a run raises UnsupportedError; `assume`: it runs with assumptions_met false).
 #[pyfunction]
-fn check(py: Python<'_>, scene_json: &str, strategy: &str) -> PyResult<PyObject> {
+fn check(py: Python<'_>, scene: &Bound<'_, PyAny>, strategy: &str) -> PyResult<PyObject> {
     errors::entry(py, || {
-        let scene = parse_scene(py, scene_json)?;
+        let scene = scene_arg(py, scene)?;
         let info = mapless_core::strategies::find(strategy).map_err(errors::err(py))?;
         let checked = mapless_core::precondition::check(&scene, info.preconditions);
         convert::to_py(py, &Value::Array(checked.iter().map(|c| c.to_value()).collect()))
@@ -72,9 +104,9 @@ fn check(py: Python<'_>, scene_json: &str, strategy: &str) -> PyResult<PyObject>
 /// d(S): the length of a shortest obstacle-free path from the start to the target, with its
 /// kind (`exact`, `bounds` with a certified bracket, or `unreachable`) and the path itself.
 #[pyfunction]
-fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
+fn optimum(py: Python<'_>, scene: &Bound<'_, PyAny>) -> PyResult<PyObject> {
     errors::entry(py, || {
-    let scene = parse_scene(py, scene_json)?;
+    let scene = scene_arg(py, scene)?;
     let opt = py.allow_threads(|| mapless_core::optimum::optimum(&scene)).map_err(errors::err(py))?;
     convert::to_py(py, &opt.to_value())
     })
@@ -85,11 +117,11 @@ fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
 /// attached (`optimum`, `optimum_kind`, bounds, `ratio`, `spl`); on a scene whose optimum the
 /// core does not support (3-D), those fields are left out rather than failing the run.
 #[pyfunction]
-#[pyo3(signature = (scene_json, strategy, sensor="tactile", params_json="{}", seed=0, max_distance=None, max_motions=None, optimum=true))]
+#[pyo3(signature = (scene, strategy, sensor="tactile", params_json="{}", seed=0, max_distance=None, max_motions=None, optimum=true))]
 #[allow(clippy::too_many_arguments)]
 fn run(
     py: Python<'_>,
-    scene_json: &str,
+    scene: &Bound<'_, PyAny>,
     strategy: &str,
     sensor: &str,
     params_json: &str,
@@ -99,7 +131,7 @@ fn run(
     optimum: bool,
 ) -> PyResult<PyObject> {
     errors::entry(py, || {
-    let scene = parse_scene(py, scene_json)?;
+    let scene = scene_arg(py, scene)?;
     let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
     let params: BTreeMap<String, Value> =
         parse_params(&format!("strategy {strategy}"), params_json).map_err(errors::err(py))?.into_iter().collect();
@@ -192,6 +224,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::install_quiet_panic_hook();
     m.add("__version__", mapless_core::VERSION)?;
     m.add_function(wrap_pyfunction!(load_scene, m)?)?;
+    m.add_function(wrap_pyfunction!(load_scene_handle, m)?)?;
+    m.add_class::<SceneHandle>()?;
     m.add_function(wrap_pyfunction!(validate, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(optimum, m)?)?;

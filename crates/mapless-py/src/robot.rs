@@ -86,9 +86,9 @@ fn shared(session: Session) -> Shared {
 #[pymethods]
 impl PyWorld {
     #[new]
-    #[pyo3(signature = (scene_json, sensor="tactile", seed=0, max_distance=None, max_motions=None))]
-    fn new(py: Python<'_>, scene_json: &str, sensor: &str, seed: u64, max_distance: Option<f64>, max_motions: Option<u64>) -> PyResult<Self> {
-        let scene = crate::parse_scene(py, scene_json)?;
+    #[pyo3(signature = (scene, sensor="tactile", seed=0, max_distance=None, max_motions=None))]
+    fn new(py: Python<'_>, scene: &Bound<'_, PyAny>, sensor: &str, seed: u64, max_distance: Option<f64>, max_motions: Option<u64>) -> PyResult<Self> {
+        let scene = crate::scene_arg(py, scene)?;
         let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
         let budget = budget_of(py, default_budget(&scene), max_distance, max_motions)?;
         let session = Session::new(&scene, sensor, seed, budget, None).map_err(errors::err(py))?;

@@ -7,6 +7,7 @@ import json
 import os
 from typing import Any, Dict, Optional, Sequence
 
+from ..atomic import atomic_write
 from ..errors import MaplessError
 
 __all__ = ["EXIT_OK", "EXIT_FAIL", "EXIT_USAGE", "CliError", "where", "os_message", "load_scene", "load_run", "parse_params", "write_text",
@@ -87,7 +88,7 @@ def write_text(path: str, text: str) -> None:
         d = os.path.dirname(path)
         if d:
             os.makedirs(d, exist_ok=True)
-        with open(path, "w", encoding="utf-8") as f:
+        with atomic_write(path) as f:
             f.write(text)
     except OSError as e:
         raise CliError(path, os_message(e)) from None

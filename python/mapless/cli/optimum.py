@@ -65,7 +65,9 @@ def cmd_import(args: argparse.Namespace) -> int:
     first = args.query or 0
     for k, s in enumerate(scenes):
         path = os.path.join(args.out, f"{s.name or 'query'}-q{first + k:03d}.json")
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(s.to_json())
+        try:
+            s.save(path)
+        except OSError as e:
+            raise CliError(path, e.strerror or str(e)) from None
     print(f"{args.map}: wrote {len(scenes)} scene(s) to {args.out}")
     return 0

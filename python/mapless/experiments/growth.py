@@ -35,6 +35,7 @@ from .fit import fit_loglog, local_exponents, t_quantile
 from .runner import make_task, run_tasks
 from .theorem import theorem_curve
 from .worker import ratio_spl
+from ..atomic import atomic_savefig
 from ..errors import MaplessError
 
 __all__ = ["Fit", "growth", "fit_loglog", "theorem_curve", "parse_ns", "plot", "t_quantile", "Entry", "Comparison", "compare",
@@ -263,7 +264,7 @@ def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
     ax.legend(fontsize=8)
     if own and path is not None:
         fig.tight_layout()
-        fig.savefig(path, dpi=120)
+        atomic_savefig(fig, path, dpi=120)
         plt.close(fig)
     return ax
 
@@ -566,6 +567,6 @@ def plot_comparison(cmp: Comparison, path: Optional[str] = None):
         bx.legend(fontsize=7)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        atomic_savefig(fig, path, dpi=120)
         plt.close(fig)
     return fig
