@@ -4,6 +4,8 @@
 use crate::error::{Error, Result};
 use crate::geom::{orient, p2, point_in_polygon, segments_cross_properly, signed_area_2, Aabb, IndexedBox, Orientation, P2};
 use rstar::RTree;
+
+mod simple;
 use serde_json::{json, Map, Value};
 
 pub const SCENE_FORMAT: &str = "mapless/scene@1";
@@ -676,10 +678,13 @@ fn validate_obstacle(ob: &Obstacle, i: usize, _dim: usize) -> Result<()> {
                 return Err(Error::invalid(at, "polygon has zero area (all vertices collinear)"));
             }
             // Simplicity: no two non-adjacent edges meet, adjacent edges meet only at their
-            // common vertex. Exact predicates on the candidate pairs an R-tree of the edges'
-            // boxes gives (two edges that meet have boxes that meet): O((n + k) log n) for k
-            // pairs of touching boxes, instead of all n² pairs; pairs are tested in the same
-            // (a, b) order as the quadratic loop, so the first violation reported is the same.
+            // common vertex. A Shamos–Hoey sweep decides it in O(n log n) ([`simple`]); only
+            // when it finds a violation are pairs tested one by one, to name the first one in
+            // (a, b) order: exact predicates on the candidate pairs an R-tree of the edges'
+            // boxes gives (two edges that meet have boxes that meet).
+            if simple::is_simple(v) {
+                return Ok(());
+            }
             let edge_box = |k: usize| {
                 let (p, q) = (v[k], v[(k + 1) % n]);
                 Aabb::new(p2(p.x.min(q.x), p.y.min(q.y)), p2(p.x.max(q.x), p.y.max(q.y)))
