@@ -246,6 +246,13 @@ def _check_fields(data: Dict[str, Any]) -> None:
             raise bad(key, "expected a string")
     rv = data.get("reveals", [])
     if not isinstance(rv, list) or not all(
-        isinstance(x, dict) and all(isinstance(v, int) and not isinstance(v, bool) for v in x.values()) for x in rv
+        isinstance(x, dict) and {"trace_index", "obstacle"} <= set(x)
+        and all(isinstance(v, int) and not isinstance(v, bool) for v in x.values()) for x in rv
     ):
-        raise bad("reveals", "expected a list of objects of integers")
+        raise bad("reveals", "expected a list of {trace_index, obstacle} objects of integers")
+    n = len(data["trace"])
+    if any(not 0 <= x.get("trace_index", 0) < max(n, 1) for x in rv):
+        raise bad("reveals", f"a trace_index outside the trace (0..{n - 1})")
+    ci = data.get("contact_indices", [])
+    if not isinstance(ci, list) or not all(isinstance(x, int) and not isinstance(x, bool) and 0 <= x < n for x in ci):
+        raise bad("contact_indices", f"expected a list of indices into the trace (0..{n - 1})")

@@ -20,7 +20,6 @@ import html
 import json
 import os
 import uuid
-import zlib
 from typing import Any, Dict, Iterable, List, Optional, Tuple
 
 from .replay import Timeline
@@ -124,7 +123,7 @@ def notebook_html(run: RunResult, scene: Optional[Scene] = None) -> str:
 
 def store_entries(db: PathLike, ids: Optional[Iterable[int]] = None) -> Tuple[List[Dict[str, Any]], Dict[str, Any]]:
     """Viewer entries for the runs of a results store (all of them, or ``ids``)."""
-    from .bench.store import Store
+    from .bench.store import Store, _blob
 
     want = None if ids is None else {int(i) for i in ids}
     entries: List[Dict[str, Any]] = []
@@ -138,13 +137,13 @@ def store_entries(db: PathLike, ids: Optional[Iterable[int]] = None) -> Tuple[Li
             raw = st.conn.execute("SELECT run FROM runs WHERE id = ?", (r["id"],)).fetchone()[0]
             if raw is None or not r["scene_hash"]:
                 continue
-            d = json.loads(zlib.decompress(raw))
+            d = _blob(raw, f"runs.run of run {r['id']}")
             if r["scene_hash"] not in scene_cache:
                 sd = st.scene(r["scene_hash"])
                 if sd is None:
                     continue
                 scene_cache[r["scene_hash"]] = Scene.from_dict(sd)
-            run = RunResult(d, scene=scene_cache[r["scene_hash"]])
+            run = RunResult.from_dict(d, scene=scene_cache[r["scene_hash"]])
             params = json.loads(r["params"] or "{}")
             strategy = r["strategy"] + ("" if not params else "[" + ",".join(f"{k}={v}" for k, v in sorted(params.items())) + "]")
             entries.append(run_entry(run, None, r["id"], scenes, family=r["family"], n=r["n"], strategy=strategy,

@@ -69,7 +69,7 @@ import os
 import socket
 import sqlite3
 import zlib
-from typing import Any, Dict, Iterable, Iterator, List, Optional, Set
+from typing import Any, Dict, Iterable, Iterator, List, Optional, Set, Tuple
 
 __all__ = ["Store", "SCHEMA_VERSION", "RUN_COLUMNS", "EXPORT_COLUMNS", "now"]
 
@@ -321,8 +321,11 @@ class Store:
         sel = ", ".join(col(c) for c in columns)
         q = f"SELECT {sel} FROM runs r JOIN experiments e ON e.id = r.experiment_id {where} ORDER BY r.id"
         with _db_errors():
+            declared = {row[1]: (str(row[2]).upper(), bool(row[3])) for row in self.conn.execute("PRAGMA table_info(runs)")}
             for r in self.conn.execute(q, tuple(args)):
-                yield dict(r)
+                d = dict(r)
+                _check_row(d, declared)
+                yield d
 
     def run_result(self, run_id: int) -> Optional[Dict[str, Any]]:
         r = self.conn.execute("SELECT run FROM runs WHERE id = ?", (run_id,)).fetchone()
@@ -407,6 +410,38 @@ def _db_errors() -> Iterator[None]:
         yield
     except sqlite3.DatabaseError as e:
         raise StoreError(f"cannot read the database ({e})") from None
+
+
+#: Columns of ``runs`` holding a JSON object as text.
+JSON_COLUMNS = ("params", "family_params", "budget")
+
+
+def _check_row(d: Dict[str, Any], declared: Dict[str, Tuple[str, bool]]) -> None:
+    """A row read back holds what its declared column types say (SQLite would store anything a
+    foreign writer put there): StoreError naming the column and the run, never a TypeError in a
+    reader later."""
+    for c, v in d.items():
+        if c == "experiment":
+            continue
+        kind, not_null = declared.get(c, ("", False))
+        where = f"runs.{c} of run {d.get('id', '?')}"
+        if v is None:
+            if not_null:
+                raise StoreError(f"{where}: null in a NOT NULL column")
+            continue
+        if kind == "TEXT" and not isinstance(v, str):
+            raise StoreError(f"{where}: expected text, got {type(v).__name__}")
+        if kind == "INTEGER" and not isinstance(v, int):
+            raise StoreError(f"{where}: expected an integer, got {type(v).__name__}")
+        if kind == "REAL" and not isinstance(v, (int, float)):
+            raise StoreError(f"{where}: expected a number, got {type(v).__name__}")
+        if c in JSON_COLUMNS:
+            try:
+                ok = isinstance(json.loads(v), dict)
+            except (ValueError, RecursionError):
+                ok = False
+            if not ok:
+                raise StoreError(f"{where}: expected a JSON object")
 
 
 def _blob(raw: Any, where: str) -> Dict[str, Any]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sqlite3
 import sys
 import warnings
 
@@ -107,6 +108,8 @@ def cmd_export(args: argparse.Namespace) -> int:
             raise CliError(out, e.strerror or str(e)) from None
         except StoreError as e:
             raise CliError(out, str(e)) from None
+        except sqlite3.Error as e:
+            raise CliError(args.db, f"cannot read the store ({e})") from None
     print(f"{n} runs -> {out}")
     return EXIT_OK
 
@@ -120,11 +123,15 @@ def _report_args(p: argparse.ArgumentParser) -> None:
 def _write_report(db: str, out: str, fmt: str) -> None:
     from ..bench.report import write_report
 
+    from ..bench.store import StoreError
+
     with _open(db) as store:
         try:
             write_report(store, out, fmt)
         except OSError as e:
             raise CliError(out, e.strerror or str(e)) from None
+        except (StoreError, sqlite3.Error) as e:  # a store damaged past what opening it checks
+            raise CliError(db, f"cannot read the store ({e})") from None
     print(f"report -> {out}")
 
 
