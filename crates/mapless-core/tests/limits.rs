@@ -71,3 +71,11 @@ fn movingai_header_that_lies_about_its_rows_is_an_error() {
     let e = load_map("type octile\nheight 8000\nwidth 8000\nmap\n...\n").unwrap_err().to_string();
     assert!(e.starts_with("map row 0: expected 8000 cells"), "{e}");
 }
+
+/// `scatter` stopped after 20,000 attempts whatever the size: a scene of small rectangles was
+/// capped near 20,000 obstacles. The attempts now grow with the rectangles placed.
+#[test]
+fn small_rectangles_fill_a_large_area_past_twenty_thousand() {
+    let s = generate("rects-point", 400.0, 1, &params(json!({"size_max": 2.0}))).unwrap();
+    assert!(s.obstacles.len() > 40_000, "{} obstacles", s.obstacles.len());
+}

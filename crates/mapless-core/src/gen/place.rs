@@ -142,7 +142,11 @@ pub(super) fn scatter(rng: &mut ChaCha8Rng, pl: &mut Placer, area: Aabb, p: &Par
     }
     let mut covered = 0.0;
     let mut tries = 0;
-    while covered < target_area && tries < 20_000 && !pl.exceeded() {
+    // Attempts: 20,000, or 8 per rectangle placed once that is more (a fixed 20,000 capped a scene
+    // at 20,000 rectangles whatever its size; scenes of up to 2,500 rectangles are as before).
+    // MAX_PLACEMENT_ATTEMPTS in the placer bounds the whole.
+    let start = pl.rects.len();
+    while covered < target_area && tries < 20_000usize.max(8 * (pl.rects.len() - start)) && !pl.exceeded() {
         tries += 1;
         let (w, h) = random_size(rng, smin, smax, amax, tall);
         if w > area.width() || h > area.height() {
