@@ -67,6 +67,8 @@ def adversary_infos() -> List[Dict[str, Any]]:
 def adversary_sensors(name: str) -> List[str]: ...
 def resolve_params(owner: str, specs_json: str, given_json: str) -> Dict[str, Any]:
     """Check parameters against declarations written in Python (the core's ParamSpec shape)."""
+def check_params(owner: str, specs_json: str, given_json: str) -> Dict[str, Any]:
+    """The core's parameter rule as data: ``{"params": {...}}`` or ``{"problem": {"key", "kind", ...}}``."""
 def property_scene(seed: int, grid: Optional[bool] = None) -> Dict[str, Any]:
     """The core property tests' seeded random scene ``seed`` (for cross-language tests)."""
 
