@@ -25,11 +25,13 @@ pub struct RunConfig {
     pub seed: u64,
     /// `None`: the default budget for the scene ([`default_budget`]).
     pub budget: Option<Budget>,
+    /// Vision only: reveal only what lies within this distance (`None`: unlimited, §1.1).
+    pub range: Option<f64>,
 }
 
 impl RunConfig {
     pub fn new(strategy: &str, sensor: SensorKind) -> RunConfig {
-        RunConfig { strategy: strategy.into(), sensor, params: BTreeMap::new(), seed: 0, budget: None }
+        RunConfig { strategy: strategy.into(), sensor, params: BTreeMap::new(), seed: 0, budget: None, range: None }
     }
 }
 
@@ -57,6 +59,8 @@ pub struct RunResult {
     pub scene: String,
     pub strategy: String,
     pub sensor: SensorKind,
+    /// The vision range, when limited (`vision:range=R`).
+    pub range: Option<f64>,
     pub seed: u64,
     pub params: Value,
     pub budget: Budget,
@@ -90,7 +94,7 @@ impl RunResult {
             "format": RUN_FORMAT,
             "scene": self.scene,
             "strategy": self.strategy,
-            "sensor": self.sensor.name(),
+            "sensor": crate::sensor::SensorKind::spec_name(self.sensor, self.range),
             "seed": self.seed,
             "params": self.params,
             "version": crate::VERSION,
@@ -163,10 +167,11 @@ pub fn run_adversary(scene: &Scene, cfg: &RunConfig, adversary: Box<dyn Adversar
 /// look, counted in `check` (the differential test `tests/world_look_diff.rs`).
 #[doc(hidden)]
 pub fn run_look_checked(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, check: Arc<LookCheck>) -> Result<RunResult> {
-    run_with(scene, cfg, adversary, WorldOptions { look_check: Some(check) })
+    run_with(scene, cfg, adversary, WorldOptions { look_check: Some(check), vision_range: None })
 }
 
-fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, opts: WorldOptions) -> Result<RunResult> {
+fn run_with(scene: &Scene, cfg: &RunConfig, adversary: Option<Box<dyn Adversary>>, mut opts: WorldOptions) -> Result<RunResult> {
+    opts.vision_range = cfg.range.or(opts.vision_range);
     let info = find(&cfg.strategy)?;
     if !info.sensors.contains(&cfg.sensor) {
         return Err(Error::Config(format!(
@@ -281,6 +286,7 @@ impl Session {
             scene: self.scene.name.clone(),
             strategy: strategy.to_string(),
             sensor: world.sensor(),
+            range: world.vision_range().is_finite().then(|| world.vision_range()).filter(|_| world.sensor() == SensorKind::Vision),
             seed: self.seed,
             params,
             budget: self.budget,

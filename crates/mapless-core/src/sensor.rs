@@ -20,6 +20,27 @@ impl SensorKind {
             SensorKind::Tactile => "tactile",
         }
     }
+    /// A sensor with its options: `vision`, `tactile`, or `vision:range=R` (vision that reveals
+    /// only what lies within distance R of the robot, R ≥ 0, `inf` allowed: today's vision).
+    /// Returns the kind and the range (`None`: unlimited).
+    pub fn parse_spec(s: &str) -> crate::Result<(SensorKind, Option<f64>)> {
+        if let Some(rest) = s.strip_prefix("vision:") {
+            let bad = || crate::Error::Config(format!("sensor {s:?}: expected vision:range=R with R a number >= 0"));
+            let r: f64 = rest.strip_prefix("range=").ok_or_else(bad)?.trim().parse().map_err(|_| bad())?;
+            if r.is_nan() || r < 0.0 {
+                return Err(bad());
+            }
+            return Ok((SensorKind::Vision, Some(r)));
+        }
+        SensorKind::parse(s).map(|k| (k, None))
+    }
+    /// The spec's name back: `vision:range=R` for a limited range, else [`SensorKind::name`].
+    pub fn spec_name(kind: SensorKind, range: Option<f64>) -> String {
+        match range {
+            Some(r) if kind == SensorKind::Vision => format!("vision:range={r}"),
+            _ => kind.name().to_string(),
+        }
+    }
     pub fn parse(s: &str) -> crate::Result<SensorKind> {
         match s {
             "vision" => Ok(SensorKind::Vision),

@@ -37,7 +37,7 @@ pub fn run_adversary(
             Some(mapless_core::motion::Budget { max_distance: d.unwrap_or(def.max_distance), max_motions: m.unwrap_or(def.max_motions) })
         }
     };
-    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget };
+    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget, range: None };
     let mut result = py
         .allow_threads(|| mapless_core::adversary::run(name, n, &serde_json::Map::new(), &cfg))
         .map_err(errors::err(py))?;

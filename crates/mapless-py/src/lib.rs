@@ -100,7 +100,7 @@ fn run(
 ) -> PyResult<PyObject> {
     errors::entry(py, || {
     let scene = parse_scene(py, scene_json)?;
-    let sensor = SensorKind::parse(sensor).map_err(errors::err(py))?;
+    let (sensor, range) = SensorKind::parse_spec(sensor).map_err(errors::err(py))?;
     let params: BTreeMap<String, Value> =
         parse_params(&format!("strategy {strategy}"), params_json).map_err(errors::err(py))?.into_iter().collect();
     if let Some(d) = max_distance {
@@ -121,7 +121,7 @@ fn run(
             Some(b)
         }
     };
-    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget };
+    let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget, range };
     let mut result = py.allow_threads(|| mapless_core::run(&scene, &cfg)).map_err(errors::err(py))?;
     if optimum {
         match py.allow_threads(|| mapless_core::optimum::optimum(&scene)) {

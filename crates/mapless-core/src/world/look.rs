@@ -168,6 +168,15 @@ impl World {
         for k in 0..n {
             probes.push(s.v(k).lerp(s.v(k + 1), 0.5));
         }
+        if r.is_finite() {
+            // A limited range (`vision:range=R`): an edge that passes within R with no vertex
+            // or midpoint within R is probed at its point nearest the robot too.
+            for k in 0..n {
+                let (a, b) = (s.v(k), s.v(k + 1));
+                let u = crate::geom::project_param(a, b, x).clamp(0.0, 1.0);
+                probes.push(if u <= 0.0 { a } else if u >= 1.0 { b } else { a.lerp(b, u) });
+            }
+        }
         for y in probes {
             if y.dist(x) > r {
                 continue;

@@ -62,6 +62,8 @@ pub struct WorldOptions {
     /// reference.
     #[doc(hidden)]
     pub look_check: Option<Arc<LookCheck>>,
+    /// Vision reveals only what lies within this distance (`vision:range=R`); `None`: §1.1.
+    pub vision_range: Option<f64>,
 }
 
 /// A reveal event: obstacle `obstacle` became known when the trace had `trace_index + 1` points.
@@ -145,7 +147,7 @@ impl World {
             adversary: None,
             committed: scene.obstacles.clone(),
             scratch: vec![],
-            vision_range: f64::INFINITY,
+            vision_range: opts.vision_range.unwrap_or(f64::INFINITY),
             marks: vec![],
             look_check: opts.look_check,
         };
@@ -185,8 +187,13 @@ impl World {
         self
     }
 
+    /// Vision reveals only what lies within `r` of the robot (`f64::INFINITY`: §1.1's vision),
+    /// from the next look on (a run sets it before the first, through [`WorldOptions`]).
     pub fn set_vision_range(&mut self, r: f64) {
         self.vision_range = r;
+    }
+    pub fn vision_range(&self) -> f64 {
+        self.vision_range
     }
 
     // ---- read-outs (the run result; the robot exposes a subset) ----
