@@ -12,9 +12,11 @@
 //! - walk within the proof's bound, constants written out in tests/common/bounds.rs:
 //!   wall-sweep Theorem 2.1's three components and Theorem 2.2's d(S) ≥ c·W_f; room-find
 //!   §3's per-iteration bounds and the recurrence; point-to-point Theorem 4.1's four phases;
-//!   bug2 Lumelsky's D + Σᵢ nᵢpᵢ/2 with nᵢ ≤ 2 crossings of the m-line per rectangle, bounded
-//!   here by D + R·P (R rectangles, P the sum of their perimeters: a group of touching
-//!   rectangles is one obstacle of perimeter ≤ P whose boundary the m-line crosses ≤ 2R times).
+//!   bug2 Lumelsky's D + Σᵢ nᵢpᵢ/2 with nᵢ the m-line's meetings with rectangle i
+//!   (bounds.rs `m_line_meetings`: a touch 1, a crossing 2, a run along an edge 2), and out of
+//!   the model (sealed touching groups) D + R·P (R rectangles, P the sum of their perimeters);
+//!   bug1 (reaches iff reachable, like bug2) Lumelsky's D + 1.5·Σᵢ pᵢ over the obstacles met
+//!   (and the room's walls when met), on every run in the model; out of it counted.
 //!
 //! `cargo test -p mapless-core --release --test lattice -- --nocapture` prints the counts, the
 //! worst walked/bound per strategy and sensor, and the time.
@@ -37,6 +39,7 @@ struct Tally {
     failures: Vec<String>,
     worst: BTreeMap<String, f64>,
     greedy_unreached: u64,
+    out_of_model_bug1: u64,
 }
 
 impl Tally {
@@ -53,7 +56,13 @@ impl Tally {
         }
     }
     fn finish(self, what: &str, t0: std::time::Instant) {
-        eprintln!("{what}: {} runs in {:.1}s; greedy unreached {}", self.runs, t0.elapsed().as_secs_f64(), self.greedy_unreached);
+        eprintln!(
+            "{what}: {} runs in {:.1}s; greedy unreached {}; bug1 over its bound out of the model {}",
+            self.runs,
+            t0.elapsed().as_secs_f64(),
+            self.greedy_unreached,
+            self.out_of_model_bug1
+        );
         for (k, v) in &self.worst {
             eprintln!("  worst walked/bound {k}: {v:.4}");
         }
@@ -79,10 +88,10 @@ fn perimeters(scene: &Scene) -> f64 {
     scene.obstacles.iter().map(|o| 2.0 * (o.aabb().width() + o.aabb().height())).sum()
 }
 
-/// bug2 and greedy through the ordinary runner, on every lattice scene.
+/// bug1, bug2 and greedy through the ordinary runner, on every lattice scene.
 fn baselines(t: &mut Tally, scene: &Scene, reachable: Option<bool>, tie: &str) {
     let r_count = scene.obstacles.len() as f64;
-    for strategy in ["bug2", "greedy"] {
+    for strategy in ["bug2", "greedy", "bug1"] {
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
             let name = format!("{} {strategy} {sensor:?} {:?} [{tie}]", scene.name, scene.touching);
             let r = run(scene, &RunConfig::new(strategy, sensor)).unwrap();
@@ -90,19 +99,37 @@ fn baselines(t: &mut Tally, scene: &Scene, reachable: Option<bool>, tie: &str) {
             if strategy == "greedy" && !r.reached {
                 t.greedy_unreached += 1;
             }
-            let bound = scene.n() + r_count * perimeters(scene);
-            if strategy == "bug2" && r.reached && reachable.is_some() {
+            let trace = common::tuples(&r);
+            // Inside the model (reachable known): bug2's D + Σ nᵢpᵢ/2 per rectangle. Sealed
+            // touching groups (out of the model) keep the group form D + R·P.
+            let bound = match strategy {
+                "bug1" => bug1_bound(scene, &trace),
+                _ if reachable.is_some() => bug2_bound(scene),
+                _ => scene.n() + r_count * perimeters(scene),
+            };
+            if strategy != "greedy" && r.reached && reachable.is_some() {
                 t.worst(key, r.walked / bound);
             }
+            // Out of the model (sealed touching groups), bug1's bound is counted, not asserted:
+            // lattice-point-4826 (three rectangles meeting at the start) is followed along the
+            // sealed seam x = 0 between two of them (a world issue, tests/world_seam.rs).
+            if strategy == "bug1" && r.reached && reachable.is_none() && r.walked > bound * (1.0 + 1e-12) {
+                t.out_of_model_bug1 += 1;
+            }
             t.check(&name, || {
-                if let Some(p) = common::penetration(scene, &common::tuples(&r), 1e-9) {
+                if let Some(p) = common::penetration(scene, &trace, 1e-9) {
                     panic!("trace: {p}");
+                }
+                if strategy == "bug1" && r.reached && reachable.is_some() {
+                    assert!(r.walked <= bound * (1.0 + 1e-12), "walked {} > D + 1.5·Σp = {bound}", r.walked);
                 }
                 let Some(reachable) = reachable else { return };
                 assert!(!(r.reached && !reachable), "reached a target the optimum calls unreachable");
-                if strategy == "bug2" {
+                if strategy != "greedy" {
                     assert!(r.reached == reachable, "reachable {reachable}, run: {}", r.reason);
-                    assert!(r.walked <= bound * (1.0 + 1e-12), "walked {} > D + R·P = {bound}", r.walked);
+                }
+                if strategy == "bug2" {
+                    assert!(r.walked <= bound * (1.0 + 1e-12), "walked {} > D + Σ nᵢpᵢ/2 = {bound}", r.walked);
                 }
             });
         }

@@ -9,6 +9,7 @@
 //! ([`crate::params`]).
 
 pub mod kit;
+pub mod bug1;
 pub mod bug2;
 pub mod greedy;
 pub mod point_to_point;
@@ -24,7 +25,14 @@ use std::collections::BTreeMap;
 
 /// Every registered strategy, in a stable order.
 pub fn registry() -> Vec<StrategyInfo> {
-    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
+    vec![
+        greedy::info(),
+        bug2::info(),
+        wall_sweep::info(),
+        room_find::info(),
+        point_to_point::info(),
+        bug1::info(),
+    ]
 }
 
 /// A registered strategy: what it is, where the paper defines it, what it needs.
@@ -119,7 +127,7 @@ mod tests {
         assert_eq!(v[2], 2f64.powf(12f64.sqrt()));
         let nonrec: BTreeMap<String, Value> = [("version".to_string(), json!("nonrecursive"))].into();
         assert_eq!(theorem_curve("room-find", &nonrec, &[16.0]).unwrap().unwrap(), ("sqrt(n)", vec![4.0]));
-        for s in ["greedy", "bug2"] {
+        for s in ["greedy", "bug2", "bug1"] {
             assert!(theorem_curve(s, &none, &ns).unwrap().is_none());
         }
         assert!(matches!(theorem_curve("nope", &none, &ns), Err(Error::Config(_))));

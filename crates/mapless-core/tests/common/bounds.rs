@@ -221,3 +221,132 @@ pub fn check_theorem_4_1(name: &str, n: f64, d: f64, walked: f64, st: &P2pStats,
     let lower = c2 * wf - st.greedy1;
     assert!(d >= lower * (1.0 - 1e-9), "{name}: d(S) = {d} < c₂·W_f − |ss'| = {lower}");
 }
+
+// ---- the baselines' bounds (Lumelsky and Stepanov 1987), with this file's own f64 geometry
+
+/// An obstacle's boundary as closed edges, and its perimeter (a zero-width wall: both sides, 2L).
+fn edges(o: &Obstacle) -> Vec<(P2, P2)> {
+    let v = o.outline();
+    if o.is_segment() {
+        return vec![(v[0], v[1])];
+    }
+    (0..v.len()).map(|k| (v[k], v[(k + 1) % v.len()])).collect()
+}
+pub fn perimeter(o: &Obstacle) -> f64 {
+    let e: f64 = edges(o).iter().map(|(a, b)| a.dist(*b)).sum();
+    if o.is_segment() { 2.0 * e } else { e }
+}
+
+fn cross3(o: P2, a: P2, b: P2) -> f64 {
+    (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
+}
+
+/// The number of times the m-line (segment a→b) meets obstacle `o`'s boundary, nᵢ of Bug2's
+/// bound: the connected pieces of (m-line ∩ boundary), a single point counting 1 and a piece
+/// the m-line runs along counting 2 (its two ends); a zero-width wall counts each meeting twice
+/// (it has two sides). Exact on the lattice (integer cross products).
+pub fn m_line_meetings(a: P2, b: P2, o: &Obstacle) -> u32 {
+    let d = b.sub(a);
+    let len2 = d.dot(d);
+    if len2 == 0.0 {
+        return 0;
+    }
+    let param = |p: P2| p.sub(a).dot(d) / len2;
+    // Pieces along the m-line as parameter intervals [lo, hi] within [0, 1].
+    let mut pieces: Vec<(f64, f64)> = vec![];
+    for (p, q) in edges(o) {
+        let (c1, c2) = (cross3(a, b, p), cross3(a, b, q));
+        if c1 == 0.0 && c2 == 0.0 {
+            let (u, v) = (param(p), param(q));
+            let (lo, hi) = (u.min(v).max(0.0), u.max(v).min(1.0));
+            if lo <= hi {
+                pieces.push((lo, hi));
+            }
+            continue;
+        }
+        if (c1 > 0.0 && c2 > 0.0) || (c1 < 0.0 && c2 < 0.0) {
+            continue;
+        }
+        let (c3, c4) = (cross3(p, q, a), cross3(p, q, b));
+        if (c3 > 0.0 && c4 > 0.0) || (c3 < 0.0 && c4 < 0.0) {
+            continue;
+        }
+        // The meeting point on the edge p→q.
+        let t = c1 / (c1 - c2);
+        let x = p.lerp(q, t);
+        let u = param(x).clamp(0.0, 1.0);
+        pieces.push((u, u));
+    }
+    pieces.sort_by(|x, y| x.0.partial_cmp(&y.0).unwrap());
+    let mut count = 0;
+    let mut cur: Option<(f64, f64)> = None;
+    let close = |u: f64, v: f64| (u - v).abs() <= 1e-12;
+    let weight = |c: (f64, f64)| if close(c.0, c.1) { 1 } else { 2 };
+    for pc in pieces {
+        match cur {
+            Some(c) if pc.0 <= c.1 || close(pc.0, c.1) => cur = Some((c.0, c.1.max(pc.1))),
+            Some(c) => {
+                count += weight(c);
+                cur = Some(pc);
+            }
+            None => cur = Some(pc),
+        }
+    }
+    if let Some(c) = cur {
+        count += weight(c);
+    }
+    if o.is_segment() { 2 * count } else { count }
+}
+
+/// The m-line's far end: the target point, or the foot of the perpendicular on the target wall.
+pub fn m_line_end(scene: &Scene) -> P2 {
+    match &scene.target {
+        Target::Point(t) => p2(t[0], t[1]),
+        Target::Wall { point, normal } => {
+            let s = scene.start2();
+            let nv = p2(normal[0], normal[1]);
+            let k = ((s.x - point[0]) * nv.x + (s.y - point[1]) * nv.y) / nv.dot(nv);
+            s.sub(nv.scale(k))
+        }
+    }
+}
+
+/// Bug2's bound (Lumelsky and Stepanov 1987, Theorem 3): D + Σᵢ nᵢ pᵢ / 2, nᵢ the m-line's
+/// meetings with obstacle i ([`m_line_meetings`]), pᵢ its perimeter.
+pub fn bug2_bound(scene: &Scene) -> f64 {
+    let (s, t) = (scene.start2(), m_line_end(scene));
+    scene.n() + scene.obstacles.iter().map(|o| m_line_meetings(s, t, o) as f64 * perimeter(o) / 2.0).sum::<f64>()
+}
+
+fn dist_seg(a: P2, b: P2, x: P2) -> f64 {
+    let d = b.sub(a);
+    let l2 = d.dot(d);
+    let u = if l2 == 0.0 { 0.0 } else { (x.sub(a).dot(d) / l2).clamp(0.0, 1.0) };
+    a.lerp(b, u).dist(x)
+}
+
+/// The obstacles the trace met: those with a trace point on (within 1e-9·scale of) their
+/// boundary (every contact point and every point of a walk along a boundary is a trace point).
+pub fn met(scene: &Scene, trace: &[(f64, f64)]) -> Vec<usize> {
+    (0..scene.obstacles.len())
+        .filter(|&i| {
+            let e = edges(&scene.obstacles[i]);
+            trace.iter().any(|&(x, y)| {
+                let x = p2(x, y);
+                let tol = 1e-9 * (1.0 + x.mag());
+                e.iter().any(|&(a, b)| dist_seg(a, b, x) <= tol)
+            })
+        })
+        .collect()
+}
+
+/// Bug1's bound (Lumelsky and Stepanov 1987, Theorem 1): D + 1.5·Σᵢ pᵢ over the obstacles met.
+/// The room's walls count as one more obstacle when the trace meets them (a sealed group that
+/// touches the walls is followed along them).
+pub fn bug1_bound(scene: &Scene, trace: &[(f64, f64)]) -> f64 {
+    let walls = scene.bounds2().map_or(0.0, |b| {
+        let on = trace.iter().any(|&(x, y)| x == b.min.x || x == b.max.x || y == b.min.y || y == b.max.y);
+        if on { 2.0 * (b.width() + b.height()) } else { 0.0 }
+    });
+    scene.n() + 1.5 * (walls + met(scene, trace).iter().map(|&i| perimeter(&scene.obstacles[i])).sum::<f64>())
+}
