@@ -39,6 +39,10 @@ impl<'w> Robot<'w> {
     pub fn sensor(&self) -> SensorKind {
         self.world.sensor()
     }
+    /// Vision's range (`vision:range=R`; infinite for §1.1's vision): the robot knows its sensor.
+    pub fn vision_range(&self) -> f64 {
+        self.world.vision_range()
+    }
     pub fn walked(&self) -> f64 {
         self.world.walked()
     }

@@ -18,3 +18,13 @@ fn sealed_seam_not_walked_from_a_three_way_start() {
         }
     }
 }
+
+/// bug1.rs's known limit: random scene 28 of world_property (a zero-width wall whose closest
+/// point to the target is reached again on the wall's near side): bug1 reports unreachable.
+#[test]
+#[ignore = "bug1 on zero-width walls (known limit, issue 17)"]
+fn bug1_zero_width_wall_twin() {
+    let scene = Scene::from_json(include_str!("data/bug1-wall-twin.json")).unwrap();
+    let r = run(&scene, &RunConfig::new("bug1", SensorKind::Vision)).unwrap();
+    assert!(r.reached, "{}", r.reason);
+}

@@ -12,10 +12,17 @@
 //! direction"); L is the first point of the loop (in walking order) at the least distance; it
 //! is found on the robot's own trace of the loop (the robot remembers where it walked). For a
 //! wall target the distance is the distance to the wall and the straight way is the wall's
-//! normal.
+//! normal. Of points tied at the least distance (a zero-width wall's two sides), one with the
+//! target on the walk's free side wins.
+//!
+//! Known limit: Lumelsky and Stepanov's obstacles have interiors. On a zero-width wall
+//! (`segment`) reached from the far side of the target, the return the short way can end on
+//! the wall's near side and the run then reports the target unreachable
+//! (`tests/world_seam.rs::bug1_zero_width_wall_twin`, ignored; tests/world_property.rs counts
+//! these runs on scenes with segments).
 
 use super::kit::{goal_heading, goal_point};
-use crate::geom::{p2, P2};
+use crate::geom::{orient_i, p2, P2};
 use crate::motion::{Heading, Side, Stop, Until};
 use crate::params::{ParamSpec, Params};
 use crate::robot::Robot;
@@ -108,13 +115,22 @@ impl Strategy for Bug1 {
             }
             let lap: Vec<P2> = robot.trace()[start..].to_vec();
             // L: the first point of the lap at the least distance to the target, and its arc
-            // position along the lap.
-            let (mut best, mut best_d, mut best_s, mut s) = (lap[0], goal_dist(robot, lap[0]), 0.0, 0.0);
+            // position along the lap. A zero-width wall's two sides tie (the same points): of
+            // tied points, one where the target lies on the free side of the walk wins (the
+            // obstacle is on the walk's `side`), so that the way to the target is open there.
+            let obstacle_side = if self.side == Side::Left { 1 } else { -1 };
+            let open_at = |robot: &Robot, a: P2, b: P2, c: P2| orient_i(a, b, goal_point(robot, c)) != obstacle_side;
+            let (mut best, mut best_d, mut best_s, mut best_open, mut s) = (lap[0], goal_dist(robot, lap[0]), 0.0, false, 0.0);
             for w in lap.windows(2) {
+                if w[0] == w[1] {
+                    continue;
+                }
                 let c = closest_on(robot, w[0], w[1]);
                 let dc = goal_dist(robot, c);
-                if dc < best_d {
-                    (best, best_d, best_s) = (c, dc, s + w[0].dist(c));
+                let open = open_at(robot, w[0], w[1], c);
+                let tie = (dc - best_d).abs() <= 1e-12 * (1.0 + c.mag());
+                if (dc < best_d && !tie) || (tie && open && !best_open) || (dc < best_d && open == best_open) {
+                    (best, best_d, best_s, best_open) = (c, dc, s + w[0].dist(c), open);
                 }
                 s += w[0].dist(w[1]);
             }
@@ -134,14 +150,14 @@ impl Strategy for Bug1 {
             }
             // At L the straight way to the target runs into the obstacle: unreachable
             // (Lumelsky and Stepanov's test).
-            let into = match goal_heading(robot) {
-                Heading::Toward(t) => robot.into_touched(t),
-                Heading::Dir(d) => {
-                    let x = robot.position();
-                    robot.into_touched(x.add(d))
-                }
+            // Both local feels must say so: at a zero-width wall reached from its other side
+            // the touched surface is the wall's line either way, and the free feel decides.
+            let goal = match goal_heading(robot) {
+                Heading::Toward(t) => t,
+                Heading::Dir(d) => robot.position().add(d),
             };
-            if into {
+            let blocked = |robot: &mut Robot| robot.into_touched(goal) && !robot.free_toward(goal);
+            if blocked(robot) {
                 return Outcome::Unreachable("the way to the target from the obstacle's closest point runs into it".into());
             }
         }

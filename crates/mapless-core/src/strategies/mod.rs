@@ -14,6 +14,7 @@ pub mod bug2;
 pub mod greedy;
 pub mod point_to_point;
 pub mod room_find;
+pub mod tangent_bug;
 pub mod wall_sweep;
 
 use crate::error::{Error, Result};
@@ -32,6 +33,7 @@ pub fn registry() -> Vec<StrategyInfo> {
         room_find::info(),
         point_to_point::info(),
         bug1::info(),
+        tangent_bug::info(),
     ]
 }
 
@@ -127,7 +129,7 @@ mod tests {
         assert_eq!(v[2], 2f64.powf(12f64.sqrt()));
         let nonrec: BTreeMap<String, Value> = [("version".to_string(), json!("nonrecursive"))].into();
         assert_eq!(theorem_curve("room-find", &nonrec, &[16.0]).unwrap().unwrap(), ("sqrt(n)", vec![4.0]));
-        for s in ["greedy", "bug2", "bug1"] {
+        for s in ["greedy", "bug2", "bug1", "tangent-bug"] {
             assert!(theorem_curve(s, &none, &ns).unwrap().is_none());
         }
         assert!(matches!(theorem_curve("nope", &none, &ns), Err(Error::Config(_))));

@@ -1,0 +1,309 @@
+//! `tangent-bug`: Kamon, Rivlin and Rimon's TangentBug (I. Kamon, E. Rivlin, E. Rimon, "A new
+//! range-sensor based globally convergent navigation algorithm for mobile robots", ICRA 1996;
+//! IJRR 17(9), 1998), a baseline of §1.3's kind, run with the range-limited vision sensor
+//! `vision:range=R` (R = ∞: §1.1's vision; R = 0: only what is touched is known).
+//!
+//! Two modes, as in the paper:
+//! - **motion-to-goal**: from what the sensor shows within R, the *local tangent graph*: the
+//!   target itself if the straight way to it is clear within R (else the point at distance R on
+//!   that way), and otherwise the endpoints of the visible boundary within R: the visible
+//!   vertices tangent from the robot and the points where a visible edge leaves the range
+//!   circle. The robot heads for the node n minimising d(x, n) + d(n, T). When no node is
+//!   strictly closer to T than the robot (the heuristic distance cannot decrease: a local
+//!   minimum), it switches to boundary following.
+//! - **boundary following**: the robot follows the blocking obstacle, keeping d_followed, the
+//!   least distance to T over the boundary followed so far; at each corner it computes d_reach,
+//!   the least distance to T over the points it can reach in a straight line within R (the
+//!   way towards T up to its first block or R, and the nodes above), and leaves for that point
+//!   when d_reach < d_followed. Back at the point where following began: T is unreachable.
+//!
+//! Choices, where the paper's continuous robot meets this world's discrete motions:
+//! - the robot moves node to node (each leg is clear of known obstacles, so it completes) and
+//!   re-plans at each node, instead of re-planning continuously;
+//! - boundary following is checked at the corners of the boundary (the pieces between corners
+//!   are edges); a leave "right here" (R = 0: d_reach = d(x, T) when the way to T opens) is
+//!   compared with d_followed over the boundary before the last edge, so that the point itself
+//!   does not count as followed;
+//! - the side to follow is the shorter way round the known obstacle (as `greedy` under vision);
+//! - d_reach's candidates are the points named above (the way to T and the nodes), not every
+//!   point of the visible region (the region's shadow edges are left out): d_reach can only be
+//!   larger, so the robot leaves later, never at a point that is not closer.
+
+use super::kit::{goal_point, shorter_side};
+use crate::geom::{orient_i, point_in_polygon, segments_cross_properly, P2};
+use crate::motion::{Side, Stop, Until};
+use crate::params::Params;
+use crate::robot::Robot;
+use crate::sensor::{KnownObstacle, SensorKind};
+use crate::strategies::{no_theorem, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
+use rand_chacha::ChaCha8Rng;
+
+pub struct TangentBug;
+
+pub fn info() -> StrategyInfo {
+    StrategyInfo {
+        name: "tangent-bug",
+        summary: "Kamon-Rivlin-Rimon TangentBug: local tangent graph within the vision range R, boundary following with d_followed and d_reach",
+        citation: "Kamon, Rivlin & Rimon 1996/1998 (ICRA 1996; IJRR 17(9)); run with vision:range=R",
+        sensors: &[SensorKind::Vision],
+        params: vec![],
+        theorem: no_theorem,
+        build: |_: &Params| Box::new(TangentBug),
+        preconditions: &[],
+    }
+}
+
+/// What a run did, for the tests.
+#[derive(Clone, Debug, Default)]
+pub struct TangentStats {
+    /// Legs of motion-to-goal (node to node).
+    pub legs: u64,
+    /// Times boundary following began (local minima and contacts).
+    pub follows: u64,
+    /// Times boundary following ended with d_reach < d_followed.
+    pub leaves: u64,
+}
+
+impl Strategy for TangentBug {
+    fn navigate(&mut self, robot: &mut Robot, _rng: &mut ChaCha8Rng) -> Outcome {
+        navigate_stats(robot).0
+    }
+}
+
+/// The known obstacles as closed edge lists (a wall: its one edge) and polygons.
+struct Known<'a> {
+    obs: &'a [KnownObstacle],
+}
+
+impl Known<'_> {
+    fn edges(&self) -> impl Iterator<Item = (P2, P2)> + '_ {
+        self.obs.iter().flat_map(|o| {
+            let v = &o.outline;
+            let m = if o.is_segment { 1 } else { v.len() };
+            (0..m).map(move |k| (v[k], v[(k + 1) % v.len()]))
+        })
+    }
+    /// Is the segment a→b clear of every known obstacle's interior (boundary allowed)? Proper
+    /// crossings of an edge block; between the points where it meets vertices, its pieces'
+    /// midpoints must lie outside every polygon.
+    fn clear(&self, a: P2, b: P2) -> bool {
+        if a == b {
+            return true;
+        }
+        if self.edges().any(|(p, q)| segments_cross_properly(a, b, p, q)) {
+            return false;
+        }
+        let d = b.sub(a);
+        let mut ts = vec![0.0, 1.0];
+        for o in self.obs {
+            for &v in &o.outline {
+                if orient_i(a, b, v) == 0 && crate::geom::between(a, b, v) {
+                    ts.push(v.sub(a).dot(d) / d.dot(d));
+                }
+            }
+        }
+        ts.sort_by(|x, y| x.partial_cmp(y).unwrap());
+        ts.windows(2).filter(|w| w[1] > w[0]).all(|w| {
+            let m = a.lerp(b, 0.5 * (w[0] + w[1]));
+            self.obs.iter().all(|o| o.is_segment || point_in_polygon(&o.outline, m) != Some(true))
+        })
+    }
+    /// The local tangent graph's nodes from x within range r: visible tangent vertices and the
+    /// points where a visible edge leaves the range circle.
+    fn nodes(&self, x: P2, r: f64) -> Vec<P2> {
+        let mut out = vec![];
+        for o in self.obs {
+            let v = &o.outline;
+            let n = v.len();
+            for k in 0..n {
+                let p = v[k];
+                if p == x || p.dist(x) > r {
+                    continue;
+                }
+                let tangent = o.is_segment || {
+                    let (a, b) = (v[(k + n - 1) % n], v[(k + 1) % n]);
+                    orient_i(x, p, a) * orient_i(x, p, b) >= 0
+                };
+                if tangent && self.clear(x, p) {
+                    out.push(p);
+                }
+            }
+        }
+        if r.is_finite() {
+            for (p, q) in self.edges() {
+                for c in circle_cut(x, r, p, q) {
+                    if self.clear(x, c) {
+                        out.push(c);
+                    }
+                }
+            }
+        }
+        out
+    }
+    /// The farthest point towards `t` within `r` that the robot reaches in a straight line
+    /// (clear of the known obstacles), by bisection on the clear test (monotone along a ray
+    /// from a free point).
+    fn reach_toward(&self, x: P2, t: P2, r: f64) -> P2 {
+        let len = x.dist(t).min(r);
+        if len <= 0.0 {
+            return x;
+        }
+        let end = if x.dist(t) <= r { t } else { x.add(t.sub(x).scale(r / x.dist(t))) };
+        if self.clear(x, end) {
+            return end;
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if self.clear(x, x.lerp(end, mid)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        if lo == 0.0 { x } else { x.lerp(end, lo) }
+    }
+}
+
+/// Where segment p→q crosses the circle of radius r about x.
+fn circle_cut(x: P2, r: f64, p: P2, q: P2) -> Vec<P2> {
+    let d = q.sub(p);
+    let f = p.sub(x);
+    let (a, b, c) = (d.dot(d), 2.0 * f.dot(d), f.dot(f) - r * r);
+    let disc = b * b - 4.0 * a * c;
+    if a == 0.0 || disc < 0.0 {
+        return vec![];
+    }
+    let s = disc.sqrt();
+    [(-b - s) / (2.0 * a), (-b + s) / (2.0 * a)]
+        .into_iter()
+        .filter(|t| (0.0..=1.0).contains(t))
+        .map(|t| p.lerp(q, t))
+        .collect()
+}
+
+fn budget() -> Outcome {
+    Outcome::Budget("distance or motion budget exhausted".into())
+}
+
+/// The least distance to `t` over the polyline.
+fn min_dist(path: &[P2], t: P2) -> f64 {
+    let mut best = path.first().map_or(f64::INFINITY, |p| p.dist(t));
+    for w in path.windows(2) {
+        best = best.min(crate::geom::dist_point_segment(w[0], w[1], t));
+    }
+    best
+}
+
+/// TangentBug with its statistics.
+pub fn navigate_stats(robot: &mut Robot) -> (Outcome, TangentStats) {
+    let mut st = TangentStats::default();
+    let r = robot.vision_range();
+    let out = 'run: loop {
+        if robot.reached() {
+            break Outcome::Reached;
+        }
+        // ---- motion-to-goal: one leg to the best node of the local tangent graph.
+        robot.look();
+        let x = robot.position();
+        let t = goal_point(robot, x);
+        let known = Known { obs: robot.known() };
+        let toward = known.reach_toward(x, t, r);
+        let direct = toward != x && (toward == t || toward.dist(x) >= r.min(x.dist(t)) * (1.0 - 1e-12));
+        let next = if direct {
+            Some(toward)
+        } else {
+            known
+                .nodes(x, r)
+                .into_iter()
+                .filter(|n| n.dist(t) < x.dist(t))
+                .min_by(|a, b| (x.dist(*a) + a.dist(t)).partial_cmp(&(x.dist(*b) + b.dist(t))).unwrap())
+        };
+        let contact = match next {
+            Some(n) => {
+                st.legs += 1;
+                match robot.move_to(n) {
+                    Stop::Target => break Outcome::Reached,
+                    Stop::Budget => break budget(),
+                    Stop::Arrived => continue,
+                    Stop::Contact(_) => {}
+                    other => break Outcome::Failed(format!("unexpected stop: {other:?}")),
+                }
+                true
+            }
+            None => false,
+        };
+        // ---- a local minimum (or a contact): boundary following.
+        if !contact && !robot.in_contact() {
+            // The way to T is blocked within R: walk to the blocking boundary.
+            match robot.move_to(t) {
+                Stop::Target => break Outcome::Reached,
+                Stop::Budget => break budget(),
+                Stop::Contact(_) => {}
+                Stop::Arrived => continue,
+                other => break Outcome::Failed(format!("unexpected stop: {other:?}")),
+            }
+        }
+        st.follows += 1;
+        let h = robot.position();
+        let side = match robot.touch() {
+            Some(touch) => match &touch.obstacle {
+                Some(ob) => shorter_side(ob, h, t),
+                None => Side::Left,
+            },
+            None => Side::Left,
+        };
+        let start = robot.trace().len() - 1;
+        loop {
+            let before = robot.trace().len() - 1;
+            match robot.follow(side, &[Until::Corner, Until::Point(h)]) {
+                Stop::Target => break 'run Outcome::Reached,
+                Stop::Budget => break 'run budget(),
+                Stop::Met(_, Until::Point(_)) => {
+                    break 'run Outcome::Unreachable("went round the blocking obstacle back to where following began".into())
+                }
+                Stop::Met(..) => {}
+                other => break 'run Outcome::Failed(format!("unexpected stop while following: {other:?}")),
+            }
+            robot.look();
+            let x = robot.position();
+            let t = goal_point(robot, x);
+            let d_all = min_dist(&robot.trace()[start..], t);
+            let d_before = min_dist(&robot.trace()[start..=before], t);
+            let opens_here = robot.free_toward(t) && !robot.into_touched(t);
+            let known = Known { obs: robot.known() };
+            // d_reach: the way to T (up to its block or R) and the nodes; a leave right here
+            // (the way to T opens at x) against d_followed before the last edge.
+            let mut best: Option<(f64, P2)> = None;
+            let mut consider = |p: P2, d_followed: f64| {
+                let d = p.dist(t);
+                if d < d_followed && best.map_or(true, |(b, _)| d < b) {
+                    best = Some((d, p));
+                }
+            };
+            let toward = known.reach_toward(x, t, r);
+            if toward != x {
+                consider(toward, d_all);
+            } else if opens_here {
+                consider(x, d_before);
+            }
+            for n in known.nodes(x, r) {
+                consider(n, d_all);
+            }
+            if let Some((_, p)) = best {
+                st.leaves += 1;
+                if p != x {
+                    match robot.move_to(p) {
+                        Stop::Target => break 'run Outcome::Reached,
+                        Stop::Budget => break 'run budget(),
+                        Stop::Arrived | Stop::Contact(_) => {}
+                        other => break 'run Outcome::Failed(format!("unexpected stop: {other:?}")),
+                    }
+                }
+                continue 'run;
+            }
+        }
+    };
+    (out, st)
+}
