@@ -20,8 +20,8 @@
 //! Choices, where the paper's continuous robot meets this world's discrete motions:
 //! - the robot moves node to node (each leg is clear of known obstacles, so it completes) and
 //!   re-plans at each node, instead of re-planning continuously;
-//! - boundary following is checked at the corners of the boundary (the pieces between corners
-//!   are edges); a leave "right here" (R = 0: d_reach = d(x, T) when the way to T opens) is
+//! - boundary following is checked at the corners of the boundary and at each edge's point
+//!   nearest T (the followed obstacle is touched, so its outline is known); a leave "right here" (R = 0: d_reach = d(x, T) when the way to T opens) is
 //!   compared with d_followed over the boundary before the last edge, so that the point itself
 //!   does not count as followed;
 //! - the side to follow is the shorter way round the known obstacle (as `greedy` under vision);
@@ -235,8 +235,9 @@ pub fn navigate_stats(robot: &mut Robot) -> (Outcome, TangentStats) {
             None => false,
         };
         // ---- a local minimum (or a contact): boundary following.
-        if !contact && !robot.in_contact() {
-            // The way to T is blocked within R: walk to the blocking boundary.
+        if !contact {
+            // The way to T is blocked within R (or R = 0): walk to the blocking boundary (a
+            // contact at once if the robot already touches it).
             match robot.move_to(t) {
                 Stop::Target => break Outcome::Reached,
                 Stop::Budget => break budget(),
@@ -255,12 +256,25 @@ pub fn navigate_stats(robot: &mut Robot) -> (Outcome, TangentStats) {
             None => Side::Left,
         };
         let start = robot.trace().len() - 1;
+        // The followed obstacle's points nearest T on each edge (its outline is known: it is
+        // touched): the follow stops there too, where d(x, T) is least along an edge.
+        let mut until = vec![Until::Corner, Until::Point(h)];
+        if let Some(ob) = robot.touch().and_then(|tc| tc.obstacle) {
+            let v = &ob.outline;
+            for k in 0..v.len() {
+                let (a, b) = (v[k], v[(k + 1) % v.len()]);
+                let u = crate::geom::project_param(a, b, t);
+                if u > 0.0 && u < 1.0 {
+                    until.push(Until::Point(a.lerp(b, u)));
+                }
+            }
+        }
         loop {
             let before = robot.trace().len() - 1;
-            match robot.follow(side, &[Until::Corner, Until::Point(h)]) {
+            match robot.follow(side, &until) {
                 Stop::Target => break 'run Outcome::Reached,
                 Stop::Budget => break 'run budget(),
-                Stop::Met(_, Until::Point(_)) => {
+                Stop::Met(1, Until::Point(_)) => {
                     break 'run Outcome::Unreachable("went round the blocking obstacle back to where following began".into())
                 }
                 Stop::Met(..) => {}
