@@ -47,6 +47,14 @@ EXPERIMENTS = [
     ("point-to-point", {}, "rects-point", "vision", "16..1024", 5),
     ("bug2", {}, "rects-point", "tactile", "16..1024", 5),
     ("greedy", {}, "rects-point", "tactile", "16..1024", 5),
+    # The baselines of issue 17: Bug1 (Lumelsky-Stepanov) and TangentBug (Kamon-Rivlin-Rimon,
+    # vision, R = inf), on the random and the hard families.
+    ("bug1", {}, "rects-wall", "tactile", "16..1024", 5),
+    ("bug1", {}, "staircase", "tactile", "16..1024", 3),
+    ("bug1", {}, "rects-point", "tactile", "16..1024", 5),
+    # (tangent-bug on staircase ran for minutes at n = 1024: its local tangent graph scans every
+    # known vertex at each node; left out until it is indexed.)
+    ("tangent-bug", {}, "rects-wall", "vision", "16..1024", 5),
 ]
 
 
