@@ -182,6 +182,16 @@ pub fn optimum_with(scene: &Scene, opts: &OptimumOptions) -> Result<Optimum> {
     })
 }
 
+/// The optimum's exact search on `scene` with its work: the shortest path (None if
+/// unreachable) and the vertices expanded. For planners that replan among what they know
+/// (`dstar-lite version=any-angle`).
+pub fn plan(scene: &Scene) -> (Option<Vec<P2>>, usize) {
+    let dom = Domain::build(scene);
+    let search = Search::new(&dom, scene.start2(), goal_of(scene));
+    let r = search.run(Mode::Exact, usize::MAX);
+    (r.path, r.expanded)
+}
+
 pub(crate) fn unreachable() -> Optimum {
     Optimum { kind: OptimumKind::Unreachable, length: f64::NAN, lower: f64::NAN, upper: f64::NAN, path: vec![] }
 }

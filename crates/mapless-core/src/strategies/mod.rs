@@ -11,6 +11,7 @@
 pub mod kit;
 pub mod bug1;
 pub mod bug2;
+pub mod dstar_lite;
 pub mod greedy;
 pub mod point_to_point;
 pub mod room_find;
@@ -34,6 +35,7 @@ pub fn registry() -> Vec<StrategyInfo> {
         point_to_point::info(),
         bug1::info(),
         tangent_bug::info(),
+        dstar_lite::info(),
     ]
 }
 
@@ -129,7 +131,7 @@ mod tests {
         assert_eq!(v[2], 2f64.powf(12f64.sqrt()));
         let nonrec: BTreeMap<String, Value> = [("version".to_string(), json!("nonrecursive"))].into();
         assert_eq!(theorem_curve("room-find", &nonrec, &[16.0]).unwrap().unwrap(), ("sqrt(n)", vec![4.0]));
-        for s in ["greedy", "bug2", "bug1", "tangent-bug"] {
+        for s in ["greedy", "bug2", "bug1", "tangent-bug", "dstar-lite"] {
             assert!(theorem_curve(s, &none, &ns).unwrap().is_none());
         }
         assert!(matches!(theorem_curve("nope", &none, &ns), Err(Error::Config(_))));
