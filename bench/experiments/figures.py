@@ -55,6 +55,16 @@ EXPERIMENTS = [
     # (tangent-bug on staircase ran for minutes at n = 1024: its local tangent graph scans every
     # known vertex at each node; left out until it is indexed.)
     ("tangent-bug", {}, "rects-wall", "vision", "16..1024", 5),
+    # D* Lite (Koenig-Likhachev) under the freespace assumption: any-angle (vision) and the
+    # 8-connected grid (tactile; cell 1, n up to 256: the grid's runs grow with its area).
+    ("dstar-lite", {"version": "any-angle"}, "rects-point", "vision", "16..1024", 5),
+    ("dstar-lite", {"version": "grid"}, "rects-point", "tactile", "16..256", 3),
+    # hybrid-wall (issue 17): greedy while walked <= 2n, then the sweep; against greedy's and
+    # wall-sweep's rows above on the same families.
+    ("hybrid-wall", {}, "rects-wall", "tactile", "16..1024", 5),
+    ("hybrid-wall", {}, "staircase", "tactile", "16..1024", 3),
+    ("hybrid-wall", {}, "lopsided", "tactile", "16..1024", 3),
+    ("hybrid-wall", {}, "adversary:py-wall", "tactile", "16..2048", 1),
 ]
 
 

@@ -13,6 +13,7 @@ pub mod bug1;
 pub mod bug2;
 pub mod dstar_lite;
 pub mod greedy;
+pub mod hybrid_wall;
 pub mod point_to_point;
 pub mod room_find;
 pub mod tangent_bug;
@@ -36,6 +37,7 @@ pub fn registry() -> Vec<StrategyInfo> {
         bug1::info(),
         tangent_bug::info(),
         dstar_lite::info(),
+        hybrid_wall::info(),
     ]
 }
 
