@@ -9,10 +9,14 @@
 //! ([`crate::params`]).
 
 pub mod kit;
+pub mod bug1;
 pub mod bug2;
+pub mod dstar_lite;
 pub mod greedy;
+pub mod hybrid_wall;
 pub mod point_to_point;
 pub mod room_find;
+pub mod tangent_bug;
 pub mod wall_sweep;
 
 use crate::error::{Error, Result};
@@ -24,7 +28,17 @@ use std::collections::BTreeMap;
 
 /// Every registered strategy, in a stable order.
 pub fn registry() -> Vec<StrategyInfo> {
-    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
+    vec![
+        greedy::info(),
+        bug2::info(),
+        wall_sweep::info(),
+        room_find::info(),
+        point_to_point::info(),
+        bug1::info(),
+        tangent_bug::info(),
+        dstar_lite::info(),
+        hybrid_wall::info(),
+    ]
 }
 
 /// A registered strategy: what it is, where the paper defines it, what it needs.
@@ -119,7 +133,7 @@ mod tests {
         assert_eq!(v[2], 2f64.powf(12f64.sqrt()));
         let nonrec: BTreeMap<String, Value> = [("version".to_string(), json!("nonrecursive"))].into();
         assert_eq!(theorem_curve("room-find", &nonrec, &[16.0]).unwrap().unwrap(), ("sqrt(n)", vec![4.0]));
-        for s in ["greedy", "bug2"] {
+        for s in ["greedy", "bug2", "bug1", "tangent-bug", "dstar-lite"] {
             assert!(theorem_curve(s, &none, &ns).unwrap().is_none());
         }
         assert!(matches!(theorem_curve("nope", &none, &ns), Err(Error::Config(_))));
