@@ -38,6 +38,7 @@ fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
         ("staircase", json!({"target": "point", "step": 2.0})),
         ("lopsided", json!({"ratio": 3.0})),
         ("long-thin", json!({"count": 5.0})),
+        ("rings6", json!({"gap": 0.5})),
     ] {
         out.push((fam.to_string(), 50.0, 3, p(params)));
     }
@@ -118,6 +119,12 @@ const PINNED: &[(&str, u64)] = &[
     (r#"long-thin n=37.5 seed=7 {}"#, 0xeff4380cd4f54a16),
     (r#"long-thin n=100 seed=0 {}"#, 0xa3b2a62071277c2e),
     (r#"long-thin n=100 seed=7 {}"#, 0x5676a20247c6561b),
+    (r#"rings6 n=10 seed=0 {}"#, 0x6b396ac739ec339e),
+    (r#"rings6 n=10 seed=7 {}"#, 0xa14e7b102f2e77e1),
+    (r#"rings6 n=37.5 seed=0 {}"#, 0x7bc15102531b0481),
+    (r#"rings6 n=37.5 seed=7 {}"#, 0x8b81db981ce23ed8),
+    (r#"rings6 n=100 seed=0 {}"#, 0x73ec407bd3d9594a),
+    (r#"rings6 n=100 seed=7 {}"#, 0x60b8c2778d8167cb),
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
@@ -127,6 +134,7 @@ const PINNED: &[(&str, u64)] = &[
     (r#"staircase n=50 seed=3 {"target":"point","step":2.0}"#, 0x665a1e01d56c21d3),
     (r#"lopsided n=50 seed=3 {"ratio":3.0}"#, 0x5d06ad7c7901a631),
     (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
+    (r#"rings6 n=50 seed=3 {"gap":0.5}"#, 0xa887bbdf55349584),
     (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
     (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
     (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),

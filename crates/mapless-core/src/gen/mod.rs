@@ -1,6 +1,7 @@
-//! Seeded scene families for the paper's problems (§2 wall, §3 room, §4 point to point) and the
-//! hard static cases, one file per family, and their registry. Every family returns a validated
-//! scene of oriented rectangles, each at least 1×1 (§1.1's unit disc), with non-overlapping
+//! Seeded scene families for the paper's problems (§2 wall, §3 room, §4 point to point, §6.1
+//! rings) and the hard static cases, one file per family, and their registry. Every family
+//! returns a validated scene of oriented rectangles (`rings6`: rotated ones, §6.1), each at
+//! least 1×1 (§1.1's unit disc), with non-overlapping
 //! interiors, inside the bounds when there are bounds (and not touching the room's walls, §3),
 //! none containing the start or a point target.
 //!
@@ -17,6 +18,7 @@ mod random_rects;
 mod rects_point;
 mod rects_room;
 mod rects_wall;
+pub(crate) mod rings6;
 mod room_comb;
 mod staircase;
 
@@ -40,6 +42,7 @@ pub fn families() -> Vec<FamilyInfo> {
         staircase::info(),
         lopsided::info(),
         long_thin::info(),
+        rings6::info(),
     ]
 }
 
