@@ -9,10 +9,15 @@
 //! [`PyWall`]: the lower bound for the wall problem of Papadimitriou and Yannakakis ([26] in
 //! the paper, §1.3: every deterministic strategy has ratio Ω(√n) for oriented rectangles and a
 //! wall at distance n).
+//!
+//! [`Rings6Tactile`]: Theorem 6.2 (§6.1), the rings of Theorem 6.1 with every rectangle the
+//! robot never touched removed: Ω(√n) for rotated rectangles in the room.
 
 mod py_wall;
+mod rings6;
 
 pub use py_wall::PyWall;
+pub use rings6::Rings6Tactile;
 
 use crate::error::{Error, Result};
 use crate::params::{resolve_params, specs_value, ParamSpec, Params};
@@ -25,7 +30,7 @@ use serde_json::{json, Map, Value};
 
 /// Every adversary, in a stable order.
 pub fn registry() -> Vec<AdversaryInfo> {
-    vec![py_wall::info()]
+    vec![py_wall::info(), rings6::info()]
 }
 
 /// A registered adversary: what it is, its parameters, the sensors it is sound for, and how

@@ -53,13 +53,10 @@ pub fn info() -> FamilyInfo {
     }
 }
 
-/// One ring of the construction: its circle, its polygon's vertices (counter-clockwise around
-/// t) and its rectangles (rectangle j on edge j, from vertex j to vertex j + 1).
+/// One ring of the construction: its rectangles (rectangle j on edge j of the polygon, from
+/// vertex j to vertex j + 1, counter-clockwise around t).
 #[derive(Clone, Debug)]
 pub(crate) struct Ring {
-    pub(crate) radius: f64,
-    pub(crate) rotated: bool,
-    pub(crate) vertices: Vec<P2>,
     pub(crate) rects: Vec<Obstacle>,
 }
 
@@ -137,7 +134,7 @@ pub(crate) fn rings(n: f64, gap: f64) -> Result<Rings> {
             // Counter-clockwise: the rectangle is on the left of b→a.
             rects.push(Obstacle::new(Shape::Polygon { vertices: vec![b, a, ao, bo], reversed: false }));
         }
-        out.push(Ring { radius, rotated, vertices, rects });
+        out.push(Ring { rects });
     }
     Ok(Rings { s: p2(0.0, 0.0), t, room: 2.0 * snap(n), rings: out })
 }
