@@ -152,3 +152,18 @@ fn rings6_baselines_reach_through_the_corners() {
         }
     }
 }
+
+/// A scene written and read back is the same scene, every coordinate bit (the rings' 2^-20 grid
+/// coordinates need all 17 digits; serde_json's default float parser may land an ulp off, so
+/// the core parses with `float_roundtrip`).
+#[test]
+fn scene_json_round_trips_every_coordinate_bit() {
+    let s = scene(200.0, json!({}));
+    let back = Scene::from_json(&s.to_json()).unwrap();
+    assert_eq!(back, s, "rings6 n = 200 changed on the way through JSON");
+    let x: f64 = 130379345.0 / 1048576.0;
+    let text = format!(
+        r#"{{"format": "mapless/scene@1", "name": "x", "dim": 2, "start": [{x:?}, 0], "target": {{"kind": "point", "at": [1, 1]}}, "obstacles": []}}"#
+    );
+    assert_eq!(Scene::from_json(&text).unwrap().start[0], x, "{x:?} parsed off by an ulp");
+}
