@@ -47,6 +47,13 @@ EXPERIMENTS = [
     ("point-to-point", {}, "rects-point", "vision", "16..1024", 5),
     ("bug2", {}, "rects-point", "tactile", "16..1024", 5),
     ("greedy", {}, "rects-point", "tactile", "16..1024", 5),
+    # §6.1, Theorem 6.2: the rings adversary (rotated rectangles in the room, every untouched
+    # rectangle removed): Omega(sqrt n) for every deterministic strategy that runs among rotated
+    # rectangles (room-find and point-to-point stop at the first oblique edge: §2-§5 assume
+    # oriented rectangles). The ratio is 1 + c sqrt(n) with a small c, hence the long range.
+    ("bug2", {}, "adversary:rings6", "tactile", "64..65536", 1),
+    ("bug2", {"turn": "right"}, "adversary:rings6", "tactile", "64..65536", 1),
+    ("greedy", {}, "adversary:rings6", "tactile", "64..65536", 1),
 ]
 
 
