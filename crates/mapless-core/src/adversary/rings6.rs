@@ -32,7 +32,7 @@
 use super::AdversaryInfo;
 use crate::error::{Error, Result};
 use crate::gen::rings6::{rings, Rings};
-use crate::geom::{on_segment, p2, project_param, Aabb, P2};
+use crate::geom::{on_segment, project_param, Aabb, P2};
 use crate::params::{ParamSpec, Params};
 use crate::scene::{Obstacle, Scene};
 use crate::sensor::SensorKind;
@@ -118,12 +118,7 @@ impl Rings6Tactile {
             let mut step = (self.all.chunk / len).max(1.0 / 1048576.0);
             loop {
                 let t1 = (t0 + step).min(1.0);
-                let (a, b) = (p.lerp(q, t0), p.lerp(q, t1));
-                let mut bb = Aabb::of_points(&[a, b]);
-                let pad = 1e-9 * a.mag().max(b.mag());
-                bb.min = bb.min.sub(p2(pad, pad));
-                bb.max = bb.max.add(p2(pad, pad));
-                self.all.near(&bb, &mut near);
+                self.all.near_chunk(p, q, t0, t1, &mut near);
                 for &i in &near {
                     let s = self.all.get(i);
                     if let Some(e) = s.first_entry(p, q, None) {

@@ -271,6 +271,18 @@ impl SolidSet {
         &self.solids[i]
     }
 
+    /// Solids whose boxes meet the piece t0..t1 of the segment p→q (its box padded by a
+    /// relative 1e-9), always including the outside of the bounds: one chunk of the
+    /// incremental segment queries (the world's first block, the rings6 adversary).
+    pub(crate) fn near_chunk(&self, p: P2, q: P2, t0: f64, t1: f64, out: &mut Vec<usize>) {
+        let (a, b) = (p.lerp(q, t0), p.lerp(q, t1));
+        let mut bb = Aabb::of_points(&[a, b]);
+        let pad = 1e-9 * a.mag().max(b.mag());
+        bb.min = bb.min.sub(p2(pad, pad));
+        bb.max = bb.max.add(p2(pad, pad));
+        self.near(&bb, out);
+    }
+
     /// Solids whose boxes meet `b` (always including the outside of the bounds).
     #[inline]
     pub(crate) fn near(&self, b: &Aabb, out: &mut Vec<usize>) {

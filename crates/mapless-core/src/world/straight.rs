@@ -3,7 +3,7 @@
 //! a rounded contact.
 
 use super::World;
-use crate::geom::{on_segment, p2, same_dir, Aabb, P2};
+use crate::geom::{on_segment, p2, same_dir, P2};
 use crate::motion::{wall_side, Stop};
 use crate::scene::{Target, Touching};
 use crate::space::local::material_in_arc;
@@ -35,13 +35,7 @@ impl World {
         let mut step = (self.set.chunk / len).max(1.0 / 1048576.0);
         loop {
             let t1 = (t0 + step).min(1.0);
-            let a = p.lerp(q, t0);
-            let b = p.lerp(q, t1);
-            let mut bb = Aabb::of_points(&[a, b]);
-            let pad = 1e-9 * a.mag().max(b.mag());
-            bb.min = bb.min.sub(p2(pad, pad));
-            bb.max = bb.max.add(p2(pad, pad));
-            self.set.near(&bb, &mut near);
+            self.set.near_chunk(p, q, t0, t1, &mut near);
             for &i in &near {
                 let s = self.set.get(i);
                 let seg_side = match self.contact {
