@@ -16,7 +16,7 @@ from ..experiments.executors import ExecutorError
 def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("kind", choices=["growth"], help="the experiment")
     p.add_argument("--strategy", required=True)
-    p.add_argument("--family", required=True, help="a scene family, or adversary:py-wall")
+    p.add_argument("--family", required=True, help="a scene family, or adversary:NAME (py-wall, rings6)")
     p.add_argument("--n", required=True, help="values of n: 16..65536 (doublings) or 16,64,256")
     p.add_argument("--per-octave", type=int, default=1, help="points per doubling of n for a range")
     p.add_argument("--seeds", type=int, default=5, help="scenes per n (adversaries: one run per n)")

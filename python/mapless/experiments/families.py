@@ -81,7 +81,7 @@ class Family:
 
 
 #: The paper's problem each adversary poses (for the report's theorem curve).
-_ADVERSARY_PROBLEM = {"py-wall": "wall"}
+_ADVERSARY_PROBLEM = {"py-wall": "wall", "rings6": "room"}
 
 _CACHE: Optional[Dict[str, Family]] = None
 
