@@ -18,7 +18,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-DEFAULT_NS = "9,27,100,300,1000,1400,2000,3000,5000,7500,10000"
+# n = 10^4 (37k rectangles) is left out: the optimum took 73 s at n = 5000 and 416 s at 7500 on the
+# loaded 2 cores (many mutually visible vertices inside each narrow annulus).
+DEFAULT_NS = "9,27,100,300,1000,1400,2000,3000,5000,7500"
 
 
 def main() -> int:

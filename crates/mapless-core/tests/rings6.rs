@@ -7,7 +7,7 @@
 //! at least |s − v_m| + Σ |v_{i+1} − v_i| + |v_0 − t| minimised over the vertices, computed here
 //! from the proof's formulas (unrounded), and that in turn is at least πn^{3/2}/81. The optimum's
 //! own path is checked clean by the independent validator, so d(S) is sandwiched between a proven
-//! lower bound and a walkable path. The longer sweep (n up to 10^4): bench/rings6/theorem61.py.
+//! lower bound and a walkable path. The longer sweep (n up to 7500): bench/rings6/theorem61.py.
 
 mod common;
 use mapless_core::optimum::{optimum, OptimumKind};
