@@ -65,6 +65,13 @@ EXPERIMENTS = [
     ("hybrid-wall", {}, "staircase", "tactile", "16..1024", 3),
     ("hybrid-wall", {}, "lopsided", "tactile", "16..1024", 3),
     ("hybrid-wall", {}, "adversary:py-wall", "tactile", "16..2048", 1),
+    # §6.1, Theorem 6.2: the rings adversary (rotated rectangles in the room, every untouched
+    # rectangle removed): Omega(sqrt n) for every deterministic strategy that runs among rotated
+    # rectangles (room-find and point-to-point stop at the first oblique edge: §2-§5 assume
+    # oriented rectangles). The ratio is 1 + c sqrt(n) with a small c, hence the long range.
+    ("bug2", {}, "adversary:rings6", "tactile", "64..65536", 1),
+    ("bug2", {"turn": "right"}, "adversary:rings6", "tactile", "64..65536", 1),
+    ("greedy", {}, "adversary:rings6", "tactile", "64..65536", 1),
 ]
 
 
