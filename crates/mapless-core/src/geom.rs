@@ -274,6 +274,114 @@ fn half(o: P2, a: P2) -> u8 {
     }
 }
 
+// ---- Exact signs of sums of squares (the §9 cones and nearest vertices) ----
+
+/// a + b = s + e exactly (Knuth's two-sum).
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// a · b = p + e exactly (fused multiply-add).
+#[inline]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// The exact sign of the sum of `terms` (Shewchuk's grow-expansion: the running expansion is
+/// non-overlapping and ordered by magnitude, so its largest component has the sum's sign).
+/// Finite inputs without overflow or underflow.
+fn exact_sum_sign(terms: &[f64]) -> Ordering {
+    let mut e: Vec<f64> = Vec::with_capacity(terms.len());
+    for &b in terms {
+        let mut q = b;
+        let mut h: Vec<f64> = Vec::with_capacity(e.len() + 1);
+        for &c in &e {
+            let (s, err) = two_sum(q, c);
+            if err != 0.0 {
+                h.push(err);
+            }
+            q = s;
+        }
+        if q != 0.0 {
+            h.push(q);
+        }
+        e = h;
+    }
+    e.last().map_or(Ordering::Equal, |&l| l.partial_cmp(&0.0).unwrap())
+}
+
+/// Push the exact terms of (a − b)², `times` times, negated if `neg`.
+fn push_sq_diff(a: f64, b: f64, times: usize, neg: bool, out: &mut Vec<f64>) {
+    let (dh, dl) = two_sum(a, -b);
+    let (p1, e1) = two_prod(dh, dh);
+    let (p2, e2) = two_prod(dh, dl);
+    let (p3, e3) = two_prod(dl, dl);
+    let sg = if neg { -1.0 } else { 1.0 };
+    for _ in 0..times {
+        out.extend([p1, e1, 2.0 * p2, 2.0 * e2, p3, e3].iter().map(|t| sg * t));
+    }
+}
+
+/// Exact comparison of |a − x|² with |b − x|² (which of a, b is nearer to x). A floating-point
+/// filter decides when the gap is far above its rounding error; otherwise exact expansions.
+pub fn cmp_dist(x: P2, a: P2, b: P2) -> Ordering {
+    let (da, db) = (a.dist_2(x), b.dist_2(x));
+    if (da - db).abs() > 1e-12 * (da + db) {
+        return da.partial_cmp(&db).unwrap();
+    }
+    let mut t = Vec::with_capacity(24);
+    push_sq_diff(a.x, x.x, 1, false, &mut t);
+    push_sq_diff(a.y, x.y, 1, false, &mut t);
+    push_sq_diff(b.x, x.x, 1, true, &mut t);
+    push_sq_diff(b.y, x.y, 1, true, &mut t);
+    exact_sum_sign(&t)
+}
+
+/// §9's cones: the index i in 0..12 of the cone [πi/6, π(i+1)/6) about x that holds the
+/// direction x→v (angles counter-clockwise from +x), or `None` for v = x. Exact: the four axis
+/// directions by coordinate comparisons; the 30° and 60° rays inside each quadrant by the exact
+/// sign of u² − 3w² and w² − 3u² for the direction's coordinates (u, w) in that quadrant (never
+/// zero for w ≠ 0, √3 being irrational, so no direction lies on those rays).
+pub fn cone12(x: P2, v: P2) -> Option<usize> {
+    if v == x {
+        return None;
+    }
+    // (u-coordinate as (minuend, subtrahend), w-coordinate likewise), quadrant base cone.
+    let (ux, wx, base) = if v.x > x.x && v.y >= x.y {
+        ((v.x, x.x), (v.y, x.y), 0)
+    } else if v.x <= x.x && v.y > x.y {
+        ((v.y, x.y), (x.x, v.x), 3)
+    } else if v.x < x.x && v.y <= x.y {
+        ((x.x, v.x), (x.y, v.y), 6)
+    } else {
+        ((x.y, v.y), (v.x, x.x), 9)
+    };
+    // sign of k_u·u² − k_w·w², filtered then exact.
+    let sign = |ku: usize, kw: usize| -> Ordering {
+        let (u, w) = (ux.0 - ux.1, wx.0 - wx.1);
+        let (fu, fw) = (ku as f64 * u * u, kw as f64 * w * w);
+        if (fu - fw).abs() > 1e-12 * (fu + fw) {
+            return fu.partial_cmp(&fw).unwrap();
+        }
+        let mut t = Vec::with_capacity(24);
+        push_sq_diff(ux.0, ux.1, ku, false, &mut t);
+        push_sq_diff(wx.0, wx.1, kw, true, &mut t);
+        exact_sum_sign(&t)
+    };
+    let sub = if sign(1, 3) == Ordering::Greater {
+        0 // 3w² < u²: below 30°
+    } else if sign(3, 1) == Ordering::Greater {
+        1 // w² < 3u²: below 60°
+    } else {
+        2
+    };
+    Some(base + sub)
+}
+
 /// An axis-aligned box.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Aabb {

@@ -6,7 +6,7 @@
 
 use crate::geom::{Aabb, P2};
 use crate::scene::Target;
-use crate::sensor::{KnownObstacle, SensorKind, Touch};
+use crate::sensor::{ConeView, KnownObstacle, SensorKind, Touch, VertexView};
 use crate::motion::{Side, Stop, Until};
 use crate::world::World;
 
@@ -100,5 +100,32 @@ impl<'w> Robot<'w> {
         } else {
             &[]
         }
+    }
+
+    /// §9 (Theorem 9.3): the nearest visible obstacle vertex in each of the twelve cones about
+    /// the robot, and whether the target is visible. Vision only: under tactile the view is
+    /// empty (nothing is seen).
+    pub fn cones(&mut self) -> ConeView {
+        let from = self.world.position();
+        if self.world.sensor() != SensorKind::Vision {
+            return ConeView { from, cones: [None; 12], target_visible: false };
+        }
+        let (cones, target_visible) = self.world.cones_here();
+        ConeView { from, cones, target_visible }
+    }
+    /// §9 (Rao et al.): every obstacle vertex visible from the robot, nearest first, and whether
+    /// the target is visible. Vision only (tactile: empty).
+    pub fn visible_vertices(&mut self) -> VertexView {
+        let from = self.world.position();
+        if self.world.sensor() != SensorKind::Vision {
+            return VertexView { from, vertices: vec![], target_visible: false };
+        }
+        let (vertices, target_visible) = self.world.vertices_here();
+        VertexView { from, vertices, target_visible }
+    }
+    /// Record data of the strategy's own in the run file (`strategy_record.KEY`), e.g. the map
+    /// rao-map built, for the viewer. Write-only: it reveals nothing.
+    pub fn record(&mut self, key: &str, value: serde_json::Value) {
+        self.world.set_record(key, value);
     }
 }

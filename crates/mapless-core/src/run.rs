@@ -76,6 +76,8 @@ pub struct RunResult {
     pub optimum: Option<Value>,
     /// The scene the run ended in, when an adversary built it.
     pub final_scene: Option<Scene>,
+    /// What the strategy recorded of its own (`Robot::record`; e.g. rao-map's map), if any.
+    pub strategy_record: serde_json::Map<String, Value>,
 }
 
 impl RunResult {
@@ -124,6 +126,9 @@ impl RunResult {
         }
         if let Some(s) = &self.final_scene {
             o.insert("final_scene".into(), s.to_value());
+        }
+        if !self.strategy_record.is_empty() {
+            o.insert("strategy_record".into(), Value::Object(self.strategy_record.clone()));
         }
         v
     }
@@ -296,6 +301,7 @@ impl Session {
             assumptions_broken: self.assumptions_broken.clone(),
             optimum: None,
             final_scene: self.adversarial.then(|| self.final_scene()),
+            strategy_record: world.record().clone(),
         }
     }
 }

@@ -62,3 +62,34 @@ pub struct Touch {
     /// The contact is with the room's walls (`bounds`), not an obstacle.
     pub wall: bool,
 }
+
+/// §9's percept (Theorem 9.3's robot): from where the robot stands, the nearest visible
+/// obstacle vertex in each of the twelve cones [πi/6, π(i+1)/6) (angles counter-clockwise from
+/// +x), and whether the target is visible. Visible: the open segment misses every obstacle
+/// interior (`world/cones.rs` states the rule and its touching cases). Computed by the world
+/// from the hidden scene; the strategy gets only this.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConeView {
+    /// Where the robot stood.
+    pub from: P2,
+    /// `cones[i]`: the nearest visible vertex in cone i, if any.
+    pub cones: [Option<P2>; 12],
+    /// The (point) target is visible from here.
+    pub target_visible: bool,
+}
+
+impl ConeView {
+    /// The vertices seen, with their distances, in cone order.
+    pub fn seen(&self) -> Vec<(P2, f64)> {
+        self.cones.iter().flatten().map(|&v| (v, v.dist(self.from))).collect()
+    }
+}
+
+/// Rao et al.'s percept (§9): every obstacle vertex visible from where the robot stands,
+/// nearest first, and whether the target is visible (the same visibility as [`ConeView`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct VertexView {
+    pub from: P2,
+    pub vertices: Vec<P2>,
+    pub target_visible: bool,
+}

@@ -9,6 +9,7 @@
 //! - `straight.rs`: straight motion (`move_to`, the first block, the sealed rule, pull-back);
 //! - `follow.rs`: boundary following;
 //! - `look.rs`: vision (the pruned look, its reference, the horizon);
+//! - `cones.rs`: §9's vision of vertices (the twelve cones, the visible vertices);
 //! - `adversary.rs`: the hook through which an online adversary builds the scene.
 //!
 //! ## Exactness
@@ -28,11 +29,13 @@
 //! at each touching point on the motion.
 
 mod adversary;
+mod cones;
 mod follow;
 mod look;
 mod straight;
 
 pub use adversary::Adversary;
+pub use cones::Cones;
 /// The world's truth, which an adversary writes through [`Adversary`].
 pub use crate::space::SolidSet;
 use crate::space::{Feature, SolidKind};
@@ -105,6 +108,10 @@ pub struct World {
     marks: Vec<(P2, P2)>,
     /// Testing only: compare every look with its reference.
     look_check: Option<Arc<LookCheck>>,
+    /// The obstacle vertices (deduplicated) for the solid count they were collected at.
+    vertex_cache: Option<(usize, Vec<P2>)>,
+    /// What the strategy recorded for the run file (its own data, e.g. rao-map's map).
+    record: serde_json::Map<String, serde_json::Value>,
 }
 
 impl World {
@@ -148,6 +155,8 @@ impl World {
             vision_range: f64::INFINITY,
             marks: vec![],
             look_check: opts.look_check,
+            vertex_cache: None,
+            record: serde_json::Map::new(),
         };
         w.reached = w.on_target(w.pos);
         // The start may be on a boundary.
@@ -239,6 +248,14 @@ impl World {
     }
     pub fn touching(&self) -> Touching {
         self.touching
+    }
+    /// What the strategy recorded (written to the run file as `strategy_record`).
+    pub fn record(&self) -> &serde_json::Map<String, serde_json::Value> {
+        &self.record
+    }
+    /// Record a value of the strategy's own under `key` (it learns nothing by it).
+    pub fn set_record(&mut self, key: &str, value: serde_json::Value) {
+        self.record.insert(key.to_string(), value);
     }
 
     fn on_target(&self, x: P2) -> bool {

@@ -1,0 +1,143 @@
+//! §9's vision of vertices: which obstacle vertices the robot sees from where it stands, and the
+//! nearest visible one in each of the twelve cones [πi/6, π(i+1)/6) (the percept of the random
+//! walk of Theorem 9.3 and the edges of the graph G(S) of Lemma 9.2).
+//!
+//! *Visible* (§9: "the nearest visible vertex"): a vertex v is visible from x when the open
+//! segment x→v misses every obstacle interior, which is exactly when a straight motion x→v is
+//! not blocked before v ([`World::first_block`], the kernel's squeeze entry: grazing a corner,
+//! running along an edge and squeezing through a point where obstacles touch are all free; a
+//! segment wall is crossed by nothing). **Choice:** under `touching: "sealed"` the motion rule
+//! of the scene is used instead (a pinch or a shared edge blocks), so that every vertex the
+//! percept offers is one a straight motion reaches: the robot's percept passes the way it came
+//! (the sealed rule's history), the offline graph passes none. Under `squeeze` (the paper's
+//! model) the two coincide with line of sight.
+//!
+//! Exactness: the cone of each direction is [`cone12`] (exact); the nearest vertex of a cone is
+//! chosen with [`cmp_dist`] (exact), ties (two vertices at exactly the same distance in one
+//! cone) going to the lexicographically smaller point (x, then y), a choice the paper leaves
+//! open. Vertices shared by touching obstacles count once.
+
+use super::World;
+use crate::geom::{cmp_dist, cone12, P2};
+use crate::scene::Target;
+use crate::space::SolidKind;
+use std::cmp::Ordering;
+
+/// The twelve cones: the nearest visible vertex in each, if any.
+pub type Cones = [Option<P2>; 12];
+
+impl World {
+    /// Every obstacle vertex (segment end points included, the bounds' corners not),
+    /// deduplicated, in a fixed order (by x, then y). Recomputed when an adversary has
+    /// committed obstacles since the last call.
+    pub(super) fn obstacle_vertices(&mut self) -> &[P2] {
+        let n = self.set.len();
+        if self.vertex_cache.as_ref().map_or(true, |c| c.0 != n) {
+            let mut vs: Vec<P2> = vec![];
+            for i in 0..n {
+                let s = self.set.get(i);
+                if s.kind != SolidKind::Outside {
+                    vs.extend_from_slice(&s.verts);
+                }
+            }
+            vs.sort_by(lex);
+            vs.dedup();
+            self.vertex_cache = Some((n, vs));
+        }
+        &self.vertex_cache.as_ref().unwrap().1
+    }
+
+    /// Does a straight motion from x to y meet nothing before y (the rule in the module doc)?
+    /// `prev`: where the robot came from (the sealed rule's history), or `None`.
+    fn straight_free(&mut self, x: P2, y: P2, prev: Option<P2>) -> bool {
+        if x == y {
+            return true;
+        }
+        // The segment-side memory of the world's contact is the robot's own; for another
+        // viewpoint there is none.
+        let keep = self.contact;
+        if x != self.pos {
+            self.contact = self.find_contact_at(x);
+        }
+        let free = self.first_block(x, y, prev, self.touching).is_none();
+        self.contact = keep;
+        free
+    }
+
+    /// The obstacle vertices visible from x (other than x itself), nearest first (ties: by x,
+    /// then y). `prev` as in [`World::straight_free`].
+    pub(super) fn visible_vertices_from(&mut self, x: P2, prev: Option<P2>) -> Vec<P2> {
+        let mut cand: Vec<P2> = self.obstacle_vertices().iter().copied().filter(|&v| v != x).collect();
+        cand.sort_by(|a, b| cmp_dist(x, *a, *b).then_with(|| lex(a, b)));
+        cand.into_iter().filter(|&v| self.straight_free(x, v, prev)).collect()
+    }
+
+    /// The nearest visible vertex in each cone about x among the obstacle vertices and
+    /// `extra` points (the graph adds s and t as nodes). Candidates are scanned nearest first,
+    /// so a cone is settled by its first visible candidate and later candidates in a settled
+    /// cone cost no visibility test.
+    pub(super) fn cones_from(&mut self, x: P2, prev: Option<P2>, extra: &[P2]) -> Cones {
+        let mut cand: Vec<P2> = self.obstacle_vertices().to_vec();
+        cand.extend_from_slice(extra);
+        cand.retain(|&v| v != x);
+        cand.sort_by(|a, b| cmp_dist(x, *a, *b).then_with(|| lex(a, b)));
+        cand.dedup();
+        let mut cones: Cones = [None; 12];
+        let mut open = 12;
+        for v in cand {
+            if open == 0 {
+                break;
+            }
+            let c = cone12(x, v).expect("v != x");
+            if cones[c].is_none() && self.straight_free(x, v, prev) {
+                cones[c] = Some(v);
+                open -= 1;
+            }
+        }
+        cones
+    }
+
+    /// §9's percept at the robot's position: the nearest visible vertex in each cone, and
+    /// whether the (point) target is visible.
+    pub fn cones_here(&mut self) -> (Cones, bool) {
+        let (x, prev) = (self.pos, self.prev_point());
+        let cones = self.cones_from(x, prev, &[]);
+        (cones, self.target_visible(x, prev))
+    }
+
+    /// Every obstacle vertex visible from the robot's position, nearest first, and whether the
+    /// (point) target is visible.
+    pub fn vertices_here(&mut self) -> (Vec<P2>, bool) {
+        let (x, prev) = (self.pos, self.prev_point());
+        let vs = self.visible_vertices_from(x, prev);
+        (vs, self.target_visible(x, prev))
+    }
+
+    fn target_visible(&mut self, x: P2, prev: Option<P2>) -> bool {
+        match (&self.target, self.target2) {
+            (Target::Point(_), Some(t)) => self.straight_free(x, t, prev),
+            _ => false,
+        }
+    }
+
+    /// G(S)'s out-neighbours of x (Lemma 9.2): the nearest visible node in each cone, the
+    /// nodes being the obstacle vertices and `extra`. No history (the offline graph).
+    pub fn cone_neighbours(&mut self, x: P2, extra: &[P2]) -> Cones {
+        self.cones_from(x, None, extra)
+    }
+
+    /// The obstacle vertices, deduplicated, by x then y (the nodes of G(S)).
+    pub fn vertices(&mut self) -> Vec<P2> {
+        self.obstacle_vertices().to_vec()
+    }
+
+    /// Is y visible from x (the rule of the module doc, no history)? For the offline graph and
+    /// tests; strategies never hold a `World`.
+    pub fn visible(&mut self, x: P2, y: P2) -> bool {
+        self.straight_free(x, y, None)
+    }
+}
+
+fn lex(a: &P2, b: &P2) -> Ordering {
+    a.x.partial_cmp(&b.x).unwrap().then(a.y.partial_cmp(&b.y).unwrap())
+}
