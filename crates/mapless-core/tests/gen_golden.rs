@@ -38,6 +38,7 @@ fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
         ("staircase", json!({"target": "point", "step": 2.0})),
         ("lopsided", json!({"ratio": 3.0})),
         ("long-thin", json!({"count": 5.0})),
+        ("random-polygons", json!({"vertices_max": 20, "spikiness": 0.2, "density": 0.4})),
     ] {
         out.push((fam.to_string(), 50.0, 3, p(params)));
     }
@@ -118,6 +119,13 @@ const PINNED: &[(&str, u64)] = &[
     (r#"long-thin n=37.5 seed=7 {}"#, 0xeff4380cd4f54a16),
     (r#"long-thin n=100 seed=0 {}"#, 0xa3b2a62071277c2e),
     (r#"long-thin n=100 seed=7 {}"#, 0x5676a20247c6561b),
+    (r#"random-polygons n=10 seed=0 {}"#, 0x13859869baf2d439),
+    (r#"random-polygons n=10 seed=7 {}"#, 0x9625b856893ce844),
+    (r#"random-polygons n=37.5 seed=0 {}"#, 0x15047d74663fd434),
+    (r#"random-polygons n=37.5 seed=7 {}"#, 0x947b12fcfa0b2617),
+    (r#"random-polygons n=100 seed=0 {}"#, 0x88035a8a090743c7),
+    (r#"random-polygons n=100 seed=7 {}"#, 0x104ca0017d86ffa1),
+  left: "random-polygons n=10 seed=0 {}"
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
@@ -127,6 +135,7 @@ const PINNED: &[(&str, u64)] = &[
     (r#"staircase n=50 seed=3 {"target":"point","step":2.0}"#, 0x665a1e01d56c21d3),
     (r#"lopsided n=50 seed=3 {"ratio":3.0}"#, 0x5d06ad7c7901a631),
     (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
+    (r#"random-polygons n=50 seed=3 {"vertices_max":20,"spikiness":0.2,"density":0.4}"#, 0xcd6d09f1f1dd7c14),
     (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
     (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
     (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),

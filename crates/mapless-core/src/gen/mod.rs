@@ -13,6 +13,7 @@ mod bricks;
 mod long_thin;
 mod lopsided;
 mod place;
+mod random_polygons;
 mod random_rects;
 mod rects_point;
 mod rects_room;
@@ -40,6 +41,7 @@ pub fn families() -> Vec<FamilyInfo> {
         staircase::info(),
         lopsided::info(),
         long_thin::info(),
+        random_polygons::info(),
     ]
 }
 

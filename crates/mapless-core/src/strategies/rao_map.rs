@@ -1,0 +1,209 @@
+//! `rao-map`: the map-building robot of Rao et al., as §9 of Blum, Raghavan & Schieber
+//! describes it (after Theorem 9.1): it "explores a maze by building a map of the scene,
+//! proceeding at each step to that unexplored vertex of the maze nearest to the vertices that
+//! have already been visited"; the paper states a ratio of at most 2|V|.
+//!
+//! The map is the visibility graph seen so far: at each visited vertex the robot sees every
+//! visible obstacle vertex ([`crate::robot::Robot::visible_vertices`]) and records an edge to
+//! each. It walks only on shortest paths of its own map (Dijkstra over the recorded edges) and
+//! stops at t. It records the map it built in the run file (`strategy_record.map`: `nodes`,
+//! `edges` as node index pairs, `visited` in visiting order) for the viewer.
+//!
+//! Choices, where the description leaves them open:
+//! - "nearest to the visited vertices" is the Euclidean length of the shortest recorded edge
+//!   from a visited vertex (the Prim order); ties go to the one nearer the robot in its map,
+//!   then to the lexicographically smaller point (x, then y).
+//! - As soon as t is visible from a visited vertex, t is in the map and the robot walks the
+//!   map's shortest path to it.
+//! - When every vertex of the map is visited and t was never seen, t is not reachable from s
+//!   (every vertex reachable from s is visible from some vertex on the way): `unreachable`.
+//! - Visibility edges are walked both ways (line of sight is symmetric under `squeeze`).
+
+use crate::geom::P2;
+use crate::motion::Stop;
+use crate::params::Params;
+use crate::precondition::Precondition;
+use crate::robot::Robot;
+use crate::sensor::SensorKind;
+use crate::strategies::{no_theorem, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
+use rand_chacha::ChaCha8Rng;
+use serde_json::json;
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap};
+
+/// The paper's bound for Rao et al.'s robot: ratio ≤ 2|V|.
+pub const RATIO_PER_VERTEX: f64 = 2.0;
+
+pub struct RaoMap;
+
+pub fn info() -> StrategyInfo {
+    StrategyInfo {
+        name: "rao-map",
+        summary: "Rao et al.'s map builder: visit the unexplored vertex nearest the visited ones, walking shortest paths in its own visibility map",
+        citation: "§9 (after Theorem 9.1: Rao et al. [28]); ratio ≤ 2|V|",
+        sensors: &[SensorKind::Vision],
+        params: vec![],
+        // The bound is in |V|, not n: RATIO_PER_VERTEX, used by the §9 bench.
+        theorem: no_theorem,
+        build: |_: &Params| Box::new(RaoMap),
+        preconditions: &[Precondition::PointTarget],
+    }
+}
+
+/// The robot's own map: the vertices it has seen and the visibility edges it recorded.
+#[derive(Default)]
+struct Map {
+    nodes: Vec<P2>,
+    id: HashMap<(u64, u64), usize>,
+    adj: Vec<Vec<usize>>,
+    visited: Vec<bool>,
+    order: Vec<usize>,
+}
+
+impl Map {
+    fn node(&mut self, p: P2) -> usize {
+        let key = (p.x.to_bits(), p.y.to_bits());
+        if let Some(&i) = self.id.get(&key) {
+            return i;
+        }
+        self.nodes.push(p);
+        self.adj.push(vec![]);
+        self.visited.push(false);
+        self.id.insert(key, self.nodes.len() - 1);
+        self.nodes.len() - 1
+    }
+    fn edge(&mut self, a: usize, b: usize) {
+        if a != b && !self.adj[a].contains(&b) {
+            self.adj[a].push(b);
+            self.adj[b].push(a);
+        }
+    }
+    /// Shortest map distances and predecessors from `a`.
+    fn dijkstra(&self, a: usize) -> (Vec<f64>, Vec<usize>) {
+        let n = self.nodes.len();
+        let (mut dist, mut pred) = (vec![f64::INFINITY; n], vec![usize::MAX; n]);
+        let mut heap = BinaryHeap::new();
+        dist[a] = 0.0;
+        heap.push(Item(0.0, a));
+        while let Some(Item(d, u)) = heap.pop() {
+            if d > dist[u] {
+                continue;
+            }
+            for &v in &self.adj[u] {
+                let nd = d + self.nodes[u].dist(self.nodes[v]);
+                if nd < dist[v] {
+                    dist[v] = nd;
+                    pred[v] = u;
+                    heap.push(Item(nd, v));
+                }
+            }
+        }
+        (dist, pred)
+    }
+    fn to_value(&self) -> serde_json::Value {
+        let mut edges = vec![];
+        for (a, vs) in self.adj.iter().enumerate() {
+            edges.extend(vs.iter().filter(|&&b| a < b).map(|&b| [a, b]));
+        }
+        json!({
+            "nodes": self.nodes.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>(),
+            "edges": edges,
+            "visited": self.order,
+        })
+    }
+}
+
+/// Walk the map's shortest path from `from` to `to` (`pred` from `from`'s Dijkstra).
+fn walk(robot: &mut Robot, map: &Map, pred: &[usize], from: usize, to: usize) -> Result<(), Outcome> {
+    let mut path = vec![to];
+    while *path.last().unwrap() != from {
+        path.push(pred[*path.last().unwrap()]);
+    }
+    for &k in path.iter().rev().skip(1) {
+        match robot.move_to(map.nodes[k]) {
+            Stop::Arrived => {}
+            Stop::Target => return Err(Outcome::Reached),
+            Stop::Budget => return Err(Outcome::Budget("distance or motion budget exhausted".into())),
+            Stop::Contact(c) => {
+                return Err(Outcome::Failed(format!("blocked at {:?} on a map edge believed free", c.point)))
+            }
+            other => return Err(Outcome::Failed(format!("unexpected stop {other:?}"))),
+        }
+    }
+    Ok(())
+}
+
+impl Strategy for RaoMap {
+    fn navigate(&mut self, robot: &mut Robot, _rng: &mut ChaCha8Rng) -> Outcome {
+        let t = robot.target_point().expect("precondition: a point target");
+        let mut map = Map::default();
+        let mut cur = map.node(robot.position());
+        // best[w]: the shortest recorded edge from a visited vertex to w (Prim's key).
+        let mut best: Vec<f64> = vec![];
+        let outcome = loop {
+            if robot.reached() {
+                break Outcome::Reached;
+            }
+            map.visited[cur] = true;
+            map.order.push(cur);
+            let view = robot.visible_vertices();
+            let here = map.nodes[cur];
+            for &v in &view.vertices {
+                let k = map.node(v);
+                map.edge(cur, k);
+            }
+            if view.target_visible {
+                let k = map.node(t);
+                map.edge(cur, k);
+            }
+            best.resize(map.nodes.len(), f64::INFINITY);
+            for &k in &map.adj[cur] {
+                best[k] = best[k].min(here.dist(map.nodes[k]));
+            }
+            let (dist, pred) = map.dijkstra(cur);
+            if let Some(&tk) = map.id.get(&(t.x.to_bits(), t.y.to_bits())) {
+                if dist[tk].is_finite() {
+                    break match walk(robot, &map, &pred, cur, tk) {
+                        Ok(()) | Err(Outcome::Reached) => Outcome::Reached,
+                        Err(o) => o,
+                    };
+                }
+            }
+            let next = (0..map.nodes.len()).filter(|&k| !map.visited[k]).min_by(|&a, &b| {
+                best[a]
+                    .partial_cmp(&best[b])
+                    .unwrap()
+                    .then(dist[a].partial_cmp(&dist[b]).unwrap())
+                    .then(map.nodes[a].x.partial_cmp(&map.nodes[b].x).unwrap())
+                    .then(map.nodes[a].y.partial_cmp(&map.nodes[b].y).unwrap())
+            });
+            let Some(w) = next else {
+                break Outcome::Unreachable(format!(
+                    "visited all {} vertices reachable in its map; the target was never visible",
+                    map.order.len() - 1
+                ));
+            };
+            if let Err(o) = walk(robot, &map, &pred, cur, w) {
+                break o;
+            }
+            cur = w;
+        };
+        robot.record("map", map.to_value());
+        outcome
+    }
+}
+
+#[derive(PartialEq)]
+struct Item(f64, usize);
+impl Eq for Item {}
+impl PartialOrd for Item {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Item {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.partial_cmp(&self.0).unwrap().then(o.1.cmp(&self.1))
+    }
+}
