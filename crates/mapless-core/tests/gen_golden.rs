@@ -125,7 +125,6 @@ const PINNED: &[(&str, u64)] = &[
     (r#"random-polygons n=37.5 seed=7 {}"#, 0x947b12fcfa0b2617),
     (r#"random-polygons n=100 seed=0 {}"#, 0x88035a8a090743c7),
     (r#"random-polygons n=100 seed=7 {}"#, 0x104ca0017d86ffa1),
-  left: "random-polygons n=10 seed=0 {}"
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
