@@ -8,7 +8,7 @@
 
 from . import errors
 from ._core import __version__
-from .api import adversaries, check, families, generate, optimum, run, run_adversary, strategies
+from .api import adversaries, check, cone_graph, families, generate, optimum, run, run_adversary, strategies
 from .errors import BudgetExhausted, ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
@@ -21,6 +21,7 @@ __all__ = [
     "run_adversary",
     "adversaries",
     "optimum",
+    "cone_graph",
     "check",
     "strategies",
     "families",

@@ -27,6 +27,11 @@ def check(scene_json: str, strategy: str) -> List[Dict[str, Any]]:
     """The strategy's declared preconditions on the scene: ``name``, ``severity`` (refuse/assume),
     ``holds``, ``detail``."""
 
+def cone_graph(scene_json: str) -> Dict[str, Any]:
+    """G(S), §9's twelve-cone graph with s and t as nodes: ``format`` (mapless/cone-graph@1),
+    ``nodes``, directed ``edges`` ({from, to, cone, length}), ``vertices`` (|V|), ``s``, ``t``,
+    ``l_st`` (the graph distance from s to t, None without a path)."""
+    ...
 def optimum(scene_json: str) -> Dict[str, Any]:
     """d(S): ``optimum``, ``optimum_kind`` (exact/bounds/unreachable), ``optimum_lower``,
     ``optimum_upper`` and ``path`` (list of [x, y]). Raises UnsupportedError for 3-D scenes."""

@@ -142,6 +142,18 @@ def optimum(scene: SceneLike) -> Dict[str, Any]:
     return _core.optimum(as_scene(scene).to_json(indent=None))
 
 
+def cone_graph(scene: SceneLike) -> Dict[str, Any]:
+    """G(S), the twelve-cone graph of §9 (Lemma 9.2): each obstacle vertex (and s and t) is
+    joined to the nearest visible node in each cone [πi/6, π(i+1)/6).
+
+    Returns ``{"format": "mapless/cone-graph@1", "nodes", "edges", "vertices", "s", "t",
+    "l_st"}``: ``edges`` are directed (``from``'s choice in ``cone``, with its ``length``);
+    ``vertices`` is |V|; ``l_st`` is the shortest-path length from s to t in G(S) (None when
+    there is none), to compare with :func:`optimum`'s d(S) (Lemma 9.2: ℓ_st ≤ 2.1·d_st).
+    """
+    return _core.cone_graph(as_scene(scene).to_json(indent=None))
+
+
 def check(scene: SceneLike, strategy: str) -> List[Dict[str, Any]]:
     """Which of the strategy's declared preconditions hold on the scene: a list of dicts with
     ``name``, ``severity`` (``refuse``: :func:`run` raises UnsupportedError; ``assume``: the run

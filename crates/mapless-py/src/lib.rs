@@ -80,6 +80,17 @@ fn optimum(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
     })
 }
 
+/// G(S), §9's twelve-cone graph (Lemma 9.2), with s and t as nodes: `mapless/cone-graph@1`
+/// (`nodes`, directed `edges` {from, to, cone, length}, `vertices` = |V|, `s`, `t`, `l_st`).
+#[pyfunction]
+fn cone_graph(py: Python<'_>, scene_json: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
+        let scene = parse_scene(py, scene_json)?;
+        let g = py.allow_threads(|| mapless_core::cone_graph::ConeGraph::build(&scene)).map_err(errors::err(py))?;
+        convert::to_py(py, &g.to_value())
+    })
+}
+
 /// Run one strategy on one scene; return the `mapless/run@1` result as a dict whose `trace`
 /// is an (N, 2) float64 numpy array. With `optimum` (the default), d(S) is computed and
 /// attached (`optimum`, `optimum_kind`, bounds, `ratio`, `spl`); on a scene whose optimum the
@@ -195,6 +206,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(validate, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(optimum, m)?)?;
+    m.add_function(wrap_pyfunction!(cone_graph, m)?)?;
     m.add_function(wrap_pyfunction!(check, m)?)?;
     m.add_function(wrap_pyfunction!(strategies, m)?)?;
     m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;

@@ -64,6 +64,7 @@ COMMAND_MODULES: List[str] = [
     "mapless.cli.adversary",    # adversary
     "mapless.cli.animate",      # animate
     "mapless.cli.view",         # view
+    "mapless.cli.cone_graph",   # cone-graph (§9)
 ]
 
 
