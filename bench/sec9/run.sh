@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# §9's evidence (issue 14), one command: bench/sec9/run.sh [LEMMA_SCENES] [WALK_SCENES_PER_N] [SEEDS]
+# Lemma 9.2 on LEMMA_SCENES seeded scenes (default 2000), Theorem 9.3 / 2|V| / bug2 on
+# random-polygons (WALK_SCENES_PER_N scenes at each of n = 8..128, default 6; SEEDS cone-walk
+# seeds per scene, default 50), every trace validated; then the plot. Output in out/sec9/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/../.."
+mkdir -p out/sec9
+cargo build -q --release -p mapless-core --example sec9_evidence
+target/release/examples/sec9_evidence lemma "${1:-2000}" out/sec9/lemma.json
+target/release/examples/sec9_evidence walk "${2:-6}" "${3:-50}" out/sec9/walk.json | tail -1
+.venv/bin/python bench/sec9/plot.py out/sec9/walk.json out/sec9/ratio_vs_vertices.png
