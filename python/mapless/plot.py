@@ -79,6 +79,19 @@ def plot_scene(
         xs = [float(p[0]) for p in optimum_path]
         ys = [float(p[1]) for p in optimum_path]
         handles += ax.plot(xs, ys, color="#2ca02c", lw=1.5, ls=":", label="shortest path (d(S))", zorder=3)
+    smap = ((run.get("strategy_record") or {}).get("map") if run is not None else None) or None
+    if smap and smap.get("nodes"):
+        # The map the strategy built (rao-map, §9): its visibility edges and visited vertices.
+        nodes = smap["nodes"]
+        for k, (a, c) in enumerate(smap.get("edges") or []):
+            h = ax.plot([nodes[a][0], nodes[c][0]], [nodes[a][1], nodes[c][1]], color="#c5b0d5", lw=0.6, zorder=3,
+                        label=f"the strategy's map ({len(smap['edges'])} edges)" if k == 0 else None)
+            if k == 0:
+                handles += h
+        vis = [nodes[i] for i in smap.get("visited") or []]
+        if vis:
+            handles += ax.plot([p[0] for p in vis], [p[1] for p in vis], marker=".", ms=5, color="#9467bd", ls="none",
+                               label=f"visited in its map ({len(vis)})", zorder=5)
     if run is not None and len(run.trace):
         label = f"{run.strategy}/{run.sensor}: walked {run.walked:.4g} (arrows: direction)"
         handles += ax.plot(run.trace[:, 0], run.trace[:, 1], color="#1f77b4", lw=1.6, label=label, zorder=4)
