@@ -23,8 +23,6 @@ use crate::scene::{Scene, Target};
 use crate::sensor::SensorKind;
 use crate::world::World;
 use serde_json::{json, Value};
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 
 /// G(S) with s and t as nodes.
 #[derive(Clone, Debug)]
@@ -81,31 +79,12 @@ impl ConeGraph {
     /// Length of the shortest directed path from node a to node b (Dijkstra), `None` when b
     /// is not reachable in G(S).
     pub fn distance(&self, a: usize, b: usize) -> Option<f64> {
-        let n = self.nodes.len();
-        let mut adj: Vec<Vec<usize>> = vec![vec![]; n];
+        let mut adj: Vec<Vec<usize>> = vec![vec![]; self.nodes.len()];
         for &(i, j, _) in &self.edges {
             adj[i].push(j);
         }
-        let mut dist = vec![f64::INFINITY; n];
-        let mut heap = BinaryHeap::new();
-        dist[a] = 0.0;
-        heap.push(Item(0.0, a));
-        while let Some(Item(d, u)) = heap.pop() {
-            if u == b {
-                return Some(d);
-            }
-            if d > dist[u] {
-                continue;
-            }
-            for &v in &adj[u] {
-                let nd = d + self.nodes[u].dist(self.nodes[v]);
-                if nd < dist[v] {
-                    dist[v] = nd;
-                    heap.push(Item(nd, v));
-                }
-            }
-        }
-        None
+        let d = crate::shortest::dijkstra(&self.nodes, &adj, a, Some(b)).0[b];
+        d.is_finite().then_some(d)
     }
 
     /// ℓ_st: the graph distance from s to t (`None`: no path, or a wall target).
@@ -127,19 +106,5 @@ impl ConeGraph {
             "t": self.t,
             "l_st": self.l_st(),
         })
-    }
-}
-
-#[derive(PartialEq)]
-struct Item(f64, usize);
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.partial_cmp(&self.0).unwrap().then(o.1.cmp(&self.1))
     }
 }

@@ -22,6 +22,7 @@ pub mod robot;
 pub mod run;
 pub mod scene;
 pub mod sensor;
+pub mod shortest;
 pub mod space;
 pub mod strategies;
 pub mod strategy;

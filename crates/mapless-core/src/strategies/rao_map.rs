@@ -29,8 +29,7 @@ use crate::strategies::{no_theorem, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 use serde_json::json;
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 
 /// The paper's bound for Rao et al.'s robot: ratio ≤ 2|V|.
 pub const RATIO_PER_VERTEX: f64 = 2.0;
@@ -81,25 +80,7 @@ impl Map {
     }
     /// Shortest map distances and predecessors from `a`.
     fn dijkstra(&self, a: usize) -> (Vec<f64>, Vec<usize>) {
-        let n = self.nodes.len();
-        let (mut dist, mut pred) = (vec![f64::INFINITY; n], vec![usize::MAX; n]);
-        let mut heap = BinaryHeap::new();
-        dist[a] = 0.0;
-        heap.push(Item(0.0, a));
-        while let Some(Item(d, u)) = heap.pop() {
-            if d > dist[u] {
-                continue;
-            }
-            for &v in &self.adj[u] {
-                let nd = d + self.nodes[u].dist(self.nodes[v]);
-                if nd < dist[v] {
-                    dist[v] = nd;
-                    pred[v] = u;
-                    heap.push(Item(nd, v));
-                }
-            }
-        }
-        (dist, pred)
+        crate::shortest::dijkstra(&self.nodes, &self.adj, a, None)
     }
     fn to_value(&self) -> serde_json::Value {
         let mut edges = vec![];
@@ -191,19 +172,5 @@ impl Strategy for RaoMap {
         };
         robot.record("map", map.to_value());
         outcome
-    }
-}
-
-#[derive(PartialEq)]
-struct Item(f64, usize);
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.partial_cmp(&self.0).unwrap().then(o.1.cmp(&self.1))
     }
 }
