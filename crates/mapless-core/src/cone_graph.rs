@@ -14,7 +14,12 @@
 //!   (Chandra et al.'s 2mℓ bound, quoted in Theorem 9.3's proof, is for the walk on an
 //!   undirected graph along every incident edge; the robot's walk is the directed one.)
 //! - Visibility is the world's (`world/cones.rs`): the same function gives the robot's percept
-//!   and this graph.
+//!   and this graph. Under `touching: "sealed"` the graph's edges are straight motions with no
+//!   history, so a path of G(S) may arrive at a pinch along one edge and leave along another
+//!   that the sealed rule forbids after that arrival: there G(S) is a relaxation and ℓ_st may be
+//!   shorter than d_st (e.g. two squares touching at a corner, s and t on their far edges).
+//!   The robot's percept has the history and never offers such a step. Lemma 9.2 is measured in
+//!   the paper's model, `squeeze`.
 
 use crate::error::{Error, Result};
 use crate::geom::P2;

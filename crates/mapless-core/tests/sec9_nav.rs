@@ -15,8 +15,8 @@ fn random_polygons(n: f64, seed: u64) -> Scene {
     generate("random-polygons", n, seed, &Map::new()).unwrap()
 }
 
-/// Lemma 9.2 on one scene: ℓ_st ≤ 2.1·d_st(S) when t is reachable, and ℓ_st ≥ d_st (a path of
-/// G(S) is a free path); no path in G(S) when the optimum says unreachable. Returns ℓ/d.
+/// Lemma 9.2 on one scene: ℓ_st ≤ 2.1·d_st(S) when t is reachable, and under squeeze ℓ_st ≥ d_st
+/// (a path of G(S) is a free path); no path in G(S) when the optimum says unreachable. Returns ℓ/d.
 fn lemma(s: &Scene) -> Option<f64> {
     let g = ConeGraph::build(s).unwrap();
     assert!(g.edges.len() <= 12 * g.nodes.len(), "{}: more than 12 edges per node", s.name);
@@ -31,7 +31,11 @@ fn lemma(s: &Scene) -> Option<f64> {
                 return None;
             }
             assert!(l <= 2.1 * d, "{}: Lemma 9.2 broken: ℓ = {l}, d = {d}, ℓ/d = {}", s.name, l / d);
-            assert!(l >= d * (1.0 - 1e-12), "{}: ℓ = {l} shorter than d = {d}", s.name);
+            // Under squeeze a path of G(S) is a free path. Under sealed the offline graph has no
+            // history, so a path may pass through a pinch from one edge to the next (cone_graph.rs).
+            if s.touching == Touching::Squeeze {
+                assert!(l >= d * (1.0 - 1e-12), "{}: ℓ = {l} shorter than d = {d}", s.name);
+            }
             Some(l / d)
         }
         (k, _) => panic!("{}: optimum kind {k:?}", s.name),
@@ -170,4 +174,44 @@ fn section_9_strategies_refuse_a_wall_target_and_tactile() {
         assert!(run(&p, &RunConfig::new(name, SensorKind::Tactile)).is_err(), "{name}: tactile");
     }
     let _ = json!(null);
+}
+
+/// The lattice point scenes of issue 9 (integer rectangles, ties forced: corners on the lines
+/// of motion, touching columns, targets on edges), in both touching modes: the §9 strategies
+/// reach iff the optimum does (rao-map says `unreachable` otherwise; cone-walk, memoryless,
+/// stops at its budget), traces clean; Lemma 9.2 holds on each.
+#[test]
+fn section_9_on_the_lattice_point_scenes_both_touching_modes() {
+    let (mut runs, mut unreachable) = (0, 0);
+    for seed in 0..400u64 {
+        let (base, tie) = common::lattice::point_scene(seed);
+        for touching in [Touching::Squeeze, Touching::Sealed] {
+            let mut s = base.clone();
+            s.touching = touching;
+            s.name = format!("{} {touching:?} [{tie}]", s.name);
+            let o = optimum(&s).unwrap();
+            let reachable = o.kind == OptimumKind::Exact;
+            unreachable += !reachable as usize;
+            lemma(&s);
+            let r = run(&s, &RunConfig::new("rao-map", SensorKind::Vision)).unwrap();
+            check_run(&s, &r, reachable);
+            if !reachable {
+                assert!(r.reason.starts_with("unreachable"), "{}: {}", s.name, r.reason);
+            }
+            for k in 0..3 {
+                let mut cfg = RunConfig::new("cone-walk", SensorKind::Vision);
+                cfg.seed = k;
+                cfg.budget = Some(Budget { max_distance: 1e5, max_motions: 20_000 });
+                let r = run(&s, &cfg).unwrap();
+                check_run(&s, &r, reachable);
+                if !reachable {
+                    let sealed_in = r.reason.starts_with("unreachable: nothing visible") && r.trace.len() == 1;
+                    assert!(r.reason.starts_with("budget") || sealed_in, "{}: {}", s.name, r.reason);
+                }
+                runs += 1;
+            }
+        }
+    }
+    println!("lattice: {runs} cone-walk runs, {unreachable} unreachable scenes");
+    assert!(unreachable > 0, "no unreachable scene tested");
 }

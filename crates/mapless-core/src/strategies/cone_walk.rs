@@ -14,7 +14,11 @@
 //! to t as soon as t is visible (t is then the nearest visible *target*, a shortcut the
 //! lemma's graph with t as a node only shortens). A memoryless robot cannot prove that t is
 //! unreachable: when it is, the walk ends when the world's budget runs out (`budget: …`),
-//! never with a claim. No vertex visible and t not visible (nothing to walk to): `failed`.
+//! never with a claim, except in one case: nothing visible from where it stands (no vertex,
+//! not t). Then the free region around the robot shows no window (a window of a visibility
+//! region ends at an obstacle vertex), so the robot sees the whole region, and t is not in it:
+//! `unreachable`. (This happens when the start is sealed in, e.g. on an edge two obstacles
+//! share under `sealed`.)
 
 use crate::params::Params;
 use crate::robot::Robot;
@@ -75,7 +79,11 @@ impl Strategy for ConeWalk {
             } else {
                 match choose(&view, rng) {
                     Some(v) => (v, "a visible vertex"),
-                    None => return Outcome::Failed("no vertex and no target visible from here".into()),
+                    None => {
+                        return Outcome::Unreachable(
+                            "nothing visible from here (no vertex, not the target): the target is not in the robot's free region".into(),
+                        )
+                    }
                 }
             };
             match robot.move_to(goal) {
