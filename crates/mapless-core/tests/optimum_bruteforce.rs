@@ -331,3 +331,37 @@ fn sealed_and_wall_targets_are_consistent_on_random_scenes() {
     }
     assert!(n >= 300, "{n}");
 }
+
+/// §9's non-convex polygons (many reflex vertices, which a shortest path never bends at): the
+/// optimum against the brute force on `random-polygons` scenes (coordinates on the 1/64 grid,
+/// scaled by 64 to integers for the brute force).
+#[test]
+fn agrees_with_brute_force_on_random_polygon_scenes() {
+    use mapless_core::scene::Shape;
+    let mut detours = 0;
+    for seed in 0..40u64 {
+        let n = [8.0, 12.0, 16.0][seed as usize % 3];
+        let scene = mapless_core::gen::generate("random-polygons", n, seed, &serde_json::Map::new()).unwrap();
+        let k = |x: f64| {
+            let v = x * 64.0;
+            assert_eq!(v, v.round(), "off the 1/64 grid");
+            v as I
+        };
+        let shapes: Vec<Sh> = scene
+            .obstacles
+            .iter()
+            .map(|o| match &o.shape {
+                Shape::Polygon { vertices, .. } => Sh::Poly(vertices.iter().map(|p| (k(p.x), k(p.y))).collect()),
+                other => panic!("{other:?}"),
+            })
+            .collect();
+        let s = (k(scene.start[0]), k(scene.start[1]));
+        let t = (k(n), 0);
+        let want = brute(&shapes, s, t).map(|d| d / 64.0).expect("squeeze: reachable");
+        let got = optimum(&scene).unwrap();
+        assert_eq!(got.kind, OptimumKind::Exact, "{}", scene.name);
+        assert!((got.length - want).abs() <= 1e-9 * want, "{}: brute {want}, optimum {}", scene.name, got.length);
+        detours += (want > n + 1e-9) as usize;
+    }
+    assert!(detours >= 20, "too few scenes where the polygons matter: {detours}");
+}
