@@ -320,3 +320,38 @@ fn nonconvex_follow_goes_round_the_pocket_and_back() {
     assert!((w.walked() - 26.0).abs() < 1e-9, "walked {}", w.walked());
     clean(&s, &w);
 }
+
+/// The percept's candidates come from the vision look (the solids visible from the point); the
+/// reference tries every vertex. Both give the same twelve cones from every vertex, s and t, on
+/// the property scenes (rects, convex and L/U polygons, segments, bounds, touching, both
+/// touching modes) and on random-polygons.
+#[test]
+fn cone_candidates_from_the_look_equal_the_all_vertex_reference() {
+    let mut points = 0;
+    for seed in 0..80u64 {
+        let mut scenes = vec![common::scenes::random_scene(seed)];
+        scenes.push(gen::generate("random-polygons", 12.0, seed, &serde_json::Map::new()).unwrap());
+        let (lat, _) = common::lattice::point_scene(seed);
+        scenes.push(lat);
+        for mut s in scenes {
+            if seed % 2 == 1 {
+                s.touching = Touching::Sealed;
+            }
+            let mut w = world(&s, SensorKind::Tactile);
+            let mut xs = w.vertices();
+            let t = match &s.target {
+                Target::Point(t) => p2(t[0], t[1]),
+                _ => unreachable!(),
+            };
+            let extra = [s.start2(), t];
+            xs.extend(extra);
+            for x in xs {
+                let a = w.cone_neighbours(x, &extra);
+                let b = w.cone_neighbours_reference(x, &extra);
+                assert_eq!(a, b, "{} from {x:?}", s.name);
+                points += 1;
+            }
+        }
+    }
+    assert!(points > 5000, "{points}");
+}

@@ -47,41 +47,63 @@ impl World {
         &self.vertex_cache.as_ref().unwrap().1
     }
 
-    /// Does a straight motion from x to y meet nothing before y (the rule in the module doc)?
-    /// `prev`: where the robot came from (the sealed rule's history), or `None`.
-    fn straight_free(&mut self, x: P2, y: P2, prev: Option<P2>) -> bool {
-        if x == y {
-            return true;
-        }
-        // The segment-side memory of the world's contact is the robot's own; for another
-        // viewpoint there is none.
+    /// Run `f` with x as the viewpoint: the world's contact is the robot's own (a segment
+    /// wall's side memory), so for another point it is the contact found at that point.
+    fn from_viewpoint<R>(&mut self, x: P2, f: impl FnOnce(&mut World) -> R) -> R {
         let keep = self.contact;
         if x != self.pos {
             self.contact = self.find_contact_at(x);
         }
-        let free = self.first_block(x, y, prev, self.touching).is_none();
+        let r = f(self);
         self.contact = keep;
-        free
+        r
+    }
+
+    /// Does a straight motion from x to y meet nothing before y (the rule in the module doc)?
+    /// `prev`: where the robot came from (the sealed rule's history), or `None`.
+    fn straight_free(&mut self, x: P2, y: P2, prev: Option<P2>) -> bool {
+        x == y || self.from_viewpoint(x, |w| w.first_block(x, y, prev, w.touching).is_none())
+    }
+
+    /// The vertices that may be visible from x, other than x, nearest first (ties: by x, then
+    /// y): those of the solids the vision look finds visible from x (a visible vertex is a
+    /// probe point of its solid, so its solid is among them; the look's pruning is checked
+    /// against its reference by tests/world_look_diff.rs), or with `all` every vertex (the
+    /// reference, for the tests).
+    fn candidates(&mut self, x: P2, all: bool, extra: &[P2]) -> Vec<P2> {
+        let mut cand: Vec<P2> = if all {
+            self.obstacle_vertices().to_vec()
+        } else {
+            let solids = self.from_viewpoint(x, |w| w.visible_solids(x, true, true));
+            let mut vs = vec![];
+            for i in solids {
+                let s = self.set.get(i);
+                if s.kind != SolidKind::Outside {
+                    vs.extend_from_slice(&s.verts);
+                }
+            }
+            vs
+        };
+        cand.extend_from_slice(extra);
+        cand.retain(|&v| v != x);
+        cand.sort_by(|a, b| cmp_dist(x, *a, *b).then_with(|| lex(a, b)));
+        cand.dedup();
+        cand
     }
 
     /// The obstacle vertices visible from x (other than x itself), nearest first (ties: by x,
     /// then y). `prev` as in [`World::straight_free`].
     pub(super) fn visible_vertices_from(&mut self, x: P2, prev: Option<P2>) -> Vec<P2> {
-        let mut cand: Vec<P2> = self.obstacle_vertices().iter().copied().filter(|&v| v != x).collect();
-        cand.sort_by(|a, b| cmp_dist(x, *a, *b).then_with(|| lex(a, b)));
+        let cand = self.candidates(x, false, &[]);
         cand.into_iter().filter(|&v| self.straight_free(x, v, prev)).collect()
     }
 
     /// The nearest visible vertex in each cone about x among the obstacle vertices and
     /// `extra` points (the graph adds s and t as nodes). Candidates are scanned nearest first,
     /// so a cone is settled by its first visible candidate and later candidates in a settled
-    /// cone cost no visibility test.
-    pub(super) fn cones_from(&mut self, x: P2, prev: Option<P2>, extra: &[P2]) -> Cones {
-        let mut cand: Vec<P2> = self.obstacle_vertices().to_vec();
-        cand.extend_from_slice(extra);
-        cand.retain(|&v| v != x);
-        cand.sort_by(|a, b| cmp_dist(x, *a, *b).then_with(|| lex(a, b)));
-        cand.dedup();
+    /// cone cost no visibility test. `all`: every vertex a candidate (the reference).
+    pub(super) fn cones_from(&mut self, x: P2, prev: Option<P2>, extra: &[P2], all: bool) -> Cones {
+        let cand = self.candidates(x, all, extra);
         let mut cones: Cones = [None; 12];
         let mut open = 12;
         for v in cand {
@@ -101,7 +123,7 @@ impl World {
     /// whether the (point) target is visible.
     pub fn cones_here(&mut self) -> (Cones, bool) {
         let (x, prev) = (self.pos, self.prev_point());
-        let cones = self.cones_from(x, prev, &[]);
+        let cones = self.cones_from(x, prev, &[], false);
         (cones, self.target_visible(x, prev))
     }
 
@@ -123,7 +145,14 @@ impl World {
     /// G(S)'s out-neighbours of x (Lemma 9.2): the nearest visible node in each cone, the
     /// nodes being the obstacle vertices and `extra`. No history (the offline graph).
     pub fn cone_neighbours(&mut self, x: P2, extra: &[P2]) -> Cones {
-        self.cones_from(x, None, extra)
+        self.cones_from(x, None, extra, false)
+    }
+
+    /// Testing only: [`World::cone_neighbours`] with every vertex a candidate (no look), the
+    /// reference of the candidate filter.
+    #[doc(hidden)]
+    pub fn cone_neighbours_reference(&mut self, x: P2, extra: &[P2]) -> Cones {
+        self.cones_from(x, None, extra, true)
     }
 
     /// The obstacle vertices, deduplicated, by x then y (the nodes of G(S)).

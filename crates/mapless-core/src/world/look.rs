@@ -29,10 +29,10 @@ impl World {
         if self.sensor != SensorKind::Vision {
             return vec![];
         }
-        let visible = self.visible_solids(all, true);
+        let visible = self.visible_solids(self.pos, all, true);
         if let Some(lc) = self.look_check.clone() {
             let mut a = visible.clone();
-            let mut b = self.visible_solids(all, false);
+            let mut b = self.visible_solids(self.pos, all, false);
             a.sort_unstable();
             b.sort_unstable();
             lc.checks.fetch_add(1, AtomicOrdering::Relaxed);
@@ -52,7 +52,8 @@ impl World {
         out
     }
 
-    /// The solids visible from the robot (unknown ones only unless `all`), without revealing.
+    /// The solids visible from x (the robot's position for a look; §9's vertex vision asks from
+    /// other points too), unknown ones only unless `all`, without revealing.
     /// Candidates nearest first up to the horizon; with `prune`, a candidate is skipped
     /// without ray casts when every probe point of it lies in a direction hidden by occluder
     /// pieces nearer than the candidate (see [`crate::space::occlusion`]): a tall obstacle hides the
@@ -61,11 +62,10 @@ impl World {
     /// (`visible_solids_pruned`). `prune = false` is the former implementation (R-tree order,
     /// horizon only, ray casts for every candidate before it), kept as the reference of the
     /// differential test (see [`super::LookCheck`]).
-    fn visible_solids(&mut self, all: bool, prune: bool) -> Vec<usize> {
+    pub(super) fn visible_solids(&mut self, x: P2, all: bool, prune: bool) -> Vec<usize> {
         if prune {
-            return self.visible_solids_pruned(all);
+            return self.visible_solids_pruned(x, all);
         }
-        let x = self.pos;
         let r = self.vision_range;
         let order: Vec<(usize, f64)> = self
             .set
@@ -99,9 +99,8 @@ impl World {
     /// a whole subtree skipped when every direction towards its box is hidden by the occluder
     /// pieces activated so far (all nearer than the box). A skipped solid never becomes an
     /// occluder or part of the horizon: that only prunes less.
-    fn visible_solids_pruned(&mut self, all: bool) -> Vec<usize> {
+    fn visible_solids_pruned(&mut self, x: P2, all: bool) -> Vec<usize> {
         self.set.ensure_bvh();
-        let x = self.pos;
         let r = self.vision_range;
         let mut horizon = Horizon::default();
         let mut visible = vec![];
