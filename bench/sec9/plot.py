@@ -45,7 +45,7 @@ def main(src: str, out: str) -> None:
     ax.set_yscale("log")
     ax.set_xlabel("|V| (obstacle vertices)")
     ax.set_ylabel("walked / d(S)")
-    ax.set_title("§9 on random-polygons: measured ratio vs |V|")
+    ax.set_title("§9 on %s: measured ratio vs |V|" % rows[0]["scene"].rsplit("-n", 1)[0])
     ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     fig.savefig(out, dpi=120)

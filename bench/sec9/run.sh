@@ -3,6 +3,7 @@
 # Lemma 9.2 on LEMMA_SCENES seeded scenes (default 2000), Theorem 9.3 / 2|V| / bug2 on
 # random-polygons (WALK_SCENES_PER_N scenes at each of n = 8..128, default 6; SEEDS cone-walk
 # seeds per scene, default 50), every trace validated; then the plot. Output in out/sec9/.
+# Another family (e.g. a maze family): target/release/examples/sec9_evidence walk K SEEDS OUT.json FAMILY N,N,...
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 mkdir -p out/sec9

@@ -5,11 +5,11 @@
 //! tests' random scenes: rects, convex and L/U polygons, segments, some bounded): ℓ_st from
 //! G(S) against the exact d_st(S); every ratio, the worst factor and its scene.
 //!
-//! `... -- walk SCENES SEEDS OUT.json`: Theorem 9.3 and the 2|V| bound on `random-polygons`
-//! scenes at n = 8..128 (density 0.25 and 0.5 alternating, seeds 100..): per scene, |V|, d(S), cone-walk's walked distance over SEEDS seeds
+//! `... -- walk SCENES SEEDS OUT.json [FAMILY [N,N,...]]`: Theorem 9.3 and the 2|V| bound on
+//! FAMILY's scenes (default `random-polygons` at n = 8..128, density 0.25 and 0.5 alternating;
+//! seeds 100..; a scene the optimum calls unreachable is skipped and said): per scene, |V|, d(S), cone-walk's walked distance over SEEDS seeds
 //! (mean, max, failures), rao-map's and bug2's (vision) walked distance; every trace checked
-//! by the independent validator (tests/common, its own geometry), every run reaching (the
-//! family is squeeze: every target is reachable, which the optimum confirms per scene).
+//! by the independent validator (tests/common, its own geometry), every run reaching.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use mapless_core::cone_graph::ConeGraph;
@@ -17,7 +17,7 @@ use mapless_core::gen::generate;
 use mapless_core::motion::Budget;
 use mapless_core::optimum::{optimum, OptimumKind};
 use mapless_core::*;
-use serde_json::{json, Map, Value};
+use serde_json::{json, Map};
 use std::time::Instant;
 
 fn clean(s: &Scene, r: &RunResult) -> bool {
@@ -66,18 +66,21 @@ fn lemma(count: u64, out: &str) {
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap()).unwrap();
 }
 
-fn walk(scenes: u64, seeds: u64, out: &str) {
+fn walk(scenes: u64, seeds: u64, out: &str, family: &str, ns: &[f64]) {
     let t0 = Instant::now();
     let mut rows = vec![];
     let mut problems = 0;
-    let ns = [8.0, 16.0, 32.0, 64.0, 128.0];
-    for &n in &ns {
+    for &n in ns {
         for k in 0..scenes {
+            // random-polygons: density 0.25 and 0.5 alternating; another family: its defaults.
             let density = if k % 2 == 0 { 0.25 } else { 0.5 };
-            let params = json!({"density": density}).as_object().unwrap().clone();
-            let s = generate("random-polygons", n, 100 + k, &params).unwrap();
+            let params = if family == "random-polygons" { json!({"density": density}) } else { json!({}) };
+            let s = generate(family, n, 100 + k, params.as_object().unwrap()).unwrap();
             let o = optimum(&s).unwrap();
-            assert_eq!(o.kind, OptimumKind::Exact, "{}: squeeze scenes are reachable", s.name);
+            if o.kind != OptimumKind::Exact {
+                eprintln!("{}: optimum {:?}, skipped", s.name, o.kind);
+                continue;
+            }
             let d = o.length;
             let v = ConeGraph::build(&s).unwrap().vertices;
             // A budget far above Theorem 9.3's expectation (50.4|V|d), so that the mean is not
@@ -119,14 +122,19 @@ fn walk(scenes: u64, seeds: u64, out: &str) {
     println!("Theorem 9.3: {} scenes x {seeds} seeds; {over93} scenes over 50.4|V|·d; rao-map over 2|V|: {over2v}; {problems} runs not reaching or not clean ({secs:.1} s)", rows.len());
     let v = json!({"seeds": seeds, "problems": problems, "over_9_3": over93, "over_2v": over2v, "seconds": secs, "rows": rows});
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap()).unwrap();
-    let _ = Value::Null;
-}
+    }
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     match a.get(1).map(String::as_str) {
         Some("lemma") => lemma(a[2].parse().expect("COUNT"), &a[3]),
-        Some("walk") => walk(a[2].parse().expect("SCENES"), a[3].parse().expect("SEEDS"), &a[4]),
-        _ => panic!("usage: sec9_evidence lemma COUNT OUT.json | walk SCENES SEEDS OUT.json"),
+        Some("walk") => {
+            let family = a.get(5).map_or("random-polygons", String::as_str);
+            let ns: Vec<f64> = a.get(6).map_or(vec![8.0, 16.0, 32.0, 64.0, 128.0], |l| {
+                l.split(',').map(|x| x.parse().expect("N,N,...")).collect()
+            });
+            walk(a[2].parse().expect("SCENES"), a[3].parse().expect("SEEDS"), &a[4], family, &ns)
+        }
+        _ => panic!("usage: sec9_evidence lemma COUNT OUT.json | walk SCENES SEEDS OUT.json [FAMILY [N,N,...]]"),
     }
 }
