@@ -77,6 +77,12 @@ def run_entry(run: RunResult, scene: Optional[Scene] = None, run_id: Any = 1, sc
     e = tl.to_dict()
     e.update({"id": run_id, "scene": key, "box": list(box), "family": meta.pop("family", None) or "scene file",
               "n": meta.pop("n", len(tl.scene))})
+    smap = (run.get("strategy_record") or {}).get("map")
+    if smap and smap.get("nodes"):
+        # The map the strategy built (rao-map, §9), drawn as it was at the end of the run.
+        nodes = smap["nodes"]
+        e["map"] = {"edges": [[nodes[a][:2], nodes[b][:2]] for a, b in smap.get("edges") or []],
+                    "visited": [nodes[i][:2] for i in smap.get("visited") or []]}
     e.update(meta)
     return e
 

@@ -80,3 +80,15 @@ def test_strategies_listed_with_citations():
     assert "Theorem 9.3" in by["cone-walk"]["citation"] and "§9" in by["rao-map"]["citation"]
     assert by["cone-walk"]["sensors"] == ["vision"]
     assert "random-polygons" in [f["name"] for f in mapless.families()]
+
+
+def test_viewer_page_carries_rao_maps_map():
+    from mapless.viewer import run_entry, run_page
+
+    s = mapless.generate("random-polygons", 16, seed=1)
+    r = mapless.run(s, "rao-map", sensor="vision")
+    e = run_entry(r, s)
+    m = r.get("strategy_record")["map"]
+    assert len(e["map"]["edges"]) == len(m["edges"]) and len(e["map"]["visited"]) == len(m["visited"])
+    assert "mv-map" in run_page(r, s)
+    assert "map" not in run_entry(mapless.run(s, "bug2", sensor="vision"), s)

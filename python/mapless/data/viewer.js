@@ -3,7 +3,8 @@
 //
 // data = {title, scenes: {key: {name, bounds, obstacles: [{kind: "poly"|"seg", pts}], start, target}},
 //         runs: [{id, scene, family, strategy, sensor, n, seed, label, box, trace, reveals: [[step, ob]],
-//                 contacts: [step], walked, optimum, ratio, reached, reason}]}
+//                 contacts: [step], walked, optimum, ratio, reached, reason,
+//                 map (optional: {edges: [[p, q]], visited: [p]}, the strategy's own, e.g. rao-map's)}]}
 // Step k shows trace[0..k]; obstacle ob is known at step k iff its reveal step <= k.
 function maplessViewer(root, data) {
   "use strict";
@@ -51,11 +52,13 @@ function maplessViewer(root, data) {
     '<span><i style="border-radius:50%;background:#1f77b4;border:1px solid #000"></i>robot</span>' +
     '<span><i style="border-radius:50%;background:#2ca02c"></i>start</span>' +
     '<span><i style="background:#d62728"></i>target</span>' +
+    '<span><i style="background:#c5b0d5;height:2px"></i>strategy\'s map (rao-map)</span>' +
     '<span>wheel: zoom, drag: pan</span>';
   var world = el("g", {transform: "scale(1,-1)"}, svg);
   var gBounds = el("g", {"class": "mv-bounds"}, world);
   var gObs = el("g", {"class": "mv-obstacles"}, world);
   var gTarget = el("g", {"class": "mv-target"}, world);
+  var gMap = el("g", {"class": "mv-map"}, world);
   var trace = el("polyline", {"class": "mv-trace", fill: "none", stroke: "#1f77b4", "stroke-width": "2",
                               "vector-effect": "non-scaling-stroke", "stroke-linejoin": "round"}, world);
   var gArrows = el("g", {"class": "mv-arrows"}, world);
@@ -116,6 +119,18 @@ function maplessViewer(root, data) {
     }
     start.setAttribute("cx", scene.start[0]);
     start.setAttribute("cy", scene.start[1]);
+    while (gMap.firstChild) gMap.removeChild(gMap.firstChild);
+    if (run.map) {
+      // The map the strategy recorded (rao-map, §9): its edges and visited vertices, at the run's end.
+      run.map.edges.forEach(function (e) {
+        el("line", {x1: e[0][0], y1: e[0][1], x2: e[1][0], y2: e[1][1], stroke: "#c5b0d5", "stroke-width": "1",
+                    "vector-effect": "non-scaling-stroke"}, gMap);
+      });
+      var rr = 0.004 * Math.max(run.box[2] - run.box[0], run.box[3] - run.box[1]);
+      run.map.visited.forEach(function (p) {
+        el("circle", {cx: p[0], cy: p[1], r: String(rr), fill: "#9467bd", "class": "mv-map-visited"}, gMap);
+      });
+    }
     while (gContacts.firstChild) gContacts.removeChild(gContacts.firstChild);
     run.contacts.forEach(function (k) {
       var p = run.trace[k];
