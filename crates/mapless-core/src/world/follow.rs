@@ -6,7 +6,7 @@ use super::World;
 use crate::geom::{on_segment, orient, orient_i, p2, project_param, same_dir, Aabb, Orientation, P2};
 use crate::motion::{Heading, Side, Stop, Until};
 use crate::scene::Touching;
-use crate::space::local::{cmp_from, in_open_arc, Ray, Wedge};
+use crate::space::local::{cmp_from, free_direction_at, in_open_arc, sectors_of, Ray, Wedge};
 use crate::space::Feature;
 use std::cmp::Ordering;
 
@@ -27,13 +27,11 @@ struct Follow<'u> {
     near: Vec<usize>,
 }
 
-/// The tolerance of `Until::Point` and `FullLoop` at p.
+/// The tolerance of `Until::Point` and `FullLoop` at p: the world's rounding allowance (axis-
+/// parallel pieces are exact: `point_param`, exact `X`/`Y` crossings).
 #[inline]
 fn tol(p: P2) -> f64 {
-    // Rounding allowance for points computed on oblique pieces: 1e-12·|p| (about 4,500 ulps;
-    // 1e-9·|p| was a whole unit at |p| = 1e9). Axis-parallel pieces are exact (point_param,
-    // exact `X`/`Y` crossings).
-    1e-12 * p.mag()
+    super::rounding_at(p)
 }
 
 impl World {
@@ -158,6 +156,18 @@ impl World {
             Some(b) => b,
             None => return Stop::NotInContact,
         };
+        if self.touching == Touching::Sealed {
+            // Standing inside the union of the solids that touch here (on a seam of two touching
+            // rectangles): no free direction, nothing to follow. The straight motions are blocked
+            // there too (the one sealed rule), and the optimum calls the target unreachable.
+            self.follow_rays(self.pos, &mut f.rays, &mut f.wedges, &mut f.near);
+            let mut sec = vec![];
+            sectors_of(&f.rays, &f.wedges, &mut sec);
+            if !free_direction_at(self.pos, &sec) {
+                self.motions -= 1;
+                return Stop::NotInContact;
+            }
+        }
         loop {
             f.pieces += 1;
             if f.pieces > 10_000_000 {
@@ -310,7 +320,10 @@ impl World {
                 Until::Line(a, b) => {
                     let sx = orient_i(a, b, x);
                     let sz = orient_i(a, b, z);
-                    if sx != 0 && (sz == 0 || sz != sx) {
+                    if sx != 0 && sz == 0 {
+                        // The piece's end lies on the line (exact): the crossing is that point.
+                        Some(1.0)
+                    } else if sx != 0 && sz != sx {
                         let t = crate::geom::line_param(x, z, a, b);
                         if t.is_finite() { Some(t.clamp(0.0, 1.0)) } else { Some(1.0) }
                     } else {
@@ -346,11 +359,11 @@ impl World {
                 // the coordinate gives no crossing at all), so any t > 0 is away; the
                 // relative allowance is for rounded starts on oblique pieces only.
                 let exact_cross = matches!(u, Until::X(_) | Until::Y(_)) && (x.x == z.x || x.y == z.y);
-                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > 1e-9 * x.mag() };
+                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > super::rounding_at(x) };
                 // A return to a point wins over any other condition met within the
                 // tolerance of it (a hit point is also on the line it was hit from).
                 let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
-                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= 1e-9 * x.mag().max(z.mag());
+                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= super::ROUNDING * x.mag().max(z.mag());
                 let cur_return = stop_what.map_or(false, |(_, w)| matches!(w, Until::Point(_) | Until::FullLoop));
                 let better = if close && is_return != cur_return { is_return } else { t < stop_t };
                 if away && (t > 0.0 || (f.pieces > 1 && !is_return)) && better {

@@ -6,7 +6,7 @@ use super::World;
 use crate::geom::{on_segment, p2, same_dir, Aabb, P2};
 use crate::motion::{wall_side, Stop};
 use crate::scene::{Target, Touching};
-use crate::space::local::material_in_arc;
+use crate::space::local::{sealed_passes, sectors_of};
 use crate::space::Feature;
 
 /// A blocking event along a straight motion.
@@ -38,6 +38,8 @@ impl World {
             let a = p.lerp(q, t0);
             let b = p.lerp(q, t1);
             let mut bb = Aabb::of_points(&[a, b]);
+            // Broad phase only (which solids to test exactly): the chunk's box widened so that the
+            // rounded chunk ends cannot drop a solid the segment touches; no decision uses it.
             let pad = 1e-9 * a.mag().max(b.mag());
             bb.min = bb.min.sub(p2(pad, pad));
             bb.max = bb.max.add(p2(pad, pad));
@@ -85,6 +87,7 @@ impl World {
         }
         points.push((0.0, p, usize::MAX, Feature::Vertex(0)));
         points.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        let mut sec = vec![];
         for &(t, x, si, f) in &points {
             let (mut rays, mut wedges) = (vec![], vec![]);
             for &i in near {
@@ -100,11 +103,11 @@ impl World {
                 // motion runs over the path just walked, which was free (both arcs would be the
                 // full turn, and each holds material).
                 Some(bk) if same_dir(x, q, bk) => false,
-                Some(bk) => material_in_arc(x, q, bk, &rays, &wedges) && material_in_arc(x, bk, q, &rays, &wedges),
-                None => {
-                    // No history: blocked when running along a shared edge.
-                    let same = |u: P2| same_dir(x, q, u);
-                    wedges.iter().any(|w| same(w.r1)) && wedges.iter().any(|w| same(w.r2))
+                // The one sealed pinch rule (space::local): through x from bk on to q, or
+                // starting at x with no history.
+                _ => {
+                    sectors_of(&rays, &wedges, &mut sec);
+                    !sealed_passes(x, back, Some(q), &sec)
                 }
             };
             if blocked {
@@ -235,8 +238,8 @@ impl World {
     }
 
     /// Can the robot start moving towards q from where it stands? A local test (what a
-    /// tactile robot feels at its contact): blocked only if the motion is blocked within a
-    /// relative 1e-9 of its start. Costs no distance and no motion.
+    /// tactile robot feels at its contact): blocked only if the motion is blocked within the
+    /// world's rounding allowance of its start ([`super::ROUNDING`]; exact when axis-parallel). Costs no distance and no motion.
     pub fn free_toward(&mut self, q: P2) -> bool {
         let p = self.pos;
         if p == q {
@@ -249,7 +252,7 @@ impl World {
             // Axis-parallel probes are decided exactly (contacts on axis-parallel edges are
             // exact); the relative allowance is for rounded starts on oblique boundaries.
             Some(b) if p.x == q.x || p.y == q.y => b.t > 0.0,
-            Some(b) => b.t * len > 1e-9 * p.mag(),
+            Some(b) => b.t * len > super::rounding_at(p),
         }
     }
 }
