@@ -7,6 +7,7 @@
 //! [`motion`]) → [`strategy::Strategy`] → [`run::RunResult`].
 
 pub mod adversary;
+pub mod cone_graph;
 pub mod error;
 pub mod gen;
 pub mod limits;
@@ -21,6 +22,7 @@ pub mod robot;
 pub mod run;
 pub mod scene;
 pub mod sensor;
+pub mod shortest;
 pub mod space;
 pub mod strategies;
 pub mod strategy;

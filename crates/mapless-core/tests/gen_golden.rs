@@ -39,6 +39,7 @@ fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
         ("lopsided", json!({"ratio": 3.0})),
         ("long-thin", json!({"count": 5.0})),
         ("rings6", json!({"gap": 0.5})),
+        ("random-polygons", json!({"vertices_max": 20, "spikiness": 0.2, "density": 0.4})),
     ] {
         out.push((fam.to_string(), 50.0, 3, p(params)));
     }
@@ -125,6 +126,12 @@ const PINNED: &[(&str, u64)] = &[
     (r#"rings6 n=37.5 seed=7 {}"#, 0x8b81db981ce23ed8),
     (r#"rings6 n=100 seed=0 {}"#, 0x73ec407bd3d9594a),
     (r#"rings6 n=100 seed=7 {}"#, 0x60b8c2778d8167cb),
+    (r#"random-polygons n=10 seed=0 {}"#, 0x13859869baf2d439),
+    (r#"random-polygons n=10 seed=7 {}"#, 0x9625b856893ce844),
+    (r#"random-polygons n=37.5 seed=0 {}"#, 0x15047d74663fd434),
+    (r#"random-polygons n=37.5 seed=7 {}"#, 0x947b12fcfa0b2617),
+    (r#"random-polygons n=100 seed=0 {}"#, 0x88035a8a090743c7),
+    (r#"random-polygons n=100 seed=7 {}"#, 0x104ca0017d86ffa1),
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
@@ -135,6 +142,7 @@ const PINNED: &[(&str, u64)] = &[
     (r#"lopsided n=50 seed=3 {"ratio":3.0}"#, 0x5d06ad7c7901a631),
     (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
     (r#"rings6 n=50 seed=3 {"gap":0.5}"#, 0xa887bbdf55349584),
+    (r#"random-polygons n=50 seed=3 {"vertices_max":20,"spikiness":0.2,"density":0.4}"#, 0xcd6d09f1f1dd7c14),
     (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
     (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
     (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),

@@ -14,6 +14,7 @@ mod bricks;
 mod long_thin;
 mod lopsided;
 mod place;
+mod random_polygons;
 mod random_rects;
 mod rects_point;
 mod rects_room;
@@ -43,6 +44,7 @@ pub fn families() -> Vec<FamilyInfo> {
         lopsided::info(),
         long_thin::info(),
         rings6::info(),
+        random_polygons::info(),
     ]
 }
 

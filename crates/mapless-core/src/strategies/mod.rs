@@ -12,9 +12,11 @@ pub mod kit;
 pub mod bug1;
 pub mod bug2;
 pub mod dstar_lite;
+pub mod cone_walk;
 pub mod greedy;
 pub mod hybrid_wall;
 pub mod point_to_point;
+pub mod rao_map;
 pub mod room_find;
 pub mod tangent_bug;
 pub mod wall_sweep;
@@ -38,6 +40,8 @@ pub fn registry() -> Vec<StrategyInfo> {
         tangent_bug::info(),
         dstar_lite::info(),
         hybrid_wall::info(),
+        rao_map::info(),
+        cone_walk::info(),
     ]
 }
 
