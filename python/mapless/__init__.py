@@ -8,7 +8,7 @@
 
 from . import errors
 from ._core import __version__
-from .api import adversaries, check, families, generate, optimum, run, run_adversary, strategies
+from .api import Optimum, adversaries, check, families, generate, optimum, run, run_adversary, strategies
 from .errors import BudgetExhausted, ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
@@ -21,6 +21,7 @@ __all__ = [
     "run_adversary",
     "adversaries",
     "optimum",
+    "Optimum",
     "check",
     "strategies",
     "families",

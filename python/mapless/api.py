@@ -142,6 +142,65 @@ def optimum(scene: SceneLike) -> Dict[str, Any]:
     return _core.optimum(as_scene(scene).handle)
 
 
+class Optimum:
+    """d(S) for many queries on one map: the obstacles, bounds and touching rule are indexed once
+    (the core's ``ShortestPaths``), then each query only searches.
+
+    >>> ix = Optimum(generate("rects-point", 32, seed=1))
+    >>> d = ix.query((0, 0), ix.scene.target["at"])["optimum"]
+    >>> abs(d - optimum(ix.scene)["optimum"]) < 1e-9
+    True
+
+    ``query(start, target=None)``: one query, the dict of :func:`optimum`; ``target`` is a point
+    ``(x, y)``, a target dict (``{"kind": "wall", "point": ..., "normal": ...}``) or None for the
+    scene's own target. ``lengths(starts, targets, threads=None)``: many point-to-point
+    queries from (N, 2) arrays, in parallel with the GIL released; NaN where unreachable. A
+    query point inside an obstacle or outside the bounds raises :class:`SceneError` naming it.
+    """
+
+    def __init__(self, scene: SceneLike) -> None:
+        self.scene = as_scene(scene)
+        self._ix = _core.OptimumIndex(self.scene.handle)
+
+    def __len__(self) -> int:
+        return len(self._ix)
+
+    def __repr__(self) -> str:
+        return f"<Optimum index of {self.scene.label()!r}: {len(self)} obstacles>"
+
+    @staticmethod
+    def _xy(p: Any, what: str) -> "tuple[float, float]":
+        try:
+            x, y = (float(v) for v in p)
+        except (TypeError, ValueError):
+            raise ConfigError(f"{what}: expected a point (x, y), got {p!r}"[:200]) from None
+        return x, y
+
+    def query(self, start: Any = None, target: Any = None) -> Dict[str, Any]:
+        s = self._xy(self.scene.start if start is None else start, "start")
+        t = self.scene.target if target is None else target
+        if isinstance(t, dict):
+            if t.get("kind") == "wall":
+                return self._ix.query_wall(s, self._xy(t.get("point"), "target.point"), self._xy(t.get("normal"), "target.normal"))
+            if t.get("kind") == "point":
+                t = t.get("at")
+            else:
+                raise ConfigError(f"target: expected kind point or wall, got {t.get('kind')!r}")
+        return self._ix.query(s, self._xy(t, "target"))
+
+    def lengths(self, starts: Any, targets: Any, threads: Optional[int] = None) -> Any:
+        import numpy as np
+
+        try:
+            a = np.ascontiguousarray(starts, dtype=np.float64)
+            b = np.ascontiguousarray(targets, dtype=np.float64)
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f"starts/targets: expected (N, 2) arrays of numbers ({e})") from None
+        if threads is not None and (not isinstance(threads, numbers.Integral) or threads < 1):
+            raise ConfigError(f"threads: expected a positive integer, got {threads!r}")
+        return self._ix.lengths(a, b, None if threads is None else int(threads))
+
+
 def check(scene: SceneLike, strategy: str) -> List[Dict[str, Any]]:
     """Which of the strategy's declared preconditions hold on the scene: a list of dicts with
     ``name``, ``severity`` (``refuse``: :func:`run` raises UnsupportedError; ``assume``: the run

@@ -9,6 +9,7 @@ mod convert;
 mod errors;
 mod adversary;
 mod gen;
+mod index;
 mod movingai;
 mod robot;
 mod testscenes;
@@ -234,6 +235,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
+    index::register(m)?;
     adversary::register(m)?;
     movingai::register(m)?;
     robot::register(m)?;

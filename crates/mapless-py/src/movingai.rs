@@ -44,7 +44,41 @@ pub fn movingai_scenes(py: Python<'_>, map_text: &str, scen_text: &str, query: O
     })
 }
 
+/// One scene for the map (its start and target those of the first query) and every query as
+/// `(sx, sy, gx, gy, scen_optimal)` in the scene's coordinates: the obstacles are merged and
+/// written once, not once per query.
+#[pyfunction]
+pub fn movingai_map(py: Python<'_>, map_text: &str, scen_text: &str) -> PyResult<(PyObject, Vec<(f64, f64, f64, f64, f64)>)> {
+    errors::entry(py, || {
+    use mapless_core::movingai::{grid_point, grid_to_scene, load_map, load_scen};
+    let grid = load_map(map_text).map_err(errors::err(py))?;
+    let queries = load_scen(scen_text).map_err(errors::err(py))?;
+    let Some(first) = queries.first() else {
+        return Err(errors::to_py(py, mapless_core::Error::Config("the scenario file has no queries".into())));
+    };
+    let mut out = Vec::with_capacity(queries.len());
+    for (k, q) in queries.iter().enumerate() {
+        if q.width != grid.width || q.height != grid.height {
+            return Err(errors::to_py(
+                py,
+                mapless_core::Error::Config(format!(
+                    "query {k}: the scenario is for a {}x{} map but the map is {}x{}",
+                    q.width, q.height, grid.width, grid.height
+                )),
+            ));
+        }
+        let (sx, sy) = grid_point(&grid, q.sx, q.sy);
+        let (gx, gy) = grid_point(&grid, q.gx, q.gy);
+        out.push((sx, sy, gx, gy, q.optimal));
+    }
+    let mut scene = grid_to_scene(&grid, first);
+    scene.name = first.map.rsplit('/').next().unwrap_or(&first.map).trim_end_matches(".map").to_string();
+    Ok((convert::to_py(py, &scene.to_value())?, out))
+    })
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(movingai_map, m)?)?;
     m.add_function(wrap_pyfunction!(movingai_scenes, m)?)?;
     Ok(())
 }

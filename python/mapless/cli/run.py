@@ -23,12 +23,19 @@ def _run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", "-o", default=None, metavar="RUN.json", help="write the mapless/run@1 result here")
     p.add_argument("--no-optimum", dest="optimum", action="store_false",
                    help="do not compute d(S) (no optimum or ratio in the result)")
+    p.add_argument("--queries", metavar="FILE.csv|FILE.scen", default=None,
+                   help="a query file on the scene's map (see `optimum --queries`); with --query K")
+    p.add_argument("--query", type=int, default=None, metavar="K", help="run query K (0-based) of --queries")
 
 
 @command("run", "run one strategy on a scene; print one summary line (exit 0 reached, 1 not)", _run_args)
 def cmd_run(args: argparse.Namespace) -> int:
     params = parse_params(args.param)
     scene = load_scene(args.scene)
+    if (args.queries is None) != (args.query is None):
+        raise CliError("--query" if args.queries else "--queries", "--queries FILE and --query K go together")
+    if args.queries:
+        scene = _query_scene(scene, args.queries, args.query)
     result = do_run(scene, args.scene, args.strategy, args.sensor, params, args.seed,
                     args.max_distance, args.max_motions, args.optimum)
     line = result.summary(label=args.scene)
@@ -37,6 +44,24 @@ def cmd_run(args: argparse.Namespace) -> int:
         line += f" -> {args.out}"
     print(line)
     return EXIT_OK if result.reached else EXIT_FAIL  # 1: not reached (or unreachable); the file is written
+
+
+def _query_scene(scene, path: str, k: int):
+    from ..errors import MaplessError
+    from ..queries import query_scene, read_queries
+
+    try:
+        qs = read_queries(path, scene)
+    except OSError as e:
+        raise CliError(path, e.strerror or str(e)) from None
+    except MaplessError as e:
+        raise CliError(path, str(e)) from None
+    if not 0 <= k < len(qs):
+        raise CliError("--query", f"query {k} does not exist: {path} has {len(qs)} (0 to {len(qs) - 1})")
+    try:
+        return query_scene(scene, qs[k])
+    except MaplessError as e:
+        raise CliError(f"{path}: query {k}", str(e)) from None
 
 
 # -- plot -----------------------------------------------------------------------------------------

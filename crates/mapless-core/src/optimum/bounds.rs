@@ -16,7 +16,6 @@
 use super::search::{Mode, Search};
 use super::{unreachable, Optimum, OptimumKind, OptimumOptions};
 use crate::geom::polyline_length;
-use crate::scene::Scene;
 
 /// Expansions of the exact search spent on the lower bound.
 pub(crate) const LOWER_BUDGET: usize = 2_000;
@@ -24,7 +23,7 @@ pub(crate) const LOWER_BUDGET: usize = 2_000;
 /// returns is still a real path).
 pub(crate) const UPPER_WEIGHT: f64 = 1.5;
 
-pub(crate) fn bracket(search: &Search, _scene: &Scene, opts: &OptimumOptions) -> Optimum {
+pub(crate) fn bracket(search: &Search, opts: &OptimumOptions) -> Optimum {
     let h0 = search.goal.h(search.nodes[0].p);
     let lo = search.run(Mode::Exact, LOWER_BUDGET);
     if !lo.exhausted && lo.path.is_none() {

@@ -161,27 +161,160 @@ fn goal_of(scene: &Scene) -> Goal {
 }
 
 pub fn optimum_with(scene: &Scene, opts: &OptimumOptions) -> Result<Optimum> {
-    if scene.dim != 2 {
-        return Err(Error::Unsupported(
-            "the optimum is implemented for 2-D scenes only; 3-D scenes have no exact or bracketed d(S) yet".into(),
-        ));
+    let index = ShortestPaths::with_options(scene, opts.clone())?;
+    // The scene's own start and target were validated with the scene: no second check.
+    Ok(index.search(scene.start2(), goal_of(scene)))
+}
+
+/// d(S) for many queries on one map: the obstacles, the bounds and the touching rule indexed
+/// once ([`Domain`]: the solids, their edges' R-tree, the bend vertices), then any number of
+/// start–target queries, from any number of threads (`Send + Sync`; each query's search state
+/// is its own). [`optimum_with`] is one query on a fresh index, so both give the same lengths.
+pub struct ShortestPaths {
+    dom: Domain,
+    /// The obstacles with an R-tree of their boxes, to check a query's points.
+    obstacles: Vec<crate::scene::Obstacle>,
+    boxes: rstar::RTree<crate::geom::IndexedBox>,
+    opts: OptimumOptions,
+}
+
+impl ShortestPaths {
+    /// The index of `scene`'s obstacles, bounds and touching rule (its start and target are not
+    /// used). `Unsupported` for 3-D scenes.
+    pub fn new(scene: &Scene) -> Result<ShortestPaths> {
+        ShortestPaths::with_options(scene, OptimumOptions::default())
     }
-    let dom = Domain::build(scene);
-    let start = scene.start2();
-    let search = Search::new(&dom, start, goal_of(scene));
-    if scene.obstacles.len() > opts.exact_limit {
-        return Ok(bounds::bracket(&search, scene, opts));
-    }
-    let r = search.run(Mode::Exact, usize::MAX);
-    Ok(match r.path {
-        Some(path) => {
-            let len = polyline_length(&path);
-            Optimum { kind: OptimumKind::Exact, length: len, lower: len, upper: len, path }
+
+    pub fn with_options(scene: &Scene, opts: OptimumOptions) -> Result<ShortestPaths> {
+        if scene.dim != 2 {
+            return Err(Error::Unsupported(
+                "the optimum is implemented for 2-D scenes only; 3-D scenes have no exact or bracketed d(S) yet".into(),
+            ));
         }
-        None => unreachable(),
-    })
+        let boxes = rstar::RTree::bulk_load(
+            scene.obstacles.iter().enumerate().map(|(i, o)| crate::geom::IndexedBox::new(i, &o.aabb())).collect(),
+        );
+        Ok(ShortestPaths { dom: Domain::build(scene), obstacles: scene.obstacles.clone(), boxes, opts })
+    }
+
+    /// Number of obstacles indexed.
+    pub fn len(&self) -> usize {
+        self.obstacles.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.obstacles.is_empty()
+    }
+
+    /// `Invalid` naming `what` if `x` is not a finite point of the free space's closure (inside
+    /// an obstacle's interior, or outside the bounds).
+    fn check_point(&self, x: P2, what: &str) -> Result<()> {
+        if !(x.x.is_finite() && x.y.is_finite()) {
+            return Err(Error::invalid(what, format!("({}, {}) is not a finite point", x.x, x.y)));
+        }
+        if let Some(b) = self.dom.bounds {
+            if !b.contains(x) {
+                return Err(Error::invalid(what, format!("({}, {}) is outside the bounds", x.x, x.y)));
+            }
+        }
+        let probe = rstar::AABB::from_point([x.x, x.y]);
+        if let Some(e) = self.boxes.locate_in_envelope_intersecting(&probe).find(|e| self.obstacles[e.idx].contains_strictly(x)) {
+            return Err(Error::invalid(what, format!("({}, {}) is inside obstacles[{}]", x.x, x.y, e.idx)));
+        }
+        Ok(())
+    }
+
+    /// d(S) from `start` to `target`, both checked against the indexed free space first.
+    pub fn query(&self, start: P2, target: &Target) -> Result<Optimum> {
+        self.check_point(start, "start")?;
+        let goal = match target {
+            Target::Point(t) => {
+                let t = p2(t[0], t[1]);
+                self.check_point(t, "target.at")?;
+                Goal::Point(t)
+            }
+            Target::Wall { point, normal } => {
+                let (p, n) = (p2(point[0], point[1]), p2(normal[0], normal[1]));
+                if !(p.x.is_finite() && p.y.is_finite() && n.x.is_finite() && n.y.is_finite()) || (n.x == 0.0 && n.y == 0.0) {
+                    return Err(Error::invalid("target", "a wall needs a finite point and a non-zero finite normal"));
+                }
+                Goal::Wall { p, n }
+            }
+        };
+        Ok(self.search(start, goal))
+    }
+
+    /// The search itself, on points already checked.
+    fn search(&self, start: P2, goal: Goal) -> Optimum {
+        let search = Search::new(&self.dom, start, goal);
+        if self.obstacles.len() > self.opts.exact_limit {
+            return bounds::bracket(&search, &self.opts);
+        }
+        let r = search.run(Mode::Exact, usize::MAX);
+        match r.path {
+            Some(path) => {
+                let len = polyline_length(&path);
+                Optimum { kind: OptimumKind::Exact, length: len, lower: len, upper: len, path }
+            }
+            None => unreachable(),
+        }
+    }
 }
 
 pub(crate) fn unreachable() -> Optimum {
     Optimum { kind: OptimumKind::Unreachable, length: f64::NAN, lower: f64::NAN, upper: f64::NAN, path: vec![] }
+}
+
+#[cfg(test)]
+mod index_tests {
+    use super::*;
+
+    fn assert_send_sync<T: Send + Sync>() {}
+
+    #[test]
+    fn the_index_is_send_and_sync() {
+        assert_send_sync::<ShortestPaths>();
+    }
+
+    /// One index, many queries from two threads: each equals a fresh `optimum` of the scene with
+    /// that start and target, bit for bit (point and wall targets, squeeze and sealed scenes).
+    #[test]
+    fn queries_on_one_index_equal_fresh_optima() {
+        let none = serde_json::Map::new();
+        for (family, seed) in [("rects-point", 1u64), ("rects-point", 2), ("rects-wall", 3), ("rects-room", 4), ("staircase", 5)] {
+            let scene = crate::gen::generate(family, 48.0, seed, &none).unwrap();
+            let ix = ShortestPaths::new(&scene).unwrap();
+            // queries: the scene's own, and start/target moved to the scene's other free points
+            let mut queries = vec![(scene.start2(), scene.target.clone())];
+            for k in 0..6 {
+                let s = p2(-3.0 - k as f64, 2.0 * k as f64 - 5.0);
+                if let Target::Point(t) = &scene.target {
+                    queries.push((s, Target::Point(vec![t[0] + k as f64 * 0.5, t[1]])));
+                } else {
+                    queries.push((s, scene.target.clone()));
+                }
+            }
+            std::thread::scope(|sc| {
+                for chunk in queries.chunks(4) {
+                    let (ix, scene) = (&ix, &scene);
+                    sc.spawn(move || {
+                        for (s, t) in chunk {
+                            let mut one = scene.clone();
+                            one.start = vec![s.x, s.y];
+                            one.target = t.clone();
+                            match (ix.query(*s, t), one.validate()) {
+                                (Ok(a), Ok(())) => {
+                                    let b = optimum(&one).unwrap();
+                                    assert_eq!(a.length.to_bits(), b.length.to_bits(), "{family} {seed} {s:?}");
+                                    assert_eq!(a.kind, b.kind);
+                                }
+                                (Err(_), Err(_)) => {}
+                                (a, b) => panic!("{family} {seed} {s:?}: index {a:?}, scene {b:?}"),
+                            }
+                        }
+                    });
+                }
+            });
+        }
+    }
 }
