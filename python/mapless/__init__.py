@@ -8,7 +8,7 @@
 
 from . import errors
 from ._core import __version__
-from .api import adversaries, check, cone_graph, families, generate, optimum, run, run_adversary, strategies
+from .api import Optimum, adversaries, check, cone_graph, families, generate, optimum, run, run_adversary, strategies
 from .errors import BudgetExhausted, ConfigError, MaplessError, SceneError, UnsupportedError
 from .result import RunResult
 from .scene import Scene
@@ -22,6 +22,7 @@ __all__ = [
     "adversaries",
     "optimum",
     "cone_graph",
+    "Optimum",
     "check",
     "strategies",
     "families",
