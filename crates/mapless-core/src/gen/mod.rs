@@ -9,7 +9,12 @@
 //! with [`ParamSpec`], the shared placement in [`place`]), then add one line to [`families`].
 //! [`random_rects`] is the benchmark scene (sized by obstacle count), not a family.
 
+mod angled_any;
+mod angled_excluded;
+mod angled_room;
 mod bricks;
+pub mod convex;
+mod convex_room;
 mod long_thin;
 mod lopsided;
 mod place;
@@ -40,6 +45,10 @@ pub fn families() -> Vec<FamilyInfo> {
         staircase::info(),
         lopsided::info(),
         long_thin::info(),
+        angled_room::info(),
+        angled_excluded::info(),
+        angled_any::info(),
+        convex_room::info(),
     ]
 }
 
