@@ -37,6 +37,11 @@ pub enum Precondition {
     StartAtCorner,
     /// §3 (Theorem 3.1): the target is the room's centre.
     TargetAtCentre,
+    /// §6.1: every obstacle is a convex polygon (a rotated rectangle or, §6.2, any convex
+    /// polygon) angled in [0, π/2]: its longest edge (rectangles) or a longest diagonal.
+    ConvexQuarter,
+    /// §6: every obstacle is a convex polygon (a rectangle at any angle included).
+    Convex,
 }
 
 impl Precondition {
@@ -51,14 +56,19 @@ impl Precondition {
             Precondition::SqueezeOrApart => "squeeze-or-apart",
             Precondition::StartAtCorner => "start-at-corner",
             Precondition::TargetAtCentre => "target-at-centre",
+            Precondition::ConvexQuarter => "convex-angled-in-quarter",
+            Precondition::Convex => "convex",
         }
     }
 
     pub fn severity(self) -> Severity {
         match self {
-            Precondition::WallTarget | Precondition::PointTarget | Precondition::Room | Precondition::OrientedRects => {
-                Severity::Refuse
-            }
+            Precondition::WallTarget
+            | Precondition::PointTarget
+            | Precondition::Room
+            | Precondition::OrientedRects
+            | Precondition::ConvexQuarter
+            | Precondition::Convex => Severity::Refuse,
             _ => Severity::Assume,
         }
     }
@@ -106,6 +116,23 @@ impl Precondition {
                 }
                 None
             }
+            Precondition::ConvexQuarter | Precondition::Convex => {
+                for (i, o) in s.obstacles.iter().enumerate() {
+                    let v = o.outline();
+                    if o.is_segment() || !is_convex(&v) {
+                        return Some(format!("obstacles[{i}] is a {} that is not a convex polygon (§6)", o.kind()));
+                    }
+                    let ax = crate::sensor::outline_axis(&v);
+                    if self == Precondition::ConvexQuarter && !ax.in_quarter() {
+                        return Some(format!(
+                            "obstacles[{i}] is angled at {:.4} rad, outside [0, π/2] (§6.1: {})",
+                            ax.angle(),
+                            if ax.rect { "its longest edge" } else { "a longest diagonal" }
+                        ));
+                    }
+                }
+                None
+            }
             Precondition::StartAtCorner => {
                 let r = b?;
                 let st = s.start2();
@@ -135,6 +162,12 @@ fn is_oriented_rect(s: &Shape) -> bool {
         }
         _ => false,
     }
+}
+
+/// A counter-clockwise outline is convex: no clockwise turn (exact), at least three vertices.
+fn is_convex(v: &[crate::geom::P2]) -> bool {
+    let n = v.len();
+    n >= 3 && (0..n).all(|k| crate::geom::orient(v[k], v[(k + 1) % n], v[(k + 2) % n]) != crate::geom::Orientation::Cw)
 }
 
 /// One precondition of a strategy on a scene.

@@ -44,6 +44,83 @@ impl KnownObstacle {
     pub fn aabb(&self) -> crate::Aabb {
         crate::Aabb::of_points(&self.outline)
     }
+    /// The obstacle's axis (§6): see [`outline_axis`]. Read from the revealed outline only.
+    pub fn axis(&self) -> Axis {
+        outline_axis(&self.outline)
+    }
+}
+
+/// An obstacle's axis for §6: the direction whose angle with the x axis is the obstacle's angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Axis {
+    /// A longest edge (rectangle, §6.1) or a longest diagonal (convex polygon, §6.2), from
+    /// `from` to `to`, two vertices of the outline.
+    pub from: P2,
+    pub to: P2,
+    /// The outline is a rectangle: four vertices, consecutive edges exactly perpendicular
+    /// (exact dot products; the §6 families build their rectangles so).
+    pub rect: bool,
+}
+
+impl Axis {
+    /// The angle in [0, π) of the axis with the x axis.
+    pub fn angle(&self) -> f64 {
+        let d = self.to.sub(self.from);
+        let mut a = d.y.atan2(d.x);
+        if a < 0.0 {
+            a += std::f64::consts::PI;
+        }
+        if a >= std::f64::consts::PI {
+            a -= std::f64::consts::PI;
+        }
+        a
+    }
+    /// Angled in [0, π/2] (the legal range of §6.1's room algorithm), decided exactly from the
+    /// signs of the axis's coordinate differences.
+    pub fn in_quarter(&self) -> bool {
+        let d = self.to.sub(self.from);
+        (d.x >= 0.0 && d.y >= 0.0) || (d.x <= 0.0 && d.y <= 0.0)
+    }
+}
+
+/// The axis of an outline (counter-clockwise): for a rectangle, a longest edge ("the angle of a
+/// rectangle is the angle of its longest edge", §6.1), the one with its angle in [0, π/2] when
+/// the rectangle is a square; otherwise a longest diagonal (§6.2; a longest side for a
+/// triangle, which has no diagonal). Ties: the first pair in vertex order. Lengths are
+/// compared as squared distances of input vertices (exact for the families' grid coordinates).
+pub fn outline_axis(v: &[P2]) -> Axis {
+    let n = v.len();
+    let rect = n == 4 && (0..4).all(|k| v[(k + 1) % 4].sub(v[k]).dot(v[(k + 2) % 4].sub(v[(k + 1) % 4])) == 0.0);
+    if rect {
+        let (e0, e1) = (v[1].sub(v[0]), v[2].sub(v[1]));
+        let (l0, l1) = (e0.norm_2(), e1.norm_2());
+        let quarter = |d: P2| (d.x >= 0.0 && d.y >= 0.0) || (d.x <= 0.0 && d.y <= 0.0);
+        let first = if l0 > l1 {
+            true
+        } else if l1 > l0 {
+            false
+        } else {
+            quarter(e0) || !quarter(e1)
+        };
+        return if first { Axis { from: v[0], to: v[1], rect } } else { Axis { from: v[1], to: v[2], rect } };
+    }
+    let mut best: Option<(f64, usize, usize)> = None;
+    for i in 0..n {
+        for j in i + 1..n {
+            let adjacent = j == i + 1 || (i == 0 && j == n - 1);
+            if adjacent && n > 3 {
+                continue;
+            }
+            let d = v[i].dist_2(v[j]);
+            if best.map_or(true, |b| d > b.0) {
+                best = Some((d, i, j));
+            }
+        }
+    }
+    match best {
+        Some((_, i, j)) => Axis { from: v[i], to: v[j], rect: false },
+        None => Axis { from: v[0], to: v[n.min(2) - 1], rect: false },
+    }
 }
 
 /// What the robot feels where it touches a boundary.

@@ -12,6 +12,7 @@ pub mod kit;
 pub mod bug2;
 pub mod greedy;
 pub mod point_to_point;
+pub mod room_angled;
 pub mod room_find;
 pub mod wall_sweep;
 
@@ -24,7 +25,7 @@ use std::collections::BTreeMap;
 
 /// Every registered strategy, in a stable order.
 pub fn registry() -> Vec<StrategyInfo> {
-    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
+    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info(), room_angled::info()]
 }
 
 /// A registered strategy: what it is, where the paper defines it, what it needs.

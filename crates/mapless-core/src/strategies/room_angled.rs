@@ -1,0 +1,1223 @@
+//! `room-angled`: the room algorithm for obstacles angled in [0, π/2], §6.1 of the paper (the
+//! algorithm before Theorem 6.3, T(n) = O(n·2^{3√(log n log log n)})), with §6.2's convex
+//! polygons; vision and tactile.
+//!
+//! **The reduction to zero-width segments (§6.1).** The algorithm runs a *simulated* robot
+//! among segments angled in [0, π/2]: a rectangle becomes those of its edges that are angled in
+//! [0, π/2] (its two long edges, all four when it is oriented); a convex polygon (§6.2) becomes
+//! the chords parallel to a longest diagonal D at distance 0, 1, 2, … from it, each as long as
+//! fits inside. The real robot shadows the simulated one: where the simulated path enters a real
+//! obstacle (through an edge treated as empty space), the real robot waits on the boundary and
+//! meets the simulated path where it leaves the obstacle, going round the shorter way.
+//!
+//! **The zero-width algorithm.** Invariant: two monotone paths from the start point s0 = (x0,
+//! y0), a greedy ⟨+y,+x⟩ path A to a point west of t (y = t.y) and a greedy ⟨+x,+y⟩ path B to a
+//! point south of t (x = t.x). Each iteration:
+//! 1. t̃ = (min{x0 + m, t.x}, min{y0 + m, t.y}); reach a point t' north-east of t̃ and south-west
+//!    of t: a point of A or B when one passes there, otherwise t̃ itself by a recursive call on
+//!    the invariant cut at t̃ (the simulated robot reaches any point: segments have no inside).
+//! 2. (in place of Oriented-Room-Find's Steps 2 and 3) a point with property P — the greedy
+//!    ⟨+x,+y⟩ path from it ends south of t and the greedy ⟨+y,+x⟩ path west of t — on t''s row
+//!    (when both greedy paths from t' end south of t) or column (both west), by binary search
+//!    between s' (the invariant's path at that row/column) and t': each midpoint is reached by
+//!    the same recursive procedure and tested; when the interval is at most 1, the endgame walks
+//!    it from its west (south) end and tests each segment met, on both of its sides. The point
+//!    becomes the new s0, its two greedy paths the new A and B.
+//! The recursion uses m = ⌈n/2^√(log n log log n)⌉; n ≤ 8 is the base case: walk A to the row of
+//! t and a brute-force ⟨+x⟩ path along it.
+//!
+//! ## Choices where the paper leaves one
+//! - **Tactile (§5, §6.1).** The paper finds the exit of an obstacle entered through an edge
+//!   treated as empty by the doubling walk. *Choice:* the tactile robot learns the outline of
+//!   an obstacle it touches for the first time by one walk round it (cost: its perimeter,
+//!   counted in `stats.learned`) and remembers it (a later contact on a learned outline is
+//!   recognised by the contact point), then acts as the vision robot. For a rectangle entered
+//!   through a short edge the simulated path runs to the far end (≥ L − 2W), so the loop is within
+//!   a constant factor of the simulated path plus O(W); for convex polygons §6.2 itself assumes
+//!   the whole outline is known on contact, which the loop provides.
+//! - **Rectangles or polygons**: an outline of four vertices with exactly perpendicular edges is
+//!   a rectangle (§6.1's edges), anything else a convex polygon (§6.2's chords).
+//! - **Which side of a segment** a simulated point on it is on: on a real boundary edge, the
+//!   outside unless the simulated robot is inside that obstacle; on a chord, the side it came
+//!   from (the endgame tests both). A ray along a segment, or through its end point, passes.
+//! - **Returning to s0** (every test point is reached "by the same procedure", from the
+//!   invariant): the simulated robot walks its own route back (a stack of the points since it
+//!   was there; excursions that came back are dropped from it).
+//! - **The start**: the robot walks along the room's walls to its south-west corner (walls are
+//!   free: obstacles do not touch them, §3), the frame's s0; the invariant's first A and B are
+//!   the west and south walls.
+
+use super::kit::{fail, outcome_of, Halt, HaltOr};
+use crate::geom::{orient, p2, Orientation, P2};
+use crate::motion::{Side, Stop, Until};
+use crate::params::{ParamSpec, Params};
+use crate::precondition::Precondition as Pre;
+use crate::robot::Robot;
+use crate::sensor::{outline_axis, SensorKind, Touch};
+use crate::strategies::{RatioBound, StrategyInfo};
+use crate::strategy::{Outcome, Strategy};
+use rand_chacha::ChaCha8Rng;
+
+/// n·2^{3√(log n log log n)} / n: the ratio bound of the algorithm before Theorem 6.3 (n ≥ 4 so
+/// that log log n ≥ 1).
+pub const ANGLED: RatioBound = RatioBound { label: "2^(3 sqrt(log n log log n))", f: |n| 2f64.powf(3.0 * loglog_root(n)) };
+
+/// √(log n · log log n), logarithms base 2, n clamped to at least 4.
+pub fn loglog_root(n: f64) -> f64 {
+    let l = n.max(4.0).log2();
+    (l * l.log2()).sqrt()
+}
+
+pub fn info() -> StrategyInfo {
+    StrategyInfo {
+        name: "room-angled",
+        summary: "§6.1 room algorithm for obstacles angled in [0, π/2]: simulated zero-width segments, binary search for property P",
+        citation: "§6.1 (the algorithm before Theorem 6.3), §6.2 (convex polygons); tactile §5",
+        sensors: &[SensorKind::Vision, SensorKind::Tactile],
+        params: vec![ParamSpec::float("base", 8.0, Some(1.0), None, "the base case: n ≤ base walks A and a brute-force path (§6.1: 'sufficiently small')")],
+        theorem: |_p: &Params| Some(ANGLED),
+        build: |p: &Params| Box::new(RoomAngled { base: p.f64("base") }),
+        preconditions: &[Pre::PointTarget, Pre::Room, Pre::ConvexQuarter, Pre::UnitDisc, Pre::SqueezeOrApart, Pre::StartAtCorner, Pre::TargetAtCentre],
+    }
+}
+
+pub struct RoomAngled {
+    base: f64,
+}
+
+impl Strategy for RoomAngled {
+    fn navigate(&mut self, robot: &mut Robot, _rng: &mut ChaCha8Rng) -> Outcome {
+        navigate_stats(robot, self.base).0
+    }
+}
+
+/// Counters for tests and experiments.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AngledStats {
+    /// Calls of the recursive procedure, its deepest level, base cases.
+    pub calls: u64,
+    pub max_depth: u64,
+    pub base_cases: u64,
+    /// Iterations of each call, the largest over all calls, and that call's n and m.
+    pub max_iterations: u64,
+    pub worst_iter_n: f64,
+    pub worst_iter_m: f64,
+    /// Binary-search steps in one search, the largest over all searches, and that search's
+    /// interval length at the start.
+    pub max_search_steps: u64,
+    pub worst_search_len: f64,
+    pub searches: u64,
+    pub endgames: u64,
+    /// Property-P tests (two greedy paths each, walked out and back).
+    pub tests: u64,
+    /// Obstacles the simulated path went through (the real robot going round).
+    pub crossings: u64,
+    /// Tactile: obstacles learned by a walk round them, and the distance those walks took.
+    pub learned: u64,
+    pub learned_walk: f64,
+    /// The top level's n (the larger side of s0..t) and m.
+    pub n: f64,
+    pub m: f64,
+}
+
+/// m of §6.1 for a problem of size n: ⌈n / 2^√(log n log log n)⌉.
+pub fn m_of(n: f64) -> f64 {
+    (n / 2f64.powf(loglog_root(n))).ceil().max(1.0)
+}
+
+pub fn navigate_stats(robot: &mut Robot, base: f64) -> (Outcome, AngledStats) {
+    let mut sim = Sim::new(robot);
+    let r = run(&mut sim, base);
+    let stats = sim.stats.clone();
+    (outcome_of(sim.robot, r, "room-angled ended away from the target"), stats)
+}
+
+// ---------------------------------------------------------------------------------------------
+// The obstacles as the robot knows them, and their segments.
+
+/// A segment of the simulated robot's world, inside (or on the boundary of) a known obstacle.
+#[derive(Clone, Debug)]
+struct Seg {
+    /// End points, `lo` the south-west one (smaller y; smaller x when horizontal).
+    lo: P2,
+    hi: P2,
+    /// The obstacle's edge it is (its index k: `poly[k] → poly[k+1]`), or None for a chord.
+    edge: Option<usize>,
+}
+
+#[derive(Clone, Debug)]
+struct Shape {
+    /// Counter-clockwise outline.
+    poly: Vec<P2>,
+    segs: Vec<Seg>,
+    perimeter: f64,
+    /// The obstacle's id under vision.
+    id: Option<usize>,
+}
+
+fn ordered(a: P2, b: P2) -> (P2, P2) {
+    if a.y < b.y || (a.y == b.y && a.x <= b.x) {
+        (a, b)
+    } else {
+        (b, a)
+    }
+}
+
+impl Shape {
+    fn new(poly: Vec<P2>, id: Option<usize>) -> Shape {
+        let n = poly.len();
+        let perimeter = (0..n).map(|k| poly[k].dist(poly[(k + 1) % n])).sum();
+        let ax = outline_axis(&poly);
+        let mut segs = vec![];
+        if ax.rect {
+            // §6.1: the edges angled in [0, π/2].
+            for k in 0..n {
+                let (a, b) = (poly[k], poly[(k + 1) % n]);
+                let d = b.sub(a);
+                if (d.x >= 0.0 && d.y >= 0.0) || (d.x <= 0.0 && d.y <= 0.0) {
+                    let (lo, hi) = ordered(a, b);
+                    segs.push(Seg { lo, hi, edge: Some(k) });
+                }
+            }
+        } else {
+            // §6.2: chords parallel to the longest diagonal D at distances 0, ±1, ±2, …
+            let d = ax.to.sub(ax.from);
+            let u = d.scale(1.0 / d.norm());
+            let nrm = p2(-u.y, u.x);
+            let offs: Vec<f64> = poly.iter().map(|v| v.sub(ax.from).dot(nrm)).collect();
+            let (omin, omax) = offs.iter().fold((f64::MAX, f64::MIN), |(a, b), &o| (a.min(o), b.max(o)));
+            for sgn in [1.0, -1.0] {
+                let mut k = if sgn > 0.0 { 0.0 } else { 1.0 };
+                loop {
+                    let off = sgn * k;
+                    if off <= omin || off >= omax {
+                        if k > 0.0 || off < omin || off > omax {
+                            break;
+                        }
+                    }
+                    if k == 0.0 {
+                        let (lo, hi) = ordered(ax.from, ax.to);
+                        // D itself; an edge of a triangle.
+                        let edge = (0..n).find(|&j| {
+                            let (a, b) = (poly[j], poly[(j + 1) % n]);
+                            (a == ax.from && b == ax.to) || (a == ax.to && b == ax.from)
+                        });
+                        segs.push(Seg { lo, hi, edge });
+                    } else if let Some((a, b)) = chord(&poly, ax.from.add(nrm.scale(off)), u) {
+                        let (lo, hi) = ordered(a, b);
+                        segs.push(Seg { lo, hi, edge: None });
+                    }
+                    k += 1.0;
+                    if k > 1e6 {
+                        break;
+                    }
+                }
+            }
+        }
+        Shape { poly, segs, perimeter, id }
+    }
+
+    /// Is x in the closed polygon (exact)?
+    fn holds(&self, x: P2) -> bool {
+        let n = self.poly.len();
+        (0..n).all(|k| orient(self.poly[k], self.poly[(k + 1) % n], x) != Orientation::Cw)
+    }
+    fn holds_strictly(&self, x: P2) -> bool {
+        let n = self.poly.len();
+        (0..n).all(|k| orient(self.poly[k], self.poly[(k + 1) % n], x) == Orientation::Ccw)
+    }
+
+    /// Position of a boundary point along the perimeter (from vertex 0, counter-clockwise).
+    fn arc_pos(&self, x: P2) -> f64 {
+        let n = self.poly.len();
+        let mut acc = 0.0;
+        let mut best = (f64::MAX, 0.0);
+        for k in 0..n {
+            let (a, b) = (self.poly[k], self.poly[(k + 1) % n]);
+            let d = crate::geom::dist_point_segment(a, b, x);
+            if d < best.0 {
+                best = (d, acc + a.dist(x).min(a.dist(b)));
+            }
+            acc += a.dist(b);
+        }
+        best.1
+    }
+
+    /// Distance from x to the boundary.
+    fn boundary_dist(&self, x: P2) -> f64 {
+        let n = self.poly.len();
+        (0..n).map(|k| crate::geom::dist_point_segment(self.poly[k], self.poly[(k + 1) % n], x)).fold(f64::MAX, f64::min)
+    }
+
+    /// Where the segment p → q (p in the closed polygon) leaves it: the parameter in [0, 1],
+    /// or None when q is in the closed polygon too.
+    fn leaves_at(&self, p: P2, q: P2) -> Option<f64> {
+        if self.holds(q) {
+            return None;
+        }
+        let d = q.sub(p);
+        let n = self.poly.len();
+        let mut t_out = 1.0f64;
+        for k in 0..n {
+            let (a, b) = (self.poly[k], self.poly[(k + 1) % n]);
+            let e = b.sub(a);
+            let den = e.cross(d);
+            if den < 0.0 {
+                // d points outward through this edge's line.
+                let t = e.cross(p.sub(a)) / -den;
+                t_out = t_out.min(t.max(0.0));
+            }
+        }
+        Some(t_out)
+    }
+}
+
+/// The chord of a convex polygon on the line through o with direction u, if it meets the
+/// interior.
+fn chord(poly: &[P2], o: P2, u: P2) -> Option<(P2, P2)> {
+    let n = poly.len();
+    let nrm = p2(-u.y, u.x);
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for k in 0..n {
+        let (a, b) = (poly[k], poly[(k + 1) % n]);
+        let (sa, sb) = (a.sub(o).dot(nrm), b.sub(o).dot(nrm));
+        if (sa <= 0.0 && sb >= 0.0) || (sa >= 0.0 && sb <= 0.0) {
+            if sa == sb {
+                continue;
+            }
+            let t = sa / (sa - sb);
+            let x = a.add(b.sub(a).scale(t));
+            let s = x.sub(o).dot(u);
+            lo = lo.min(s);
+            hi = hi.max(s);
+        }
+    }
+    (hi > lo).then(|| (o.add(u.scale(lo)), o.add(u.scale(hi))))
+}
+
+// ---------------------------------------------------------------------------------------------
+// The simulated robot and the real one that shadows it.
+
+/// Swap the axes (the ⟨+y,+x⟩ path is the ⟨+x,+y⟩ path with the axes swapped; a segment angled
+/// in [0, π/2] stays so).
+fn sw(p: P2, swap: bool) -> P2 {
+    if swap {
+        p2(p.y, p.x)
+    } else {
+        p
+    }
+}
+
+/// Which limit a greedy path reached: x = t.x ("south of t") or y = t.y ("west of t"), or both
+/// (at t).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum End {
+    X,
+    Y,
+    T,
+}
+
+#[derive(Clone, Debug)]
+struct Greedy {
+    end: End,
+    path: Vec<P2>,
+}
+
+/// Where the simulated robot stands relative to a segment it is on: the side left of the
+/// segment read upwards (`nw`), for the endgame's tests of both sides.
+#[derive(Clone, Copy, Debug)]
+struct Hint {
+    shape: usize,
+    seg: usize,
+    nw: bool,
+}
+
+struct Sim<'a, 'w> {
+    robot: &'a mut Robot<'w>,
+    shapes: Vec<Shape>,
+    /// The simulated robot's position.
+    p: P2,
+    /// The known obstacle whose closed region holds the simulated robot while the real one waits
+    /// on its boundary (None: the two are at the same point).
+    inside: Option<usize>,
+    /// The simulated robot is on `inside`'s boundary, on its outer side (it has just touched it).
+    outside: bool,
+    hint: Option<Hint>,
+    /// The route: the simulated points since the start, excursions that came back removed.
+    route: Vec<P2>,
+    stats: AngledStats,
+    guard: u64,
+}
+
+impl<'a, 'w> Sim<'a, 'w> {
+    fn new(robot: &'a mut Robot<'w>) -> Sim<'a, 'w> {
+        let p = robot.position();
+        Sim { robot, shapes: vec![], p, inside: None, outside: false, hint: None, route: vec![p], stats: AngledStats::default(), guard: 0 }
+    }
+
+    fn tick(&mut self) -> HaltOr<()> {
+        self.guard += 1;
+        if self.guard > 5_000_000 {
+            return fail("room-angled: too many steps");
+        }
+        Ok(())
+    }
+
+    fn set(&mut self, p: P2) {
+        self.p = p;
+        if self.route.last() != Some(&p) {
+            self.route.push(p);
+        }
+    }
+
+    fn real(&self) -> P2 {
+        self.robot.position()
+    }
+
+    /// The known obstacle touched at this contact (learned first under tactile).
+    fn shape_of(&mut self, t: &Touch) -> HaltOr<usize> {
+        if t.wall {
+            return fail(format!("room-angled: touched the room's wall at ({}, {}) (§3: obstacles do not touch the walls)", t.point.x, t.point.y));
+        }
+        if let Some(ob) = &t.obstacle {
+            if let Some(k) = self.shapes.iter().position(|s| s.id == Some(ob.id)) {
+                return Ok(k);
+            }
+            if ob.is_segment {
+                return fail("room-angled: a zero-width wall is not an obstacle of §6");
+            }
+            self.shapes.push(Shape::new(ob.outline.clone(), Some(ob.id)));
+            return Ok(self.shapes.len() - 1);
+        }
+        // Tactile: a contact on a learned outline, or a new obstacle to learn.
+        let x = t.point;
+        let tol = 1e-9 * (1.0 + x.mag());
+        if let Some(k) = self.shapes.iter().position(|s| s.boundary_dist(x) <= tol) {
+            return Ok(k);
+        }
+        self.learn(t)
+    }
+
+    /// Tactile: walk once round the touched obstacle and read its outline from the corners
+    /// passed (the world's follow motions stop at each vertex, so the trace has them all).
+    fn learn(&mut self, t: &Touch) -> HaltOr<usize> {
+        let k0 = self.robot.trace().len();
+        let w0 = self.robot.walked();
+        match self.robot.follow(Side::Left, &[Until::FullLoop]) {
+            Stop::Met(..) => {}
+            Stop::Target => return Err(Halt::Reached),
+            Stop::Budget => return Err(Halt::Budget),
+            other => return fail(format!("room-angled: walking round an obstacle to learn it: {other:?}")),
+        }
+        self.stats.learned += 1;
+        self.stats.learned_walk += self.robot.walked() - w0;
+        let tr = self.robot.trace();
+        let mut v: Vec<P2> = tr[k0..].to_vec();
+        // The last trace point is the start again; it is a vertex only at a corner.
+        v.pop();
+        if t.at_corner {
+            v.push(t.point);
+        }
+        v.dedup();
+        // Drop points where the outline does not turn (exactly collinear).
+        let mut out: Vec<P2> = vec![];
+        let n = v.len();
+        for i in 0..n {
+            let (a, b, c) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
+            if orient(a, b, c) != Orientation::Collinear {
+                out.push(b);
+            }
+        }
+        if out.len() < 3 {
+            return fail("room-angled: the obstacle walked round has fewer than three corners");
+        }
+        let m = out.len();
+        if !(0..m).all(|i| orient(out[i], out[(i + 1) % m], out[(i + 2) % m]) == Orientation::Ccw) {
+            return fail("room-angled: the obstacle walked round is not convex (§6 needs convex obstacles)");
+        }
+        self.shapes.push(Shape::new(out, None));
+        Ok(self.shapes.len() - 1)
+    }
+
+    /// The real robot walks the boundary of shape k to the point q on it, the shorter way.
+    fn real_round_to(&mut self, k: usize, q: P2) -> HaltOr<()> {
+        let r = self.real();
+        if r == q || r.dist(q) <= 1e-12 * q.mag() {
+            return Ok(());
+        }
+        let sh = &self.shapes[k];
+        let per = sh.perimeter;
+        let ccw = (sh.arc_pos(q) - sh.arc_pos(r)).rem_euclid(per);
+        // Ties: counter-clockwise.
+        let side = if ccw <= per - ccw { Side::Left } else { Side::Right };
+        self.stats.crossings += 1;
+        match self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]) {
+            Stop::Met(0, _) => Ok(()),
+            Stop::Met(..) => fail(format!("room-angled: went once round an obstacle without meeting ({}, {})", q.x, q.y)),
+            Stop::Target => Err(Halt::Reached),
+            Stop::Budget => Err(Halt::Budget),
+            Stop::NotInContact => fail("room-angled: to go round an obstacle the robot must touch it"),
+            other => fail(format!("room-angled: following an obstacle: {other:?}")),
+        }
+    }
+
+    /// The real robot's straight motion to q: None when it arrived, the touched shape otherwise.
+    fn real_move(&mut self, q: P2) -> HaltOr<Option<usize>> {
+        match self.robot.move_to(q) {
+            Stop::Arrived => Ok(None),
+            Stop::Target => Err(Halt::Reached),
+            Stop::Budget => Err(Halt::Budget),
+            Stop::Contact(t) => self.shape_of(&t).map(Some),
+            other => fail(format!("room-angled: unexpected stop of a straight motion: {other:?}")),
+        }
+    }
+
+    /// Is the simulated robot, at p on segment `si` of shape `k`, on the segment's north-west
+    /// side?
+    fn side_nw(&self, k: usize, si: usize) -> bool {
+        if let Some(h) = self.hint {
+            if h.shape == k && h.seg == si {
+                return h.nw;
+            }
+        }
+        let sh = &self.shapes[k];
+        let s = &sh.segs[si];
+        match s.edge {
+            Some(e) => {
+                // The edge runs lo → hi counter-clockwise iff the interior is on the left (north-
+                // west) of lo → hi.
+                let a = sh.poly[e];
+                let interior_nw = a == s.lo;
+                let outer = self.inside != Some(k) || self.outside;
+                if outer {
+                    !interior_nw
+                } else {
+                    interior_nw
+                }
+            }
+            // A chord with no hint: the simulated robot came along the ray, and is blocked.
+            None => true,
+        }
+    }
+
+    /// The first segment of shape k that blocks the ray from p in the local east direction
+    /// (the swapped frame's east: north when `swap`), before `lim`: (its local abscissa, index).
+    fn first_block(&self, k: usize, swap: bool, lim: f64) -> Option<(f64, usize)> {
+        let pl = sw(self.p, swap);
+        let sh = &self.shapes[k];
+        let mut best: Option<(f64, usize)> = None;
+        for (si, s) in sh.segs.iter().enumerate() {
+            let (a, b) = ordered(sw(s.lo, swap), sw(s.hi, swap));
+            if a.y == b.y || !(a.y < pl.y && pl.y < b.y) {
+                continue; // parallel to the ray, or the ray passes an end point
+            }
+            // West of the upward segment a → b: counter-clockwise (the swap reverses orientation).
+            let o = orient(a, b, pl);
+            let west = match o {
+                Orientation::Ccw => true,
+                Orientation::Cw => false,
+                Orientation::Collinear => self.side_nw(k, si) != swap,
+            };
+            if !west {
+                continue;
+            }
+            let xc = (a.x + (pl.y - a.y) * (b.x - a.x) / (b.y - a.y)).max(pl.x);
+            if xc <= lim && best.map_or(true, |(x, _)| xc < x) {
+                best = Some((xc, si));
+            }
+        }
+        best
+    }
+
+    /// Where the local east ray from p leaves shape k (p in the closed shape): its abscissa.
+    fn exit_x(&self, k: usize, swap: bool) -> f64 {
+        let pl = sw(self.p, swap);
+        let poly: Vec<P2> = self.shapes[k].poly.iter().map(|&v| sw(v, swap)).collect();
+        let n = poly.len();
+        let mut xe = pl.x;
+        for i in 0..n {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            if (a.y <= pl.y && b.y >= pl.y) || (a.y >= pl.y && b.y <= pl.y) {
+                if a.y == b.y {
+                    xe = xe.max(a.x.max(b.x));
+                } else if a.y == pl.y {
+                    xe = xe.max(a.x);
+                } else if b.y == pl.y {
+                    xe = xe.max(b.x);
+                } else {
+                    xe = xe.max(a.x + (pl.y - a.y) * (b.x - a.x) / (b.y - a.y));
+                }
+            }
+        }
+        xe
+    }
+
+    /// The greedy ⟨+x,+y⟩ path (⟨+y,+x⟩ when `swap`) of the simulated robot until x = t.x or
+    /// y = t.y (§3's definition, among the segments; §6.1).
+    fn greedy(&mut self, swap: bool, t: P2) -> HaltOr<Greedy> {
+        let lim = sw(t, swap);
+        let mut path = vec![self.p];
+        let end = loop {
+            self.tick()?;
+            let pl = sw(self.p, swap);
+            let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
+            if ax && by {
+                break End::T;
+            }
+            if ax {
+                break if swap { End::Y } else { End::X };
+            }
+            if by {
+                break if swap { End::X } else { End::Y };
+            }
+            match self.inside {
+                None => {
+                    let q = sw(p2(lim.x, pl.y), swap);
+                    match self.real_move(q)? {
+                        None => self.set(q),
+                        Some(k) => {
+                            let r = self.real();
+                            self.set(r);
+                            self.inside = Some(k);
+                            self.outside = true;
+                        }
+                    }
+                    self.hint = None;
+                }
+                Some(k) => {
+                    let xb = self.first_block(k, swap, lim.x);
+                    let xe = self.exit_x(k, swap);
+                    match xb {
+                        Some((xc, si)) if xc <= xe => {
+                            if xc > pl.x {
+                                self.outside = false;
+                            }
+                            self.set(sw(p2(xc, pl.y), swap));
+                            path.push(self.p);
+                            // Slide along the segment to its upper end, or to the limit.
+                            let s = &self.shapes[k].segs[si];
+                            let (a, b) = ordered(sw(s.lo, swap), sw(s.hi, swap));
+                            // The slide runs north-east: it stops at the upper end, or where it
+                            // reaches either limit first.
+                            let ty = if b.y >= lim.y { (lim.y - a.y) / (b.y - a.y) } else { 1.0 };
+                            let tx = if b.x >= lim.x && b.x > a.x { (lim.x - a.x) / (b.x - a.x) } else { 1.0 };
+                            if ty >= 1.0 && tx >= 1.0 {
+                                self.set(sw(b, swap));
+                            } else if ty <= tx {
+                                let x = a.x + (lim.y - a.y) * (b.x - a.x) / (b.y - a.y);
+                                self.set(sw(p2(x.max(xc).min(lim.x), lim.y), swap));
+                            } else {
+                                let y = a.y + (lim.x - a.x) * (b.y - a.y) / (b.x - a.x);
+                                self.set(sw(p2(lim.x, y.max(pl.y).min(lim.y)), swap));
+                            }
+                            self.hint = None;
+                        }
+                        _ => {
+                            if xe >= lim.x {
+                                if lim.x > pl.x {
+                                    self.outside = false;
+                                }
+                                self.set(sw(p2(lim.x, pl.y), swap));
+                            } else {
+                                // The simulated path leaves the obstacle: the real robot meets it.
+                                let e = sw(p2(xe, pl.y), swap);
+                                self.set(e);
+                                self.real_round_to(k, e)?;
+                                self.inside = None;
+                                self.outside = false;
+                            }
+                            self.hint = None;
+                        }
+                    }
+                }
+            }
+            path.push(self.p);
+        };
+        path.dedup();
+        self.settle()?;
+        Ok(Greedy { end, path })
+    }
+
+    /// When the simulated robot is on the boundary of the obstacle that holds it, the real
+    /// robot joins it there.
+    fn settle(&mut self) -> HaltOr<()> {
+        if let Some(k) = self.inside {
+            if !self.shapes[k].holds_strictly(self.p) && self.shapes[k].boundary_dist(self.p) <= 1e-12 * self.p.mag().max(1.0) {
+                let p = self.p;
+                self.real_round_to(k, p)?;
+                self.inside = None;
+                self.outside = false;
+            }
+        }
+        Ok(())
+    }
+
+    /// Walk the simulated robot along a polyline known free among the segments (a path it
+    /// walked, or a part of one), from its position (`pts[0]`).
+    fn walk(&mut self, pts: &[P2]) -> HaltOr<()> {
+        for &b in pts.iter().skip(1) {
+            loop {
+                self.tick()?;
+                if self.p == b {
+                    break;
+                }
+                match self.inside {
+                    Some(k) => match self.shapes[k].leaves_at(self.p, b) {
+                        None => {
+                            self.set(b);
+                            break;
+                        }
+                        Some(t) => {
+                            let e = self.p.lerp(b, t);
+                            self.real_round_to(k, e)?;
+                            self.inside = None;
+                            self.outside = false;
+                            self.set(self.real());
+                        }
+                    },
+                    None => match self.real_move(b)? {
+                        None => {
+                            self.set(b);
+                            break;
+                        }
+                        Some(k) => {
+                            let r = self.real();
+                            self.set(r);
+                            self.inside = Some(k);
+                            self.outside = true;
+                        }
+                    },
+                }
+            }
+        }
+        self.hint = None;
+        self.settle()
+    }
+
+    /// Walk the route back to its point `k` (the simulated robot was there), and forget the
+    /// excursion.
+    fn back_to(&mut self, k: usize) -> HaltOr<()> {
+        let mut rev: Vec<P2> = self.route[k..].to_vec();
+        rev.reverse();
+        let target = self.route[k];
+        self.walk(&rev)?;
+        if self.p != target {
+            return fail("room-angled: walking the route back did not return to its point");
+        }
+        self.route.truncate(k + 1);
+        Ok(())
+    }
+
+    /// Property P at the simulated robot's point: both greedy paths, each walked out and back.
+    fn test_p(&mut self, t: P2) -> HaltOr<(Greedy, Greedy)> {
+        self.stats.tests += 1;
+        let k = self.route.len() - 1;
+        let (inside, outside, hint) = (self.inside, self.outside, self.hint);
+        let gx = self.greedy(false, t)?;
+        if gx.end == End::T {
+            return Ok((gx.clone(), gx));
+        }
+        self.back_to(k)?;
+        self.restore(inside, outside, hint);
+        let gy = self.greedy(true, t)?;
+        if gy.end == End::T {
+            return Ok((gy.clone(), gy));
+        }
+        self.back_to(k)?;
+        self.restore(inside, outside, hint);
+        Ok((gx, gy))
+    }
+
+    /// After walking back to a point: the side flags it had there (the walk back re-enters
+    /// the same obstacle, or arrives at the point itself).
+    fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) {
+        self.outside = if self.inside == inside { outside } else { false };
+        self.hint = hint;
+    }
+
+    /// Brute-force ⟨+x⟩ path along the row y = p.y to abscissa `gx` (the simulated path is the
+    /// row, round each segment's nearer end; the real robot goes round each real obstacle the
+    /// shorter way to where the row leaves it).
+    fn brute_east(&mut self, gx: f64) -> HaltOr<()> {
+        let y = self.p.y;
+        loop {
+            self.tick()?;
+            if self.p.x >= gx {
+                return Ok(());
+            }
+            match self.inside {
+                None => {
+                    let q = p2(gx, y);
+                    match self.real_move(q)? {
+                        None => self.set(q),
+                        Some(k) => {
+                            let r = self.real();
+                            self.set(r);
+                            self.inside = Some(k);
+                            self.outside = true;
+                        }
+                    }
+                }
+                Some(k) => {
+                    let xe = self.exit_x(k, false);
+                    if xe >= gx {
+                        self.set(p2(gx, y));
+                        return self.settle();
+                    }
+                    let e = p2(xe, y);
+                    self.set(e);
+                    self.real_round_to(k, e)?;
+                    self.inside = None;
+                    self.outside = false;
+                    if self.p.x == xe && !self.robot.free_toward(p2(gx, y)) {
+                        return fail("room-angled: brute-force path stuck where the row leaves an obstacle");
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// The algorithm.
+
+/// The invariant: s0, A (greedy ⟨+y,+x⟩ from s0 to y = t.y), B (greedy ⟨+x,+y⟩ to x = t.x), and
+/// the route index where the simulated robot stood at s0.
+#[derive(Clone, Debug)]
+struct Inv {
+    s0: P2,
+    a: Vec<P2>,
+    b: Vec<P2>,
+    k: usize,
+}
+
+/// The part of a monotone path up to its first point at coordinate `c` along `axis` (0: x,
+/// 1: y), and whether it reaches c.
+fn cut(path: &[P2], axis: usize, c: f64) -> Option<Vec<P2>> {
+    let co = |p: P2| if axis == 0 { p.x } else { p.y };
+    let mut out = vec![path[0]];
+    if co(path[0]) >= c {
+        return Some(out);
+    }
+    for w in path.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if co(b) >= c {
+            let t = (c - co(a)) / (co(b) - co(a));
+            let mut x = a.lerp(b, t);
+            if axis == 0 {
+                x.x = c;
+            } else {
+                x.y = c;
+            }
+            if co(b) == c {
+                x = b;
+            }
+            out.push(x);
+            return Some(out);
+        }
+        out.push(b);
+    }
+    None
+}
+
+/// The last point of a monotone path at coordinate `c` along `axis` (the far end of a run
+/// along that coordinate), as the part of the path up to it.
+fn cut_last(path: &[P2], axis: usize, c: f64) -> Option<Vec<P2>> {
+    let co = |p: P2| if axis == 0 { p.x } else { p.y };
+    let mut v = cut(path, axis, c)?;
+    if let Some(j) = path.iter().position(|&q| Some(&q) == v.last()) {
+        for &q in &path[j + 1..] {
+            if co(q) != c {
+                break;
+            }
+            v.push(q);
+        }
+    }
+    Some(v)
+}
+
+fn run(sim: &mut Sim, base: f64) -> HaltOr<()> {
+    let t = match sim.robot.target_point() {
+        Some(t) => t,
+        None => return fail("room-angled needs a point target (§3, §6.1)"),
+    };
+    let b = match sim.robot.bounds() {
+        Some(b) => b,
+        None => return fail("room-angled needs a room: the scene has no bounds (§3)"),
+    };
+    // Along the walls to the south-west corner.
+    let s = sim.robot.position();
+    let c = b.min;
+    let mut legs = vec![];
+    if s.y == b.max.y && s.x != b.min.x {
+        legs.push(p2(b.min.x, b.max.y));
+    } else if s.x == b.max.x && s.y != b.min.y {
+        legs.push(p2(b.max.x, b.min.y));
+    } else if !(s.x == b.min.x || s.y == b.min.y) {
+        return fail(format!("room-angled: the start ({}, {}) is not on the room's walls (§3)", s.x, s.y));
+    }
+    legs.push(c);
+    for q in legs {
+        if sim.real() == q {
+            continue;
+        }
+        if sim.real_move(q)?.is_some() {
+            return fail("room-angled: blocked walking along the room's walls");
+        }
+        sim.set(q);
+    }
+    sim.route = vec![c];
+    if !(t.x > c.x && t.y > c.y) {
+        return fail("room-angled: the target is not inside the room");
+    }
+    let inv = Inv { s0: c, a: vec![c, p2(c.x, t.y)], b: vec![c, p2(t.x, c.y)], k: 0 };
+    let size = (t.x - c.x).max(t.y - c.y);
+    sim.stats.n = size;
+    sim.stats.m = m_of(size);
+    let mut alg = Alg { base };
+    alg.solve(sim, inv, t, 0)?;
+    if !sim.robot.reached() {
+        if sim.p == t && sim.real() != t {
+            return fail("room-angled: the simulated robot is at the target but the real one is not (t inside an obstacle?)");
+        }
+        return fail(format!(
+            "room-angled: the algorithm ended away from the target (simulated robot at ({}, {}), real at ({}, {}))",
+            sim.p.x,
+            sim.p.y,
+            sim.real().x,
+            sim.real().y
+        ));
+    }
+    Ok(())
+}
+
+struct Alg {
+    base: f64,
+}
+
+/// The result of looking for a point with property P.
+enum Found {
+    /// The simulated robot reached the call's target.
+    AtT,
+    /// A new invariant.
+    Inv(Inv),
+}
+
+impl Alg {
+    /// Reach t (the simulated robot at t) from the invariant; the simulated robot stands on the
+    /// invariant's route at `inv.k` or later.
+    fn solve(&mut self, sim: &mut Sim, mut inv: Inv, t: P2, depth: u64) -> HaltOr<()> {
+        if std::env::var("ANGLED_DEBUG").is_ok() { eprintln!("{:indent$}solve t=({}, {}) s0=({}, {}) A_end={:?} B_end={:?}", "", t.x, t.y, inv.s0.x, inv.s0.y, inv.a.last(), inv.b.last(), indent = 2 * depth as usize); }
+        sim.stats.calls += 1;
+        sim.stats.max_depth = sim.stats.max_depth.max(depth);
+        let size0 = (t.x - inv.s0.x).max(t.y - inv.s0.y);
+        let m = m_of(size0);
+        let max_iter = 2 * ((2.0 * size0 / m).ceil() as u64) + 4;
+        let mut iter = 0u64;
+        loop {
+            sim.tick()?;
+            iter += 1;
+            if iter > sim.stats.max_iterations {
+                sim.stats.max_iterations = iter;
+                sim.stats.worst_iter_n = size0;
+                sim.stats.worst_iter_m = m;
+            }
+            if iter > max_iter {
+                return fail(format!("room-angled: no progress after {max_iter} iterations (n = {size0}, m = {m})"));
+            }
+            let s0 = inv.s0;
+            // A or B already passes through t.
+            for (path, axis) in [(&inv.a, 1usize), (&inv.b, 0usize)] {
+                if *path.last().unwrap() == t {
+                    let p = path.clone();
+                    let _ = axis;
+                    sim.back_to(inv.k)?;
+                    sim.walk(&p)?;
+                    return Ok(());
+                }
+            }
+            let size = (t.x - s0.x).max(t.y - s0.y);
+            if size <= self.base {
+                // Base case: A to the row of t, then a brute-force ⟨+x⟩ path.
+                sim.stats.base_cases += 1;
+                sim.back_to(inv.k)?;
+                let a = inv.a.clone();
+                sim.walk(&a)?;
+                sim.brute_east(t.x)?;
+                return Ok(());
+            }
+            let tt = p2((s0.x + m).min(t.x), (s0.y + m).min(t.y));
+            // Step 1: t'.
+            sim.back_to(inv.k)?;
+            let a_row = cut_last(&inv.a, 1, tt.y);
+            let b_col = cut_last(&inv.b, 0, tt.x);
+            if let Some(v) = a_row.filter(|v| v.last().unwrap().x >= tt.x) {
+                sim.walk(&v)?;
+            } else if let Some(v) = b_col.filter(|v| v.last().unwrap().y >= tt.y) {
+                sim.walk(&v)?;
+            } else {
+                let sub = Inv { s0, a: cut(&inv.a, 1, tt.y).unwrap(), b: cut(&inv.b, 0, tt.x).unwrap(), k: inv.k };
+                self.solve(sim, sub, tt, depth + 1)?;
+                if tt == t {
+                    return Ok(());
+                }
+            }
+            // Step 2: a point with property P on the row or the column of t'.
+            match self.find_p(sim, &inv, t, depth)? {
+                Found::AtT => return Ok(()),
+                Found::Inv(n) => inv = n,
+            }
+        }
+    }
+
+    /// The simulated robot stands at t'; find a point with property P on its row or column.
+    fn find_p(&mut self, sim: &mut Sim, inv: &Inv, t: P2, depth: u64) -> HaltOr<Found> {
+        let tp = sim.p;
+        let (gx, gy) = sim.test_p(t)?;
+        if gx.end == End::T || gy.end == End::T {
+            return Ok(Found::AtT);
+        }
+        let k_tp = sim.route.len() - 1;
+        match (gx.end, gy.end) {
+            (End::X, End::Y) => return Ok(Found::Inv(Inv { s0: tp, a: gy.path, b: gx.path, k: k_tp })),
+            (End::Y, End::X) => return fail("room-angled: the ⟨+x,+y⟩ path ended west of the ⟨+y,+x⟩ path (impossible among segments)"),
+            _ => {}
+        }
+        // Both south (row search, along x) or both west (column search, along y: the same with
+        // the axes swapped).
+        let swap = gx.end == End::Y;
+        let route_tp = sim.route[inv.k..=k_tp].to_vec();
+        self.search(sim, inv, t, tp, route_tp, swap, depth)
+    }
+
+    /// The binary search of §6.1 on the row (column when `swap`) of t' between s' (on A; on B when
+    /// `swap`) and t'.
+    #[allow(clippy::too_many_arguments)]
+    fn search(&mut self, sim: &mut Sim, inv: &Inv, t: P2, tp: P2, route_tp: Vec<P2>, swap: bool, depth: u64) -> HaltOr<Found> {
+        sim.stats.searches += 1;
+        // In the search's own frame (axes swapped when `swap`): the row is y = c, "x" runs along it.
+        let c = sw(tp, swap).y;
+        let (own, other) = if swap { (&inv.b, &inv.a) } else { (&inv.a, &inv.b) };
+        let across = if swap { 0 } else { 1 }; // the axis of c in world coordinates
+        let along = 1 - across;
+        // s' = the west-most (south-most) point of A (B) at the row.
+        let to_l = match cut(own, across, c) {
+            Some(v) => v,
+            None => return fail("room-angled: the invariant's path does not reach the row of t'"),
+        };
+        let at = |p: P2| sw(p, swap).x;
+        let mut l_route = to_l.clone();
+        let mut r_route = route_tp;
+        let l = *to_l.last().unwrap();
+        let len0 = at(tp) - at(l);
+        // P at s': its own greedy path is the rest of A (B); test the other one.
+        sim.back_to(inv.k)?;
+        sim.walk(&l_route)?;
+        let k_l = sim.route.len() - 1;
+        let (gx, gy) = sim.test_p(t)?;
+        if gx.end == End::T || gy.end == End::T {
+            return Ok(Found::AtT);
+        }
+        if let Some(f) = success(&gx, &gy, k_l, sim.p) {
+            return Ok(f);
+        }
+        let mut steps = 0u64;
+        loop {
+            sim.tick()?;
+            let (lx, rx) = (at(*l_route.last().unwrap()), at(*r_route.last().unwrap()));
+            if rx - lx <= 1.0 {
+                break;
+            }
+            steps += 1;
+            if steps > sim.stats.max_search_steps {
+                sim.stats.max_search_steps = steps;
+                sim.stats.worst_search_len = len0;
+            }
+            if steps > 64 + (len0.max(2.0).log2().ceil() as u64) {
+                return fail("room-angled: the binary search does not shrink");
+            }
+            let qx = (lx + rx) / 2.0;
+            let q = sw(p2(qx, c), swap);
+            sim.back_to(inv.k)?;
+            // The other path crosses the row before q: its point there is a test point whose
+            // own greedy path (the rest of that path) ends on its side.
+            let ob = cut(other, across, c).filter(|v| at(*v.last().unwrap()) <= qx);
+            let (route, kq) = if let Some(v) = ob {
+                sim.walk(&v)?;
+                (v, sim.route.len() - 1)
+            } else {
+                let sub = Inv { s0: inv.s0, a: cut(&inv.a, 1, q.y).unwrap(), b: cut(&inv.b, 0, q.x).unwrap(), k: inv.k };
+                self.solve(sim, sub, q, depth + 1)?;
+                if q == t {
+                    return Ok(Found::AtT);
+                }
+                let kq = sim.route.len() - 1;
+                (sim.route[inv.k..=kq].to_vec(), kq)
+            };
+            let (gx, gy) = sim.test_p(t)?;
+            if gx.end == End::T || gy.end == End::T {
+                return Ok(Found::AtT);
+            }
+            if let Some(f) = success(&gx, &gy, kq, sim.p) {
+                return Ok(f);
+            }
+            // Both on the far side ("south" for a row): the new right end; both on the near
+            // side: the new left end.
+            let far = if swap { End::Y } else { End::X };
+            if gx.end == far && gy.end == far {
+                r_route = route;
+            } else if gx.end != far && gy.end != far {
+                l_route = route;
+            } else {
+                return fail("room-angled: a test point whose ⟨+x,+y⟩ path ends west of its ⟨+y,+x⟩ path");
+            }
+            let _ = along;
+        }
+        // Endgame: walk the interval from its west (south) end, testing each segment met.
+        sim.stats.endgames += 1;
+        let r_end = at(*r_route.last().unwrap());
+        sim.back_to(inv.k)?;
+        sim.walk(&l_route)?;
+        self.endgame(sim, t, r_end, swap)
+    }
+
+    /// The endgame of the binary search: from the interval's west end along the row to its east
+    /// end `r_end`, a property-P test on each side of every segment the row crosses.
+    fn endgame(&mut self, sim: &mut Sim, t: P2, r_end: f64, swap: bool) -> HaltOr<Found> {
+        let at = |p: P2| sw(p, swap).x;
+        let c = sw(sim.p, swap).y;
+        loop {
+            sim.tick()?;
+            if at(sim.p) >= r_end {
+                return fail("room-angled: the endgame found no point with property P (§6.1's lemma)");
+            }
+            match sim.inside {
+                None => {
+                    let q = sw(p2(r_end, c), swap);
+                    match sim.real_move(q)? {
+                        None => {
+                            sim.set(q);
+                        }
+                        Some(k) => {
+                            let r = sim.real();
+                            sim.set(r);
+                            sim.inside = Some(k);
+                            sim.outside = true;
+                        }
+                    }
+                }
+                Some(k) => {
+                    // The segments of this obstacle the row crosses, west to east.
+                    let pl = sw(sim.p, swap);
+                    let mut xs: Vec<(f64, usize)> = vec![];
+                    for (si, s) in sim.shapes[k].segs.iter().enumerate() {
+                        let (a, b) = ordered(sw(s.lo, swap), sw(s.hi, swap));
+                        if a.y == b.y || !(a.y <= c && c <= b.y) {
+                            continue;
+                        }
+                        let x = if a.y == c {
+                            a.x
+                        } else if b.y == c {
+                            b.x
+                        } else {
+                            a.x + (c - a.y) * (b.x - a.x) / (b.y - a.y)
+                        };
+                        if x >= pl.x && x < r_end {
+                            xs.push((x, si));
+                        }
+                    }
+                    xs.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+                    for (x, si) in xs {
+                        let h = sw(p2(x.max(pl.x), c), swap);
+                        sim.set(h);
+                        if h != sim.real() {
+                            sim.outside = false;
+                        }
+                        for nw in [true, false] {
+                            // West (south) side first: in the swapped frame the north-west side
+                            // is the east one.
+                            let nw = if swap { !nw } else { nw };
+                            let k_h = sim.route.len() - 1;
+                            sim.hint = Some(Hint { shape: k, seg: si, nw });
+                            let (gx, gy) = sim.test_p(t)?;
+                            if gx.end == End::T || gy.end == End::T {
+                                return Ok(Found::AtT);
+                            }
+                            if let Some(f) = success(&gx, &gy, k_h, sim.p) {
+                                sim.hint = None;
+                                return Ok(f);
+                            }
+                        }
+                        sim.hint = None;
+                    }
+                    let xe = sim.exit_x(k, swap);
+                    let e = sw(p2(xe, c), swap);
+                    sim.set(e);
+                    sim.real_round_to(k, e)?;
+                    sim.inside = None;
+                    sim.outside = false;
+                    if at(sim.p) >= r_end {
+                        continue;
+                    }
+                    // Test the point where the row leaves the obstacle.
+                    let k_e = sim.route.len() - 1;
+                    let (gx, gy) = sim.test_p(t)?;
+                    if gx.end == End::T || gy.end == End::T {
+                        return Ok(Found::AtT);
+                    }
+                    if let Some(f) = success(&gx, &gy, k_e, sim.p) {
+                        return Ok(f);
+                    }
+                    let q = sw(p2(r_end, c), swap);
+                    if !sim.robot.free_toward(q) {
+                        return fail("room-angled: the endgame is stuck where the row leaves an obstacle");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Property P: the ⟨+x,+y⟩ path ends south of t and the ⟨+y,+x⟩ path west of it.
+fn success(gx: &Greedy, gy: &Greedy, k: usize, p: P2) -> Option<Found> {
+    (gx.end == End::X && gy.end == End::Y).then(|| Found::Inv(Inv { s0: p, a: gy.path.clone(), b: gx.path.clone(), k }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn m_and_bound() {
+        // n = 1024: log = 10, log log = 3.32, √33.2 = 5.76.
+        let r = loglog_root(1024.0);
+        assert!((r - (10.0f64 * 10f64.log2()).sqrt()).abs() < 1e-12);
+        assert_eq!(m_of(1024.0), (1024.0 / 2f64.powf(r)).ceil());
+        assert!(m_of(9.0) >= 1.0);
+    }
+
+    #[test]
+    fn polygon_chords_are_parallel_and_inside() {
+        let poly = vec![p2(0.0, 0.0), p2(6.0, 1.0), p2(7.0, 5.0), p2(1.0, 4.0)];
+        let s = Shape::new(poly.clone(), None);
+        let ax = outline_axis(&poly);
+        let d = ax.to.sub(ax.from);
+        assert!(s.segs.len() >= 3, "{:?}", s.segs);
+        for g in &s.segs {
+            let e = g.hi.sub(g.lo);
+            assert!((e.cross(d)).abs() <= 1e-9 * e.norm() * d.norm());
+            assert!(s.boundary_dist(g.lo) < 1e-9 && s.boundary_dist(g.hi) < 1e-9);
+        }
+    }
+
+    #[test]
+    fn rectangle_segments_are_its_quarter_edges() {
+        // u = (3, 4), v = (-4, 3): long edges along u (angle 0.927), short ones illegal.
+        let c = p2(10.0, 10.0);
+        let (u, v) = (p2(3.0, 4.0), p2(-4.0, 3.0));
+        let poly = vec![c.sub(u).sub(v.scale(0.25)), c.add(u).sub(v.scale(0.25)), c.add(u).add(v.scale(0.25)), c.sub(u).add(v.scale(0.25))];
+        let s = Shape::new(poly, None);
+        assert_eq!(s.segs.len(), 2);
+        assert!(s.segs.iter().all(|g| g.edge.is_some()));
+    }
+}
