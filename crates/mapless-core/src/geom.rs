@@ -232,6 +232,20 @@ pub fn line_param(p: P2, q: P2, a: P2, b: P2) -> f64 {
     a.sub(p).cross(s) / den
 }
 
+/// Parameter in [0, 1] along p→q where it crosses the line a→b, for a crossing the exact
+/// predicates have established (p and q strictly on opposite sides, or q on it). When the motion
+/// is so nearly parallel to the line that the floating-point intersection is 0/0, the crossing
+/// is taken at p (0): the motion runs along the line within rounding, and the caller's exact
+/// pull-back then settles the contact. Never NaN.
+pub fn crossing_param(p: P2, q: P2, a: P2, b: P2) -> f64 {
+    let t = line_param(p, q, a, b);
+    if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
 /// Parameter of the orthogonal projection of c on p→q (floating point).
 pub fn project_param(p: P2, q: P2, c: P2) -> f64 {
     let r = q.sub(p);

@@ -537,3 +537,25 @@ fn sealed_retracing_the_last_motion_along_an_edge_is_free() {
     assert_eq!(w.position(), p2(2., 9.));
     no_penetration(&s, &w);
 }
+
+#[test]
+fn motion_along_an_oblique_edge_within_rounding_gives_a_finite_contact() {
+    // Found by room-angled (angled-room n=40 seed=171, aspect_max 20, size_max 40): from a
+    // rounded point on the upper-left edge of a rotated rectangle, a motion so nearly along
+    // that edge that the floating-point intersection is 0/0, while the exact predicates say it
+    // crosses into the interior. The contact was NaN (and every later motion with it); it is
+    // now taken at the start of the motion, which is not inside.
+    let poly = r#"{"kind":"polygon","vertices":[[4.53125,5.21875],[16.71875,10.90625],[15.84375,12.78125],[3.65625,7.09375]]}"#;
+    let s = scene(poly, [0., 0.], [30., 30.], r#","bounds":{"min":[0,0],"max":[40,40]}"#);
+    let mut w = world(&s, SensorKind::Vision);
+    let from = p2(8.0, 9.120833333333334);
+    w.bench_teleport(from);
+    let st = w.move_to(p2(14.169642857142858, 12.0));
+    assert!(w.position().is_finite(), "{st:?}");
+    if let Stop::Contact(t) = &st {
+        assert!(t.point.is_finite());
+    }
+    // The trace from the teleported point on (the jump itself is not a motion).
+    let t: Vec<(f64, f64)> = w.trace()[1..].iter().map(|p| (p.x, p.y)).collect();
+    assert!(common::penetration(&s, &t, 1e-9).is_none(), "{:?}", w.trace());
+}

@@ -4,7 +4,7 @@
 
 use super::local::{edge_local, wedge_contains, EdgeLocal, Ray, Wedge};
 use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
-use crate::geom::{between, dist_point_segment, line_param, on_segment, orient, orient_i, p2, project_param, Orientation, P2};
+use crate::geom::{between, crossing_param, dist_point_segment, on_segment, orient, orient_i, p2, project_param, Orientation, P2};
 
 /// A view of a closed boundary with its interior on the left.
 #[derive(Clone, Copy)]
@@ -54,7 +54,7 @@ impl MotionQuery for Polygon<'_> {
                 let sp = orient_i(a, b, p);
                 let sq = orient_i(a, b, q);
                 if sp < 0 && sq > 0 {
-                    let t = line_param(p, q, a, b).clamp(0.0, 1.0);
+                    let t = crossing_param(p, q, a, b);
                     consider(Entry { t, feature: Feature::Edge(k), exact: axis_parallel_contact(p, q, a, b, t) });
                 } else if sp == 0 && sq > 0 {
                     consider(Entry { t: 0.0, feature: Feature::Edge(k), exact: Some(p) });

@@ -3,7 +3,7 @@
 
 use super::local::{wall_local, Ray, WallLocal, Wedge};
 use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
-use crate::geom::{line_param, on_segment, orient, orient_i, Orientation, P2};
+use crate::geom::{crossing_param, on_segment, orient, orient_i, Orientation, P2};
 
 #[derive(Clone, Copy)]
 pub(crate) struct Segment(pub(crate) P2, pub(crate) P2);
@@ -33,7 +33,7 @@ impl MotionQuery for Segment {
         if oa * ob < 0 {
             let sq = orient_i(a, b, q);
             if sq == 0 || sq == -sp {
-                let t = line_param(p, q, a, b);
+                let t = crossing_param(p, q, a, b);
                 // Robot is on the right of the edge it faces: sp < 0 → edge a→b (0).
                 return Some(Entry { t, feature: Feature::Edge(if sp < 0 { 0 } else { 1 }), exact: None });
             }
