@@ -1,62 +1,81 @@
-//! Evidence for the §6 strategies: `room-angled` (§6.1, the algorithm before Theorem 6.3; §6.2
-//! convex polygons) on ≥ 200 seeded scenes per family and sensor, and on lattice rooms with
-//! ties: it reaches t, its trace is clean under the independent validator (tests/common), and
-//! it walks within the recurrence of §6.1 with the constants written out below.
+//! Evidence for `room-angled` (§6.1, the algorithm before Theorem 6.3; §6.2 convex polygons;
+//! tactile §5): on ≥ 200 seeded scenes per family and sensor it reaches t, its trace is clean
+//! under the independent validator (tests/common), it keeps §6.1's per-call claims (iterations,
+//! binary-search steps) and walks within the closed form of the recurrence with the constant
+//! written out in tests/common/bounds.rs. The lattice rooms with ties are in tests/lattice.rs.
 mod common;
-use mapless_core::motion::Budget;
-use mapless_core::robot::Robot;
-use mapless_core::strategies::room_angled::{navigate_stats, AngledStats};
-use mapless_core::world::World;
+use common::bounds::*;
 use mapless_core::*;
 use serde_json::{json, Map, Value};
 
-fn run_angled(scene: &Scene, sensor: SensorKind) -> (bool, String, f64, Vec<(f64, f64)>, AngledStats) {
-    let n = scene.n();
-    let mut w = World::new(scene, sensor, Budget { max_distance: 1e5 + 1e4 * n * n, max_motions: 5_000_000 }).unwrap();
-    let (out, st) = {
-        let mut r = Robot::new(&mut w);
-        navigate_stats(&mut r, 8.0)
-    };
-    (w.reached(), out.reason(), w.walked(), w.trace().iter().map(|p| (p.x, p.y)).collect(), st)
-}
+const SEEDS: u64 = 200;
 
-fn evidence(family: &str, params: Map<String, Value>, seeds: u64) {
-    let mut fails = vec![];
-    let mut worst_ratio = 0.0f64;
-    for seed in 0..seeds {
-        let half = 10.0 + (seed % 5) as f64 * 6.0;
+fn evidence(family: &str, params: Map<String, Value>, sizes: &[f64]) {
+    let mut worst = [0.0f64; 4];
+    let (mut searches, mut endgames, mut learned) = (0u64, 0u64, 0u64);
+    for seed in 0..SEEDS {
+        let half = sizes[(seed as usize) % sizes.len()];
         let scene = gen::generate(family, half, seed, &params).unwrap();
         let d = mapless_core::optimum::optimum(&scene).unwrap().length;
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
-            let name = format!("{family} n={half} seed={seed} {sensor:?}");
+            let name = format!("{family} {params:?} n={half} seed={seed} {sensor:?}");
             let (reached, reason, walked, trace, st) = run_angled(&scene, sensor);
-            if !reached {
-                fails.push(format!("{name}: {reason}"));
-                continue;
-            }
+            assert!(reached, "{name}: {reason}");
             if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
-                fails.push(format!("{name}: {p}"));
-                continue;
+                panic!("{name}: {p}");
             }
-            worst_ratio = worst_ratio.max(walked / d);
-            let _ = st;
+            let f = check_angled_structure(&name, &st);
+            let b = angled_bound(st.n, 0.0, st.learned_walk);
+            assert!(walked <= b, "{name}: walked {walked} > bound {b} ({st:?})");
+            worst[0] = worst[0].max(walked / b);
+            worst[1] = worst[1].max(walked / d);
+            worst[2] = worst[2].max(f[0]);
+            worst[3] = worst[3].max(f[1]);
+            searches += (st.searches > 0) as u64;
+            endgames += (st.endgames > 0) as u64;
+            learned += st.learned;
         }
     }
-    eprintln!("{family}: {} failures of {}; worst ratio {worst_ratio:.2}", fails.len(), 2 * seeds);
-    for f in fails.iter().take(10) {
-        eprintln!("  {f}");
-    }
-    assert!(fails.is_empty());
+    eprintln!(
+        "{family} {params:?}: {} runs; worst walked/bound {:.2e}, worst ratio R/d {:.2}, iterations/bound {:.2}, \
+         search steps/bound {:.2}; runs with a binary search {searches}, with an endgame {endgames}; tactile obstacles learned {learned}",
+        2 * SEEDS,
+        worst[0],
+        worst[1],
+        worst[2],
+        worst[3]
+    );
+}
+
+fn p(v: Value) -> Map<String, Value> {
+    v.as_object().unwrap().clone()
 }
 
 #[test]
 fn angled_room() {
-    evidence("angled-room", Map::new(), 200);
+    evidence("angled-room", Map::new(), &[10.0, 16.0, 22.0, 28.0, 34.0]);
+}
+
+#[test]
+fn angled_room_long_bars() {
+    // Long thin bars: both greedy paths from t' run off to one side, so the binary search and
+    // its endgame run.
+    evidence("angled-room", p(json!({"aspect_max": 20.0, "size_max": 40.0})), &[20.0, 40.0]);
 }
 
 #[test]
 fn convex_room() {
-    let mut p = Map::new();
-    p.insert("angles".into(), json!("quarter"));
-    evidence("convex-room", p, 200);
+    evidence("convex-room", Map::new(), &[10.0, 16.0, 22.0, 28.0, 34.0]);
+}
+
+#[test]
+fn convex_room_elongated() {
+    evidence("convex-room", p(json!({"aspect_max": 12.0, "size_max": 30.0, "density": 0.4})), &[20.0, 30.0]);
+}
+
+#[test]
+fn refuses_obstacles_angled_outside_the_quarter() {
+    let scene = gen::generate("angled-any", 20.0, 1, &Map::new()).unwrap();
+    let e = run(&scene, &RunConfig::new("room-angled", SensorKind::Vision)).unwrap_err();
+    assert!(e.to_string().contains("convex-angled-in-quarter"), "{e}");
 }

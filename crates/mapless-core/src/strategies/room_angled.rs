@@ -412,13 +412,25 @@ impl<'a, 'w> Sim<'a, 'w> {
         self.stats.learned += 1;
         self.stats.learned_walk += self.robot.walked() - w0;
         let tr = self.robot.trace();
+        let start = tr[k0 - 1];
         let mut v: Vec<P2> = tr[k0..].to_vec();
-        // The last trace point is the start again; it is a vertex only at a corner.
+        // The last trace point is the start again. The others are the corners passed, exact
+        // input vertices (each piece of a follow ends at one). The start is a corner too when
+        // the touch says so or when the boundary turns there (a contact a rounding error from
+        // a vertex reports the edge): by more than 1e-9 rad, far above rounding, far below any
+        // corner of a shape holding a unit disc.
         v.pop();
-        if t.at_corner {
-            v.push(t.point);
-        }
         v.dedup();
+        if let (Some(&a), Some(&b)) = (v.last(), v.first()) {
+            let (u, w) = (start.sub(a), b.sub(start));
+            let turn = u.cross(w).abs() / (u.norm() * w.norm()).max(f64::MIN_POSITIVE);
+            if t.at_corner || turn > 1e-9 {
+                // A rectangle's fourth corner is exact from the other three (a + c − b).
+                let c = if v.len() == 3 { v[0].add(v[2]).sub(v[1]) } else { start };
+                let c = if c.dist(start) <= 1e-9 * (1.0 + start.mag()) { c } else { start };
+                v.push(c);
+            }
+        }
         // Drop points where the outline does not turn (exactly collinear).
         let mut out: Vec<P2> = vec![];
         let n = v.len();
@@ -442,8 +454,17 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// The real robot walks the boundary of shape k to the point q on it, the shorter way.
     fn real_round_to(&mut self, k: usize, q: P2) -> HaltOr<()> {
         let r = self.real();
-        if r == q || r.dist(q) <= 1e-12 * q.mag() {
+        if r == q {
             return Ok(());
+        }
+        if r.dist(q) <= 1e-12 * q.mag() {
+            // A rounding error away (a follow's stop on an oblique piece): step onto q itself
+            // when the world allows it, so that a motion from an exact vertex starts there.
+            match self.robot.move_to(q) {
+                Stop::Target => return Err(Halt::Reached),
+                Stop::Budget => return Err(Halt::Budget),
+                _ => return Ok(()),
+            }
         }
         let sh = &self.shapes[k];
         let per = sh.perimeter;
@@ -451,7 +472,14 @@ impl<'a, 'w> Sim<'a, 'w> {
         // Ties: counter-clockwise.
         let side = if ccw <= per - ccw { Side::Left } else { Side::Right };
         self.stats.crossings += 1;
-        match self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]) {
+        if !q.is_finite() {
+            return fail("room-angled: going round an obstacle to a non-finite point");
+        }
+        let st = self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]);
+        if std::env::var("ANGLED_DEBUG").is_ok() && !self.real().is_finite() {
+            eprintln!("NaN after follow {side:?} from {r:?} to {q:?} on {:?}: {st:?}", self.shapes[k].poly);
+        }
+        match st {
             Stop::Met(0, _) => Ok(()),
             Stop::Met(..) => fail(format!("room-angled: went once round an obstacle without meeting ({}, {})", q.x, q.y)),
             Stop::Target => Err(Halt::Reached),
@@ -463,7 +491,15 @@ impl<'a, 'w> Sim<'a, 'w> {
 
     /// The real robot's straight motion to q: None when it arrived, the touched shape otherwise.
     fn real_move(&mut self, q: P2) -> HaltOr<Option<usize>> {
-        match self.robot.move_to(q) {
+        if !q.is_finite() {
+            return fail(format!("room-angled: a motion towards a non-finite point ({}, {}) (from ({}, {}))", q.x, q.y, self.p.x, self.p.y));
+        }
+        let from = self.real();
+        let st = self.robot.move_to(q);
+        if std::env::var("ANGLED_DEBUG").is_ok() && !self.real().is_finite() {
+            eprintln!("NaN after move from {from:?} to {q:?}: {st:?}");
+        }
+        match st {
             Stop::Arrived => Ok(None),
             Stop::Target => Err(Halt::Reached),
             Stop::Budget => Err(Halt::Budget),
@@ -557,8 +593,22 @@ impl<'a, 'w> Sim<'a, 'w> {
     fn greedy(&mut self, swap: bool, t: P2) -> HaltOr<Greedy> {
         let lim = sw(t, swap);
         let mut path = vec![self.p];
+        let mut last = None;
+        let mut same = 0;
         let end = loop {
             self.tick()?;
+            if last == Some(self.p) {
+                same += 1;
+            } else {
+                same = 0;
+            }
+            if same > 4 {
+                return fail(format!("room-angled: a greedy path makes no progress at ({}, {})", self.p.x, self.p.y));
+            }
+            last = Some(self.p);
+            if std::env::var("ANGLED_DEBUG").is_ok() {
+                eprintln!("greedy swap={swap} p={:?} real={:?} inside={:?} outside={}", self.p, self.real(), self.inside, self.outside);
+            }
             let pl = sw(self.p, swap);
             let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
             if ax && by {
@@ -656,11 +706,29 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// walked, or a part of one), from its position (`pts[0]`).
     fn walk(&mut self, pts: &[P2]) -> HaltOr<()> {
         for &b in pts.iter().skip(1) {
+            let mut last: Option<(P2, Option<usize>)> = None;
+            let mut same = 0;
             loop {
                 self.tick()?;
                 if self.p == b {
                     break;
                 }
+                if std::env::var("ANGLED_DEBUG").is_ok() {
+                    eprintln!("walk p={:?} b={b:?} real={:?} inside={:?}", self.p, self.real(), self.inside);
+                }
+                if last.map_or(false, |(q, _)| q == self.p) {
+                    same += 1;
+                } else {
+                    same = 0;
+                }
+                if same > 4 {
+                    return fail(format!(
+                        "room-angled: walking a known path makes no progress at ({:?}) towards {b:?} (obstacle {:?})",
+                        self.p,
+                        self.inside.map(|k| self.shapes[k].poly.clone())
+                    ));
+                }
+                last = Some((self.p, self.inside));
                 match self.inside {
                     Some(k) => match self.shapes[k].leaves_at(self.p, b) {
                         None => {
@@ -740,8 +808,22 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// shorter way to where the row leaves it).
     fn brute_east(&mut self, gx: f64) -> HaltOr<()> {
         let y = self.p.y;
+        let mut last = None;
+        let mut same = 0;
         loop {
             self.tick()?;
+            if std::env::var("ANGLED_DEBUG").is_ok() {
+                eprintln!("brute p={:?} real={:?} inside={:?}", self.p, self.real(), self.inside);
+            }
+            if last == Some(self.p) {
+                same += 1;
+            } else {
+                same = 0;
+            }
+            if same > 4 {
+                return fail(format!("room-angled: the brute-force path makes no progress at ({}, {})", self.p.x, self.p.y));
+            }
+            last = Some(self.p);
             if self.p.x >= gx {
                 return Ok(());
             }

@@ -221,3 +221,38 @@ pub fn check_theorem_4_1(name: &str, n: f64, d: f64, walked: f64, st: &P2pStats,
     let lower = c2 * wf - st.greedy1;
     assert!(d >= lower * (1.0 - 1e-9), "{name}: d(S) = {d} < c₂·W_f − |ss'| = {lower}");
 }
+
+// ---- §6.1, room-angled (the algorithm before Theorem 6.3; §6.2 convex polygons)
+
+/// §6.1's recurrence T(n) ≤ ⌈2n/m⌉·⌈log n⌉·[T(m) + c·n] with m = ⌈n/2^√(log n log log n)⌉
+/// solves to T(n) = O(n·2^{3√(log n log log n)}) (logarithms base 2, n clamped to ≥ 4). The
+/// constant is written out here: C = 64 (each P test walks two greedy paths out and back, ≤ 8n
+/// among the segments; the real robot's way round an obstacle the shorter way at most doubles a
+/// simulated path through it, §6.1; the walk back to s0 doubles the recursive call). Added: the
+/// walk along the walls to the start corner (≤ 4n in [0, 2n]²) and, tactile, the walks round
+/// the obstacles learned (measured, `learned_walk`: the implementation's choice instead of the
+/// paper's doubling walk).
+pub fn angled_bound(n: f64, to_corner: f64, learned_walk: f64) -> f64 {
+    64.0 * n.max(4.0) * (mapless_core::strategies::room_angled::ANGLED.f)(n) + to_corner + learned_walk
+}
+
+/// The per-call claims of §6.1: at most ⌈2n/m⌉ iterations advance the invariant (the
+/// implementation counts one more pass, the last, which finds t on A or B, or runs the base
+/// case), and a binary search halves its interval down to 1: at most ⌈log₂ len⌉ steps.
+pub fn check_angled_structure(name: &str, st: &mapless_core::strategies::room_angled::AngledStats) -> [f64; 2] {
+    let it_bound = (2.0 * st.worst_iter_n / st.worst_iter_m).ceil() + 1.0;
+    assert!(st.max_iterations as f64 <= it_bound, "{name}: {} iterations > ⌈2n/m⌉ + 1 = {it_bound} ({st:?})", st.max_iterations);
+    let s_bound = st.worst_search_len.max(1.0).log2().ceil().max(0.0);
+    assert!(st.max_search_steps as f64 <= s_bound, "{name}: {} search steps > ⌈log₂ {}⌉ ({st:?})", st.max_search_steps, st.worst_search_len);
+    [st.max_iterations as f64 / it_bound, if s_bound > 0.0 { st.max_search_steps as f64 / s_bound } else { 0.0 }]
+}
+
+pub fn run_angled(scene: &Scene, sensor: SensorKind) -> (bool, String, f64, Vec<(f64, f64)>, mapless_core::strategies::room_angled::AngledStats) {
+    let n = scene.n();
+    let mut w = World::new(scene, sensor, Budget { max_distance: 1e5 + 1e4 * n * n, max_motions: 5_000_000 }).unwrap();
+    let (out, st) = {
+        let mut r = Robot::new(&mut w);
+        mapless_core::strategies::room_angled::navigate_stats(&mut r, 8.0)
+    };
+    (w.reached(), out.reason(), w.walked(), w.trace().iter().map(|p| (p.x, p.y)).collect(), st)
+}
