@@ -30,6 +30,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 const WALL_SCENES: u64 = 8_000;
 const ROOM_SCENES: u64 = 6_000;
 const POINT_SCENES: u64 = 6_000;
+const ANGLED_SCENES: u64 = 6_000;
 
 #[derive(Default)]
 struct Tally {
@@ -214,6 +215,39 @@ fn lattice_room_find() {
         }
     }
     t.finish("lattice room scenes", t0);
+}
+
+/// `room-angled` (§6.1) on the lattice rooms: oriented rectangles are angled in [0, π/2] (all
+/// four edges are segments), and the ties of the room scenes (t on an edge or a corner, edges on
+/// t̃'s lines, start at each corner) hit the simulated robot's side rules on real edges.
+#[test]
+fn lattice_room_angled() {
+    quiet();
+    let t0 = std::time::Instant::now();
+    let mut t = Tally::default();
+    for seed in 0..ANGLED_SCENES {
+        let (scene, tie) = room_scene(seed);
+        for (scene, reachable, _) in modes(scene) {
+            for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+                let name = format!("{} room-angled {sensor:?} {:?} [{tie}]", scene.name, scene.touching);
+                let (reached, reason, walked, trace, st) = run_angled(&scene, sensor);
+                // The walk along the walls to the south-west corner: at most the room's perimeter.
+                let b = scene.bounds2().unwrap();
+                let to_corner = 2.0 * (b.width() + b.height());
+                let bound = angled_bound(st.n, to_corner, st.learned_walk);
+                if reached && reachable.is_some() {
+                    t.worst(format!("room-angled {}", sensor.name()), walked / bound);
+                }
+                t.check(&name, || {
+                    if reach_and_clean(&scene, reachable, reached, &reason, &trace) {
+                        check_angled_structure(&name, &st);
+                        assert!(walked <= bound, "walked {walked} > bound {bound}");
+                    }
+                });
+            }
+        }
+    }
+    t.finish("lattice room scenes, room-angled", t0);
 }
 
 #[test]

@@ -243,6 +243,19 @@ impl Shape {
         best.1
     }
 
+    /// Does the boundary at x (within `tol`) run in direction `d` counter-clockwise? At a
+    /// vertex, the edge leaving it (the touch's convention).
+    fn runs_along(&self, x: P2, d: P2, tol: f64) -> bool {
+        let n = self.poly.len();
+        if let Some(k) = (0..n).find(|&k| self.poly[k].dist(x) <= tol) {
+            return self.poly[(k + 1) % n].sub(self.poly[k]).dot(d) > 0.0;
+        }
+        (0..n).any(|k| {
+            let (a, b) = (self.poly[k], self.poly[(k + 1) % n]);
+            crate::geom::dist_point_segment(a, b, x) <= tol && b.sub(a).dot(d) > 0.0
+        })
+    }
+
     /// Distance from x to the boundary.
     fn boundary_dist(&self, x: P2) -> f64 {
         let n = self.poly.len();
@@ -392,7 +405,9 @@ impl<'a, 'w> Sim<'a, 'w> {
         // Tactile: a contact on a learned outline, or a new obstacle to learn.
         let x = t.point;
         let tol = 1e-9 * (1.0 + x.mag());
-        if let Some(k) = self.shapes.iter().position(|s| s.boundary_dist(x) <= tol) {
+        // Where two obstacles touch the point is on both: the touched one is the one whose
+        // boundary runs the touch's way there (counter-clockwise, the obstacle on the left).
+        if let Some(k) = self.shapes.iter().position(|s| s.boundary_dist(x) <= tol && s.runs_along(x, t.tangent, tol)) {
             return Ok(k);
         }
         self.learn(t)
@@ -851,9 +866,6 @@ impl<'a, 'w> Sim<'a, 'w> {
                     self.real_round_to(k, e)?;
                     self.inside = None;
                     self.outside = false;
-                    if self.p.x == xe && !self.robot.free_toward(p2(gx, y)) {
-                        return fail("room-angled: brute-force path stuck where the row leaves an obstacle");
-                    }
                 }
             }
         }
