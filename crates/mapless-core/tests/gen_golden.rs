@@ -38,6 +38,10 @@ fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
         ("staircase", json!({"target": "point", "step": 2.0})),
         ("lopsided", json!({"ratio": 3.0})),
         ("long-thin", json!({"count": 5.0})),
+        ("angled-room", json!({"aspect_max": 20.0, "size_max": 40.0})),
+        ("angled-excluded", json!({"d1": 1.0, "d2": 1.3})),
+        ("angled-any", json!({"density": 0.5})),
+        ("convex-room", json!({"angles": "any"})),
     ] {
         out.push((fam.to_string(), 50.0, 3, p(params)));
     }
@@ -68,7 +72,8 @@ fn generated_scenes_are_pinned() {
     assert_eq!(got.len(), want.len(), "case list changed (a family added or removed?)");
 }
 
-/// Digests recorded before the generators moved into one file per family (gen/).
+/// Digests recorded before the generators moved into one file per family (gen/); the §6
+/// families' (angled-*, convex-room) recorded when they were added (session 4, issue 11).
 const PINNED: &[(&str, u64)] = &[
     (r#"rects-wall n=10 seed=0 {}"#, 0x8151d4cedc884ac7),
     (r#"rects-wall n=10 seed=7 {}"#, 0x00a8c5a478a8decc),
@@ -118,6 +123,30 @@ const PINNED: &[(&str, u64)] = &[
     (r#"long-thin n=37.5 seed=7 {}"#, 0xeff4380cd4f54a16),
     (r#"long-thin n=100 seed=0 {}"#, 0xa3b2a62071277c2e),
     (r#"long-thin n=100 seed=7 {}"#, 0x5676a20247c6561b),
+    (r#"angled-room n=10 seed=0 {}"#, 0x4c202015590e4b51),
+    (r#"angled-room n=10 seed=7 {}"#, 0x0d13f622b58621a9),
+    (r#"angled-room n=37.5 seed=0 {}"#, 0x1b32901fa545f42a),
+    (r#"angled-room n=37.5 seed=7 {}"#, 0x3a905d6b37ff3e6f),
+    (r#"angled-room n=100 seed=0 {}"#, 0x4d6f78e86f32526f),
+    (r#"angled-room n=100 seed=7 {}"#, 0x1da09ff939702a3c),
+    (r#"angled-excluded n=10 seed=0 {}"#, 0xdc1b6c04410909ca),
+    (r#"angled-excluded n=10 seed=7 {}"#, 0x2a71b83835a3c457),
+    (r#"angled-excluded n=37.5 seed=0 {}"#, 0xfe712fe594fdde74),
+    (r#"angled-excluded n=37.5 seed=7 {}"#, 0xe5bbbaa9efe26605),
+    (r#"angled-excluded n=100 seed=0 {}"#, 0x32afd5f90c425145),
+    (r#"angled-excluded n=100 seed=7 {}"#, 0x28753f79e4a2da3e),
+    (r#"angled-any n=10 seed=0 {}"#, 0xd7704a3a7c6d811e),
+    (r#"angled-any n=10 seed=7 {}"#, 0x8e5e45f6d61004f0),
+    (r#"angled-any n=37.5 seed=0 {}"#, 0xc6e8e0d0145b1836),
+    (r#"angled-any n=37.5 seed=7 {}"#, 0x779d496397faf336),
+    (r#"angled-any n=100 seed=0 {}"#, 0x0937cce114bc4573),
+    (r#"angled-any n=100 seed=7 {}"#, 0xcdaf09967a1ddcfc),
+    (r#"convex-room n=10 seed=0 {}"#, 0x1055ba66ca9b337c),
+    (r#"convex-room n=10 seed=7 {}"#, 0xe85d002be57e4f7e),
+    (r#"convex-room n=37.5 seed=0 {}"#, 0x89818621df3c1de5),
+    (r#"convex-room n=37.5 seed=7 {}"#, 0x81dd19e28c4787ac),
+    (r#"convex-room n=100 seed=0 {}"#, 0xb60b0d23c6901d1c),
+    (r#"convex-room n=100 seed=7 {}"#, 0x0d1d2a3649128496),
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
@@ -127,6 +156,10 @@ const PINNED: &[(&str, u64)] = &[
     (r#"staircase n=50 seed=3 {"target":"point","step":2.0}"#, 0x665a1e01d56c21d3),
     (r#"lopsided n=50 seed=3 {"ratio":3.0}"#, 0x5d06ad7c7901a631),
     (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
+    (r#"angled-room n=50 seed=3 {"aspect_max":20.0,"size_max":40.0}"#, 0x93040291a77be2ab),
+    (r#"angled-excluded n=50 seed=3 {"d1":1.0,"d2":1.3}"#, 0x012f301fa014faf2),
+    (r#"angled-any n=50 seed=3 {"density":0.5}"#, 0x7d15ee35e5b13027),
+    (r#"convex-room n=50 seed=3 {"angles":"any"}"#, 0xd57fba64ae843f8b),
     (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
     (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
     (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),
