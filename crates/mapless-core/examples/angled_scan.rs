@@ -1,3 +1,6 @@
+//! Scan seeds of a §6 family with room-angled under both sensors: failures, how many runs ran a
+//! binary search or its endgame, the worst walked/n. `cargo run --release -p mapless-core --example
+//! angled_scan -- FAMILY N SEEDS ASPECT_MAX SIZE_MAX DENSITY` (bench/, not CI).
 use mapless_core::motion::Budget;
 use mapless_core::robot::Robot;
 use mapless_core::world::World;

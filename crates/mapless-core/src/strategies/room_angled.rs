@@ -490,11 +490,7 @@ impl<'a, 'w> Sim<'a, 'w> {
         if !q.is_finite() {
             return fail("room-angled: going round an obstacle to a non-finite point");
         }
-        let st = self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]);
-        if std::env::var("ANGLED_DEBUG").is_ok() && !self.real().is_finite() {
-            eprintln!("NaN after follow {side:?} from {r:?} to {q:?} on {:?}: {st:?}", self.shapes[k].poly);
-        }
-        match st {
+        match self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]) {
             Stop::Met(0, _) => Ok(()),
             Stop::Met(..) => fail(format!("room-angled: went once round an obstacle without meeting ({}, {})", q.x, q.y)),
             Stop::Target => Err(Halt::Reached),
@@ -509,12 +505,7 @@ impl<'a, 'w> Sim<'a, 'w> {
         if !q.is_finite() {
             return fail(format!("room-angled: a motion towards a non-finite point ({}, {}) (from ({}, {}))", q.x, q.y, self.p.x, self.p.y));
         }
-        let from = self.real();
-        let st = self.robot.move_to(q);
-        if std::env::var("ANGLED_DEBUG").is_ok() && !self.real().is_finite() {
-            eprintln!("NaN after move from {from:?} to {q:?}: {st:?}");
-        }
-        match st {
+        match self.robot.move_to(q) {
             Stop::Arrived => Ok(None),
             Stop::Target => Err(Halt::Reached),
             Stop::Budget => Err(Halt::Budget),
@@ -621,9 +612,6 @@ impl<'a, 'w> Sim<'a, 'w> {
                 return fail(format!("room-angled: a greedy path makes no progress at ({}, {})", self.p.x, self.p.y));
             }
             last = Some(self.p);
-            if std::env::var("ANGLED_DEBUG").is_ok() {
-                eprintln!("greedy swap={swap} p={:?} real={:?} inside={:?} outside={}", self.p, self.real(), self.inside, self.outside);
-            }
             let pl = sw(self.p, swap);
             let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
             if ax && by {
@@ -728,9 +716,6 @@ impl<'a, 'w> Sim<'a, 'w> {
                 if self.p == b {
                     break;
                 }
-                if std::env::var("ANGLED_DEBUG").is_ok() {
-                    eprintln!("walk p={:?} b={b:?} real={:?} inside={:?}", self.p, self.real(), self.inside);
-                }
                 if last.map_or(false, |(q, _)| q == self.p) {
                     same += 1;
                 } else {
@@ -827,9 +812,6 @@ impl<'a, 'w> Sim<'a, 'w> {
         let mut same = 0;
         loop {
             self.tick()?;
-            if std::env::var("ANGLED_DEBUG").is_ok() {
-                eprintln!("brute p={:?} real={:?} inside={:?}", self.p, self.real(), self.inside);
-            }
             if last == Some(self.p) {
                 same += 1;
             } else {
@@ -1002,7 +984,6 @@ impl Alg {
     /// Reach t (the simulated robot at t) from the invariant; the simulated robot stands on the
     /// invariant's route at `inv.k` or later.
     fn solve(&mut self, sim: &mut Sim, mut inv: Inv, t: P2, depth: u64) -> HaltOr<()> {
-        if std::env::var("ANGLED_DEBUG").is_ok() { eprintln!("{:indent$}solve t=({}, {}) s0=({}, {}) A_end={:?} B_end={:?}", "", t.x, t.y, inv.s0.x, inv.s0.y, inv.a.last(), inv.b.last(), indent = 2 * depth as usize); }
         sim.stats.calls += 1;
         sim.stats.max_depth = sim.stats.max_depth.max(depth);
         let size0 = (t.x - inv.s0.x).max(t.y - inv.s0.y);
