@@ -17,6 +17,11 @@ fn evidence(family: &str, params: Map<String, Value>, sizes: &[f64]) {
         let half = sizes[(seed as usize) % sizes.len()];
         let scene = gen::generate(family, half, seed, &params).unwrap();
         let d = mapless_core::optimum::optimum(&scene).unwrap().length;
+        // The family's scenes meet the strategy's preconditions (its Refuse ones: convex, angled
+        // in [0, π/2], a room with a point target).
+        let info = mapless_core::strategies::find("room-angled").unwrap();
+        let broken = mapless_core::precondition::gate("room-angled", &scene, info.preconditions).unwrap();
+        assert!(broken.is_empty(), "{family} seed {seed}: {broken:?}");
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
             let name = format!("{family} {params:?} n={half} seed={seed} {sensor:?}");
             let (reached, reason, walked, trace, st) = run_angled(&scene, sensor);

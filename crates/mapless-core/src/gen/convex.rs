@@ -194,9 +194,13 @@ fn convex_polygon(rng: &mut ChaCha8Rng, c: P2, r: f64, aspect: f64, angles: Angl
         }
     }
     let a = longest_diagonal_angle(&v);
-    if !angles.allows(a) {
+    let ok = |v: &[P2], a: f64| match angles {
+        Angles::Quarter => crate::sensor::outline_axis(v).in_quarter(),
+        _ => angles.allows(a),
+    };
+    if !ok(&v, a) {
         let m: Vec<P2> = v.iter().rev().map(|p| p2(2.0 * c.x - p.x, p.y)).collect();
-        if angles.allows(longest_diagonal_angle(&m)) {
+        if ok(&m, longest_diagonal_angle(&m)) {
             return Some(m);
         }
         return None;
@@ -204,19 +208,10 @@ fn convex_polygon(rng: &mut ChaCha8Rng, c: P2, r: f64, aspect: f64, angles: Angl
     Some(v)
 }
 
-/// The angle of a longest diagonal (any longest vertex pair for a triangle), first in vertex
-/// order on ties.
+/// The angle of the polygon's axis (a longest diagonal, §6.2), by the one definition the
+/// strategies and the preconditions read ([`crate::sensor::outline_axis`]).
 fn longest_diagonal_angle(v: &[P2]) -> f64 {
-    let mut best = (-1.0, 0.0);
-    for i in 0..v.len() {
-        for j in i + 1..v.len() {
-            let d = v[i].dist_2(v[j]);
-            if d > best.0 {
-                best = (d, line_angle(v[j].sub(v[i])));
-            }
-        }
-    }
-    best.1
+    crate::sensor::outline_axis(v).angle()
 }
 
 /// What a §6 family fills its room with.

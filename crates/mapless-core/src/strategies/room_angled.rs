@@ -60,7 +60,10 @@ use rand_chacha::ChaCha8Rng;
 
 /// n·2^{3√(log n log log n)} / n: the ratio bound of the algorithm before Theorem 6.3 (n ≥ 4 so
 /// that log log n ≥ 1).
-pub const ANGLED: RatioBound = RatioBound { label: "2^(3 sqrt(log n log log n))", f: |n| 2f64.powf(3.0 * loglog_root(n)) };
+pub const ANGLED: RatioBound = RatioBound {
+    label: "2^(3 sqrt(log n log log n))",
+    f: |n| 2f64.powf(3.0 * loglog_root(n)),
+};
 
 /// √(log n · log log n), logarithms base 2, n clamped to at least 4.
 pub fn loglog_root(n: f64) -> f64 {
@@ -129,7 +132,10 @@ pub fn navigate_stats(robot: &mut Robot, base: f64) -> (Outcome, AngledStats) {
     let mut sim = Sim::new(robot);
     let r = run(&mut sim, base);
     let stats = sim.stats.clone();
-    (outcome_of(sim.robot, r, "room-angled ended away from the target"), stats)
+    (
+        outcome_of(sim.robot, r, "room-angled ended away from the target"),
+        stats,
+    )
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -176,7 +182,11 @@ impl Shape {
                 let d = b.sub(a);
                 if (d.x >= 0.0 && d.y >= 0.0) || (d.x <= 0.0 && d.y <= 0.0) {
                     let (lo, hi) = ordered(a, b);
-                    segs.push(Seg { lo, hi, edge: Some(k) });
+                    segs.push(Seg {
+                        lo,
+                        hi,
+                        edge: Some(k),
+                    });
                 }
             }
         } else {
@@ -185,7 +195,9 @@ impl Shape {
             let u = d.scale(1.0 / d.norm());
             let nrm = p2(-u.y, u.x);
             let offs: Vec<f64> = poly.iter().map(|v| v.sub(ax.from).dot(nrm)).collect();
-            let (omin, omax) = offs.iter().fold((f64::MAX, f64::MIN), |(a, b), &o| (a.min(o), b.max(o)));
+            let (omin, omax) = offs
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &o| (a.min(o), b.max(o)));
             for sgn in [1.0, -1.0] {
                 let mut k = if sgn > 0.0 { 0.0 } else { 1.0 };
                 loop {
@@ -214,7 +226,12 @@ impl Shape {
                 }
             }
         }
-        Shape { poly, segs, perimeter, id }
+        Shape {
+            poly,
+            segs,
+            perimeter,
+            id,
+        }
     }
 
     /// Is x in the closed polygon (exact)?
@@ -259,7 +276,9 @@ impl Shape {
     /// Distance from x to the boundary.
     fn boundary_dist(&self, x: P2) -> f64 {
         let n = self.poly.len();
-        (0..n).map(|k| crate::geom::dist_point_segment(self.poly[k], self.poly[(k + 1) % n], x)).fold(f64::MAX, f64::min)
+        (0..n)
+            .map(|k| crate::geom::dist_point_segment(self.poly[k], self.poly[(k + 1) % n], x))
+            .fold(f64::MAX, f64::min)
     }
 
     /// Where the segment p → q (p in the closed polygon) leaves it: the parameter in [0, 1],
@@ -365,7 +384,17 @@ struct Sim<'a, 'w> {
 impl<'a, 'w> Sim<'a, 'w> {
     fn new(robot: &'a mut Robot<'w>) -> Sim<'a, 'w> {
         let p = robot.position();
-        Sim { robot, shapes: vec![], p, inside: None, outside: false, hint: None, route: vec![p], stats: AngledStats::default(), guard: 0 }
+        Sim {
+            robot,
+            shapes: vec![],
+            p,
+            inside: None,
+            outside: false,
+            hint: None,
+            route: vec![p],
+            stats: AngledStats::default(),
+            guard: 0,
+        }
     }
 
     fn tick(&mut self) -> HaltOr<()> {
@@ -387,6 +416,33 @@ impl<'a, 'w> Sim<'a, 'w> {
         self.robot.position()
     }
 
+    /// The simulated robot moves straight to q; so does the real one, up to the first obstacle,
+    /// where the simulated robot is on its boundary (outside). True when both arrived.
+    fn step_to(&mut self, q: P2) -> HaltOr<bool> {
+        match self.real_move(q)? {
+            None => {
+                self.set(q);
+                Ok(true)
+            }
+            Some(k) => {
+                let r = self.real();
+                self.set(r);
+                self.inside = Some(k);
+                self.outside = true;
+                Ok(false)
+            }
+        }
+    }
+
+    /// The simulated path leaves obstacle k at e: the real robot meets it there.
+    fn meet(&mut self, k: usize, e: P2) -> HaltOr<()> {
+        self.set(e);
+        self.real_round_to(k, e)?;
+        self.inside = None;
+        self.outside = false;
+        Ok(())
+    }
+
     /// The known obstacle touched at this contact (learned first under tactile).
     fn shape_of(&mut self, t: &Touch) -> HaltOr<usize> {
         if t.wall {
@@ -399,7 +455,8 @@ impl<'a, 'w> Sim<'a, 'w> {
             if ob.is_segment {
                 return fail("room-angled: a zero-width wall is not an obstacle of §6");
             }
-            self.shapes.push(Shape::new(ob.outline.clone(), Some(ob.id)));
+            self.shapes
+                .push(Shape::new(ob.outline.clone(), Some(ob.id)));
             return Ok(self.shapes.len() - 1);
         }
         // Tactile: a contact on a learned outline, or a new obstacle to learn.
@@ -407,7 +464,11 @@ impl<'a, 'w> Sim<'a, 'w> {
         let tol = 1e-9 * (1.0 + x.mag());
         // Where two obstacles touch the point is on both: the touched one is the one whose
         // boundary runs the touch's way there (counter-clockwise, the obstacle on the left).
-        if let Some(k) = self.shapes.iter().position(|s| s.boundary_dist(x) <= tol && s.runs_along(x, t.tangent, tol)) {
+        if let Some(k) = self
+            .shapes
+            .iter()
+            .position(|s| s.boundary_dist(x) <= tol && s.runs_along(x, t.tangent, tol))
+        {
             return Ok(k);
         }
         self.learn(t)
@@ -422,7 +483,11 @@ impl<'a, 'w> Sim<'a, 'w> {
             Stop::Met(..) => {}
             Stop::Target => return Err(Halt::Reached),
             Stop::Budget => return Err(Halt::Budget),
-            other => return fail(format!("room-angled: walking round an obstacle to learn it: {other:?}")),
+            other => {
+                return fail(format!(
+                    "room-angled: walking round an obstacle to learn it: {other:?}"
+                ))
+            }
         }
         self.stats.learned += 1;
         self.stats.learned_walk += self.robot.walked() - w0;
@@ -441,8 +506,16 @@ impl<'a, 'w> Sim<'a, 'w> {
             let turn = u.cross(w).abs() / (u.norm() * w.norm()).max(f64::MIN_POSITIVE);
             if t.at_corner || turn > 1e-9 {
                 // A rectangle's fourth corner is exact from the other three (a + c − b).
-                let c = if v.len() == 3 { v[0].add(v[2]).sub(v[1]) } else { start };
-                let c = if c.dist(start) <= 1e-9 * (1.0 + start.mag()) { c } else { start };
+                let c = if v.len() == 3 {
+                    v[0].add(v[2]).sub(v[1])
+                } else {
+                    start
+                };
+                let c = if c.dist(start) <= 1e-9 * (1.0 + start.mag()) {
+                    c
+                } else {
+                    start
+                };
                 v.push(c);
             }
         }
@@ -460,7 +533,9 @@ impl<'a, 'w> Sim<'a, 'w> {
         }
         let m = out.len();
         if !(0..m).all(|i| orient(out[i], out[(i + 1) % m], out[(i + 2) % m]) == Orientation::Ccw) {
-            return fail("room-angled: the obstacle walked round is not convex (§6 needs convex obstacles)");
+            return fail(
+                "room-angled: the obstacle walked round is not convex (§6 needs convex obstacles)",
+            );
         }
         self.shapes.push(Shape::new(out, None));
         Ok(self.shapes.len() - 1)
@@ -485,17 +560,29 @@ impl<'a, 'w> Sim<'a, 'w> {
         let per = sh.perimeter;
         let ccw = (sh.arc_pos(q) - sh.arc_pos(r)).rem_euclid(per);
         // Ties: counter-clockwise.
-        let side = if ccw <= per - ccw { Side::Left } else { Side::Right };
+        let side = if ccw <= per - ccw {
+            Side::Left
+        } else {
+            Side::Right
+        };
         self.stats.crossings += 1;
         if !q.is_finite() {
             return fail("room-angled: going round an obstacle to a non-finite point");
         }
-        match self.robot.follow(side, &[Until::Point(q), Until::Distance(per)]) {
+        match self
+            .robot
+            .follow(side, &[Until::Point(q), Until::Distance(per)])
+        {
             Stop::Met(0, _) => Ok(()),
-            Stop::Met(..) => fail(format!("room-angled: went once round an obstacle without meeting ({}, {})", q.x, q.y)),
+            Stop::Met(..) => fail(format!(
+                "room-angled: went once round an obstacle without meeting ({}, {})",
+                q.x, q.y
+            )),
             Stop::Target => Err(Halt::Reached),
             Stop::Budget => Err(Halt::Budget),
-            Stop::NotInContact => fail("room-angled: to go round an obstacle the robot must touch it"),
+            Stop::NotInContact => {
+                fail("room-angled: to go round an obstacle the robot must touch it")
+            }
             other => fail(format!("room-angled: following an obstacle: {other:?}")),
         }
     }
@@ -503,14 +590,19 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// The real robot's straight motion to q: None when it arrived, the touched shape otherwise.
     fn real_move(&mut self, q: P2) -> HaltOr<Option<usize>> {
         if !q.is_finite() {
-            return fail(format!("room-angled: a motion towards a non-finite point ({}, {}) (from ({}, {}))", q.x, q.y, self.p.x, self.p.y));
+            return fail(format!(
+                "room-angled: a motion towards a non-finite point ({}, {}) (from ({}, {}))",
+                q.x, q.y, self.p.x, self.p.y
+            ));
         }
         match self.robot.move_to(q) {
             Stop::Arrived => Ok(None),
             Stop::Target => Err(Halt::Reached),
             Stop::Budget => Err(Halt::Budget),
             Stop::Contact(t) => self.shape_of(&t).map(Some),
-            other => fail(format!("room-angled: unexpected stop of a straight motion: {other:?}")),
+            other => fail(format!(
+                "room-angled: unexpected stop of a straight motion: {other:?}"
+            )),
         }
     }
 
@@ -599,19 +691,10 @@ impl<'a, 'w> Sim<'a, 'w> {
     fn greedy(&mut self, swap: bool, t: P2) -> HaltOr<Greedy> {
         let lim = sw(t, swap);
         let mut path = vec![self.p];
-        let mut last = None;
-        let mut same = 0;
+        let mut progress = Progress::default();
         let end = loop {
             self.tick()?;
-            if last == Some(self.p) {
-                same += 1;
-            } else {
-                same = 0;
-            }
-            if same > 4 {
-                return fail(format!("room-angled: a greedy path makes no progress at ({}, {})", self.p.x, self.p.y));
-            }
-            last = Some(self.p);
+            progress.check(self.p, "a greedy path")?;
             let pl = sw(self.p, swap);
             let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
             if ax && by {
@@ -626,15 +709,7 @@ impl<'a, 'w> Sim<'a, 'w> {
             match self.inside {
                 None => {
                     let q = sw(p2(lim.x, pl.y), swap);
-                    match self.real_move(q)? {
-                        None => self.set(q),
-                        Some(k) => {
-                            let r = self.real();
-                            self.set(r);
-                            self.inside = Some(k);
-                            self.outside = true;
-                        }
-                    }
+                    self.step_to(q)?;
                     self.hint = None;
                 }
                 Some(k) => {
@@ -652,8 +727,16 @@ impl<'a, 'w> Sim<'a, 'w> {
                             let (a, b) = ordered(sw(s.lo, swap), sw(s.hi, swap));
                             // The slide runs north-east: it stops at the upper end, or where it
                             // reaches either limit first.
-                            let ty = if b.y >= lim.y { (lim.y - a.y) / (b.y - a.y) } else { 1.0 };
-                            let tx = if b.x >= lim.x && b.x > a.x { (lim.x - a.x) / (b.x - a.x) } else { 1.0 };
+                            let ty = if b.y >= lim.y {
+                                (lim.y - a.y) / (b.y - a.y)
+                            } else {
+                                1.0
+                            };
+                            let tx = if b.x >= lim.x && b.x > a.x {
+                                (lim.x - a.x) / (b.x - a.x)
+                            } else {
+                                1.0
+                            };
                             if ty >= 1.0 && tx >= 1.0 {
                                 self.set(sw(b, swap));
                             } else if ty <= tx {
@@ -674,10 +757,7 @@ impl<'a, 'w> Sim<'a, 'w> {
                             } else {
                                 // The simulated path leaves the obstacle: the real robot meets it.
                                 let e = sw(p2(xe, pl.y), swap);
-                                self.set(e);
-                                self.real_round_to(k, e)?;
-                                self.inside = None;
-                                self.outside = false;
+                                self.meet(k, e)?;
                             }
                             self.hint = None;
                         }
@@ -695,7 +775,9 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// robot joins it there.
     fn settle(&mut self) -> HaltOr<()> {
         if let Some(k) = self.inside {
-            if !self.shapes[k].holds_strictly(self.p) && self.shapes[k].boundary_dist(self.p) <= 1e-12 * self.p.mag().max(1.0) {
+            if !self.shapes[k].holds_strictly(self.p)
+                && self.shapes[k].boundary_dist(self.p) <= 1e-12 * self.p.mag().max(1.0)
+            {
                 let p = self.p;
                 self.real_round_to(k, p)?;
                 self.inside = None;
@@ -709,26 +791,13 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// walked, or a part of one), from its position (`pts[0]`).
     fn walk(&mut self, pts: &[P2]) -> HaltOr<()> {
         for &b in pts.iter().skip(1) {
-            let mut last: Option<(P2, Option<usize>)> = None;
-            let mut same = 0;
+            let mut progress = Progress::default();
             loop {
                 self.tick()?;
                 if self.p == b {
                     break;
                 }
-                if last.map_or(false, |(q, _)| q == self.p) {
-                    same += 1;
-                } else {
-                    same = 0;
-                }
-                if same > 4 {
-                    return fail(format!(
-                        "room-angled: walking a known path makes no progress at ({:?}) towards {b:?} (obstacle {:?})",
-                        self.p,
-                        self.inside.map(|k| self.shapes[k].poly.clone())
-                    ));
-                }
-                last = Some((self.p, self.inside));
+                progress.check(self.p, "walking a known path")?;
                 match self.inside {
                     Some(k) => match self.shapes[k].leaves_at(self.p, b) {
                         None => {
@@ -737,24 +806,15 @@ impl<'a, 'w> Sim<'a, 'w> {
                         }
                         Some(t) => {
                             let e = self.p.lerp(b, t);
-                            self.real_round_to(k, e)?;
-                            self.inside = None;
-                            self.outside = false;
+                            self.meet(k, e)?;
                             self.set(self.real());
                         }
                     },
-                    None => match self.real_move(b)? {
-                        None => {
-                            self.set(b);
+                    None => {
+                        if self.step_to(b)? {
                             break;
                         }
-                        Some(k) => {
-                            let r = self.real();
-                            self.set(r);
-                            self.inside = Some(k);
-                            self.outside = true;
-                        }
-                    },
+                    }
                 }
             }
         }
@@ -799,7 +859,11 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// After walking back to a point: the side flags it had there (the walk back re-enters
     /// the same obstacle, or arrives at the point itself).
     fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) {
-        self.outside = if self.inside == inside { outside } else { false };
+        self.outside = if self.inside == inside {
+            outside
+        } else {
+            false
+        };
         self.hint = hint;
     }
 
@@ -808,34 +872,17 @@ impl<'a, 'w> Sim<'a, 'w> {
     /// shorter way to where the row leaves it).
     fn brute_east(&mut self, gx: f64) -> HaltOr<()> {
         let y = self.p.y;
-        let mut last = None;
-        let mut same = 0;
+        let mut progress = Progress::default();
         loop {
             self.tick()?;
-            if last == Some(self.p) {
-                same += 1;
-            } else {
-                same = 0;
-            }
-            if same > 4 {
-                return fail(format!("room-angled: the brute-force path makes no progress at ({}, {})", self.p.x, self.p.y));
-            }
-            last = Some(self.p);
+            progress.check(self.p, "the brute-force path")?;
             if self.p.x >= gx {
                 return Ok(());
             }
             match self.inside {
                 None => {
                     let q = p2(gx, y);
-                    match self.real_move(q)? {
-                        None => self.set(q),
-                        Some(k) => {
-                            let r = self.real();
-                            self.set(r);
-                            self.inside = Some(k);
-                            self.outside = true;
-                        }
-                    }
+                    self.step_to(q)?;
                 }
                 Some(k) => {
                     let xe = self.exit_x(k, false);
@@ -844,16 +891,37 @@ impl<'a, 'w> Sim<'a, 'w> {
                         return self.settle();
                     }
                     let e = p2(xe, y);
-                    self.set(e);
-                    self.real_round_to(k, e)?;
-                    self.inside = None;
-                    self.outside = false;
+                    self.meet(k, e)?;
                 }
             }
         }
     }
 }
 
+/// A loop that stands still: the same simulated point five times in a row is a failure, named.
+#[derive(Default)]
+struct Progress {
+    last: Option<P2>,
+    same: u32,
+}
+
+impl Progress {
+    fn check(&mut self, p: P2, what: &str) -> HaltOr<()> {
+        self.same = if self.last == Some(p) {
+            self.same + 1
+        } else {
+            0
+        };
+        self.last = Some(p);
+        if self.same > 4 {
+            return fail(format!(
+                "room-angled: {what} makes no progress at ({}, {})",
+                p.x, p.y
+            ));
+        }
+        Ok(())
+    }
+}
 
 // ---------------------------------------------------------------------------------------------
 // The algorithm.
@@ -931,7 +999,10 @@ fn run(sim: &mut Sim, base: f64) -> HaltOr<()> {
     } else if s.x == b.max.x && s.y != b.min.y {
         legs.push(p2(b.max.x, b.min.y));
     } else if !(s.x == b.min.x || s.y == b.min.y) {
-        return fail(format!("room-angled: the start ({}, {}) is not on the room's walls (§3)", s.x, s.y));
+        return fail(format!(
+            "room-angled: the start ({}, {}) is not on the room's walls (§3)",
+            s.x, s.y
+        ));
     }
     legs.push(c);
     for q in legs {
@@ -947,7 +1018,12 @@ fn run(sim: &mut Sim, base: f64) -> HaltOr<()> {
     if !(t.x > c.x && t.y > c.y) {
         return fail("room-angled: the target is not inside the room");
     }
-    let inv = Inv { s0: c, a: vec![c, p2(c.x, t.y)], b: vec![c, p2(t.x, c.y)], k: 0 };
+    let inv = Inv {
+        s0: c,
+        a: vec![c, p2(c.x, t.y)],
+        b: vec![c, p2(t.x, c.y)],
+        k: 0,
+    };
     let size = (t.x - c.x).max(t.y - c.y);
     sim.stats.n = size;
     sim.stats.m = m_of(size);
@@ -999,7 +1075,9 @@ impl Alg {
                 sim.stats.worst_iter_m = m;
             }
             if iter > max_iter {
-                return fail(format!("room-angled: no progress after {max_iter} iterations (n = {size0}, m = {m})"));
+                return fail(format!(
+                    "room-angled: no progress after {max_iter} iterations (n = {size0}, m = {m})"
+                ));
             }
             let s0 = inv.s0;
             // A or B already passes through t.
@@ -1032,7 +1110,12 @@ impl Alg {
             } else if let Some(v) = b_col.filter(|v| v.last().unwrap().y >= tt.y) {
                 sim.walk(&v)?;
             } else {
-                let sub = Inv { s0, a: cut(&inv.a, 1, tt.y).unwrap(), b: cut(&inv.b, 0, tt.x).unwrap(), k: inv.k };
+                let sub = Inv {
+                    s0,
+                    a: cut(&inv.a, 1, tt.y).unwrap(),
+                    b: cut(&inv.b, 0, tt.x).unwrap(),
+                    k: inv.k,
+                };
                 self.solve(sim, sub, tt, depth + 1)?;
                 if tt == t {
                     return Ok(());
@@ -1069,11 +1152,24 @@ impl Alg {
     /// The binary search of §6.1 on the row (column when `swap`) of t' between s' (on A; on B when
     /// `swap`) and t'.
     #[allow(clippy::too_many_arguments)]
-    fn search(&mut self, sim: &mut Sim, inv: &Inv, t: P2, tp: P2, route_tp: Vec<P2>, swap: bool, depth: u64) -> HaltOr<Found> {
+    fn search(
+        &mut self,
+        sim: &mut Sim,
+        inv: &Inv,
+        t: P2,
+        tp: P2,
+        route_tp: Vec<P2>,
+        swap: bool,
+        depth: u64,
+    ) -> HaltOr<Found> {
         sim.stats.searches += 1;
         // In the search's own frame (axes swapped when `swap`): the row is y = c, "x" runs along it.
         let c = sw(tp, swap).y;
-        let (own, other) = if swap { (&inv.b, &inv.a) } else { (&inv.a, &inv.b) };
+        let (own, other) = if swap {
+            (&inv.b, &inv.a)
+        } else {
+            (&inv.a, &inv.b)
+        };
         let across = if swap { 0 } else { 1 }; // the axis of c in world coordinates
         let along = 1 - across;
         // s' = the west-most (south-most) point of A (B) at the row.
@@ -1089,12 +1185,8 @@ impl Alg {
         // P at s': its own greedy path is the rest of A (B); test the other one.
         sim.back_to(inv.k)?;
         sim.walk(&l_route)?;
-        let k_l = sim.route.len() - 1;
-        let (gx, gy) = sim.test_p(t)?;
-        if gx.end == End::T || gy.end == End::T {
-            return Ok(Found::AtT);
-        }
-        if let Some(f) = success(&gx, &gy, k_l, sim.p) {
+        if let Some(f) = probe(sim, t)? {
+            sim.hint = None;
             return Ok(f);
         }
         let mut steps = 0u64;
@@ -1122,7 +1214,12 @@ impl Alg {
                 sim.walk(&v)?;
                 (v, sim.route.len() - 1)
             } else {
-                let sub = Inv { s0: inv.s0, a: cut(&inv.a, 1, q.y).unwrap(), b: cut(&inv.b, 0, q.x).unwrap(), k: inv.k };
+                let sub = Inv {
+                    s0: inv.s0,
+                    a: cut(&inv.a, 1, q.y).unwrap(),
+                    b: cut(&inv.b, 0, q.x).unwrap(),
+                    k: inv.k,
+                };
                 self.solve(sim, sub, q, depth + 1)?;
                 if q == t {
                     return Ok(Found::AtT);
@@ -1145,7 +1242,9 @@ impl Alg {
             } else if gx.end != far && gy.end != far {
                 l_route = route;
             } else {
-                return fail("room-angled: a test point whose ⟨+x,+y⟩ path ends west of its ⟨+y,+x⟩ path");
+                return fail(
+                    "room-angled: a test point whose ⟨+x,+y⟩ path ends west of its ⟨+y,+x⟩ path",
+                );
             }
             let _ = along;
         }
@@ -1165,22 +1264,14 @@ impl Alg {
         loop {
             sim.tick()?;
             if at(sim.p) >= r_end {
-                return fail("room-angled: the endgame found no point with property P (§6.1's lemma)");
+                return fail(
+                    "room-angled: the endgame found no point with property P (§6.1's lemma)",
+                );
             }
             match sim.inside {
                 None => {
                     let q = sw(p2(r_end, c), swap);
-                    match sim.real_move(q)? {
-                        None => {
-                            sim.set(q);
-                        }
-                        Some(k) => {
-                            let r = sim.real();
-                            sim.set(r);
-                            sim.inside = Some(k);
-                            sim.outside = true;
-                        }
-                    }
+                    sim.step_to(q)?;
                 }
                 Some(k) => {
                     // The segments of this obstacle the row crosses, west to east.
@@ -1213,13 +1304,12 @@ impl Alg {
                             // West (south) side first: in the swapped frame the north-west side
                             // is the east one.
                             let nw = if swap { !nw } else { nw };
-                            let k_h = sim.route.len() - 1;
-                            sim.hint = Some(Hint { shape: k, seg: si, nw });
-                            let (gx, gy) = sim.test_p(t)?;
-                            if gx.end == End::T || gy.end == End::T {
-                                return Ok(Found::AtT);
-                            }
-                            if let Some(f) = success(&gx, &gy, k_h, sim.p) {
+                            sim.hint = Some(Hint {
+                                shape: k,
+                                seg: si,
+                                nw,
+                            });
+                            if let Some(f) = probe(sim, t)? {
                                 sim.hint = None;
                                 return Ok(f);
                             }
@@ -1228,25 +1318,20 @@ impl Alg {
                     }
                     let xe = sim.exit_x(k, swap);
                     let e = sw(p2(xe, c), swap);
-                    sim.set(e);
-                    sim.real_round_to(k, e)?;
-                    sim.inside = None;
-                    sim.outside = false;
+                    sim.meet(k, e)?;
                     if at(sim.p) >= r_end {
                         continue;
                     }
                     // Test the point where the row leaves the obstacle.
-                    let k_e = sim.route.len() - 1;
-                    let (gx, gy) = sim.test_p(t)?;
-                    if gx.end == End::T || gy.end == End::T {
-                        return Ok(Found::AtT);
-                    }
-                    if let Some(f) = success(&gx, &gy, k_e, sim.p) {
+                    if let Some(f) = probe(sim, t)? {
+                        sim.hint = None;
                         return Ok(f);
                     }
                     let q = sw(p2(r_end, c), swap);
                     if !sim.robot.free_toward(q) {
-                        return fail("room-angled: the endgame is stuck where the row leaves an obstacle");
+                        return fail(
+                            "room-angled: the endgame is stuck where the row leaves an obstacle",
+                        );
                     }
                 }
             }
@@ -1254,9 +1339,27 @@ impl Alg {
     }
 }
 
+/// Test property P where the simulated robot stands: Some(the call is over, or a new invariant
+/// from here), None when P fails here.
+fn probe(sim: &mut Sim, t: P2) -> HaltOr<Option<Found>> {
+    let k = sim.route.len() - 1;
+    let (gx, gy) = sim.test_p(t)?;
+    if gx.end == End::T || gy.end == End::T {
+        return Ok(Some(Found::AtT));
+    }
+    Ok(success(&gx, &gy, k, sim.p))
+}
+
 /// Property P: the ⟨+x,+y⟩ path ends south of t and the ⟨+y,+x⟩ path west of it.
 fn success(gx: &Greedy, gy: &Greedy, k: usize, p: P2) -> Option<Found> {
-    (gx.end == End::X && gy.end == End::Y).then(|| Found::Inv(Inv { s0: p, a: gy.path.clone(), b: gx.path.clone(), k }))
+    (gx.end == End::X && gy.end == End::Y).then(|| {
+        Found::Inv(Inv {
+            s0: p,
+            a: gy.path.clone(),
+            b: gx.path.clone(),
+            k,
+        })
+    })
 }
 
 #[cfg(test)]
@@ -1290,7 +1393,12 @@ mod tests {
         // u = (3, 4), v = (-4, 3): long edges along u (angle 0.927), short ones illegal.
         let c = p2(10.0, 10.0);
         let (u, v) = (p2(3.0, 4.0), p2(-4.0, 3.0));
-        let poly = vec![c.sub(u).sub(v.scale(0.25)), c.add(u).sub(v.scale(0.25)), c.add(u).add(v.scale(0.25)), c.sub(u).add(v.scale(0.25))];
+        let poly = vec![
+            c.sub(u).sub(v.scale(0.25)),
+            c.add(u).sub(v.scale(0.25)),
+            c.add(u).add(v.scale(0.25)),
+            c.sub(u).add(v.scale(0.25)),
+        ];
         let s = Shape::new(poly, None);
         assert_eq!(s.segs.len(), 2);
         assert!(s.segs.iter().all(|g| g.edge.is_some()));
