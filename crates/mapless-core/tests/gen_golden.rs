@@ -40,6 +40,10 @@ fn cases() -> Vec<(String, f64, u64, Map<String, Value>)> {
         ("long-thin", json!({"count": 5.0})),
         ("rings6", json!({"gap": 0.5})),
         ("random-polygons", json!({"vertices_max": 20, "spikiness": 0.2, "density": 0.4})),
+        ("angled-room", json!({"aspect_max": 20.0, "size_max": 40.0})),
+        ("angled-excluded", json!({"d1": 1.0, "d2": 1.3})),
+        ("angled-any", json!({"density": 0.5})),
+        ("convex-room", json!({"angles": "any"})),
     ] {
         out.push((fam.to_string(), 50.0, 3, p(params)));
     }
@@ -70,7 +74,8 @@ fn generated_scenes_are_pinned() {
     assert_eq!(got.len(), want.len(), "case list changed (a family added or removed?)");
 }
 
-/// Digests recorded before the generators moved into one file per family (gen/).
+/// Digests recorded before the generators moved into one file per family (gen/); the §6
+/// families' (angled-*, convex-room) recorded when they were added (session 4, issue 11).
 const PINNED: &[(&str, u64)] = &[
     (r#"rects-wall n=10 seed=0 {}"#, 0x8151d4cedc884ac7),
     (r#"rects-wall n=10 seed=7 {}"#, 0x00a8c5a478a8decc),
@@ -132,6 +137,30 @@ const PINNED: &[(&str, u64)] = &[
     (r#"random-polygons n=37.5 seed=7 {}"#, 0x947b12fcfa0b2617),
     (r#"random-polygons n=100 seed=0 {}"#, 0x88035a8a090743c7),
     (r#"random-polygons n=100 seed=7 {}"#, 0x104ca0017d86ffa1),
+    (r#"angled-room n=10 seed=0 {}"#, 0x4c202015590e4b51),
+    (r#"angled-room n=10 seed=7 {}"#, 0x0d13f622b58621a9),
+    (r#"angled-room n=37.5 seed=0 {}"#, 0x1b32901fa545f42a),
+    (r#"angled-room n=37.5 seed=7 {}"#, 0x3a905d6b37ff3e6f),
+    (r#"angled-room n=100 seed=0 {}"#, 0x4d6f78e86f32526f),
+    (r#"angled-room n=100 seed=7 {}"#, 0x1da09ff939702a3c),
+    (r#"angled-excluded n=10 seed=0 {}"#, 0xdc1b6c04410909ca),
+    (r#"angled-excluded n=10 seed=7 {}"#, 0x2a71b83835a3c457),
+    (r#"angled-excluded n=37.5 seed=0 {}"#, 0xfe712fe594fdde74),
+    (r#"angled-excluded n=37.5 seed=7 {}"#, 0xe5bbbaa9efe26605),
+    (r#"angled-excluded n=100 seed=0 {}"#, 0x32afd5f90c425145),
+    (r#"angled-excluded n=100 seed=7 {}"#, 0x28753f79e4a2da3e),
+    (r#"angled-any n=10 seed=0 {}"#, 0xd7704a3a7c6d811e),
+    (r#"angled-any n=10 seed=7 {}"#, 0x8e5e45f6d61004f0),
+    (r#"angled-any n=37.5 seed=0 {}"#, 0xc6e8e0d0145b1836),
+    (r#"angled-any n=37.5 seed=7 {}"#, 0x779d496397faf336),
+    (r#"angled-any n=100 seed=0 {}"#, 0x0937cce114bc4573),
+    (r#"angled-any n=100 seed=7 {}"#, 0xcdaf09967a1ddcfc),
+    (r#"convex-room n=10 seed=0 {}"#, 0x1055ba66ca9b337c),
+    (r#"convex-room n=10 seed=7 {}"#, 0xe85d002be57e4f7e),
+    (r#"convex-room n=37.5 seed=0 {}"#, 0x44975c89b01c195b),
+    (r#"convex-room n=37.5 seed=7 {}"#, 0x81dd19e28c4787ac),
+    (r#"convex-room n=100 seed=0 {}"#, 0x7337cc73b04710b1),
+    (r#"convex-room n=100 seed=7 {}"#, 0x41cccecaa31a3786),
     (r#"rects-wall n=50 seed=3 {"angle":30.0,"density":0.4}"#, 0x74fe4e2aa98160f3),
     (r#"rects-room n=50 seed=3 {"start":"boundary","ratio":2.0}"#, 0xfe62fbd035b63dc9),
     (r#"rects-room n=50 seed=3 {"start":"inside"}"#, 0x10d07f961681acaa),
@@ -143,6 +172,10 @@ const PINNED: &[(&str, u64)] = &[
     (r#"long-thin n=50 seed=3 {"count":5.0}"#, 0x13819c292c39190b),
     (r#"rings6 n=50 seed=3 {"gap":0.5}"#, 0xa887bbdf55349584),
     (r#"random-polygons n=50 seed=3 {"vertices_max":20,"spikiness":0.2,"density":0.4}"#, 0xcd6d09f1f1dd7c14),
+    (r#"angled-room n=50 seed=3 {"aspect_max":20.0,"size_max":40.0}"#, 0x93040291a77be2ab),
+    (r#"angled-excluded n=50 seed=3 {"d1":1.0,"d2":1.3}"#, 0x012f301fa014faf2),
+    (r#"angled-any n=50 seed=3 {"density":0.5}"#, 0x7d15ee35e5b13027),
+    (r#"convex-room n=50 seed=3 {"angles":"any"}"#, 0xd57fba64ae843f8b),
     (r#"random_rects 50 0.25 0"#, 0xd56282397554cbd0),
     (r#"random_rects 300 0.25 1"#, 0x1c07ed7a239ba3f3),
     (r#"random_rects 200 0.4 2"#, 0x4bfc3703f02fd030),

@@ -10,7 +10,12 @@
 //! with [`ParamSpec`], the shared placement in [`place`]), then add one line to [`families`].
 //! [`random_rects`] is the benchmark scene (sized by obstacle count), not a family.
 
+mod angled_any;
+mod angled_excluded;
+mod angled_room;
 mod bricks;
+pub mod convex;
+mod convex_room;
 mod long_thin;
 mod lopsided;
 mod place;
@@ -45,6 +50,10 @@ pub fn families() -> Vec<FamilyInfo> {
         long_thin::info(),
         rings6::info(),
         random_polygons::info(),
+        angled_room::info(),
+        angled_excluded::info(),
+        angled_any::info(),
+        convex_room::info(),
     ]
 }
 

@@ -17,6 +17,7 @@ pub mod greedy;
 pub mod hybrid_wall;
 pub mod point_to_point;
 pub mod rao_map;
+pub mod room_angled;
 pub mod room_find;
 pub mod tangent_bug;
 pub mod wall_sweep;
@@ -42,6 +43,7 @@ pub fn registry() -> Vec<StrategyInfo> {
         hybrid_wall::info(),
         rao_map::info(),
         cone_walk::info(),
+        room_angled::info(),
     ]
 }
 
