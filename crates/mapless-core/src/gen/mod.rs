@@ -1,6 +1,7 @@
 //! Seeded scene families for the paper's problems (§2 wall, §3 room, §4 point to point) and the
 //! hard static cases, one file per family, and their registry. Every family returns a validated
-//! scene of oriented rectangles, each at least 1×1 (§1.1's unit disc), with non-overlapping
+//! scene, of oriented rectangles except the §9 mazes (non-convex polygons, `touching: sealed`,
+//! touching the room's walls), each at least 1×1 (§1.1's unit disc), with non-overlapping
 //! interiors, inside the bounds when there are bounds (and not touching the room's walls, §3),
 //! none containing the start or a point target.
 //!
@@ -12,6 +13,7 @@
 mod bricks;
 mod long_thin;
 mod lopsided;
+pub mod maze7;
 mod place;
 mod random_rects;
 mod rects_point;
@@ -21,6 +23,7 @@ mod room_comb;
 mod staircase;
 
 pub use random_rects::random_rects;
+pub use maze7::vertex_count;
 
 use crate::error::{Error, Result};
 use crate::params::{resolve_params, specs_value, ParamSpec, Params};
@@ -40,6 +43,7 @@ pub fn families() -> Vec<FamilyInfo> {
         staircase::info(),
         lopsided::info(),
         long_thin::info(),
+        maze7::info(),
     ]
 }
 
