@@ -1,22 +1,124 @@
-//! §9, Theorem 9.1: the `maze7` family (Figure 7's maze) and the `adversary:maze7` lower bound.
+//! §9, Theorem 9.1: the `maze7` family (Figure 7's maze and its generalisation) and the
+//! `adversary:maze7` lower bound. The long runs (more passages, rao-map, the growth plot) are in
+//! bench/experiments/maze7.py.
 mod common;
 use mapless_core::gen::maze7::Maze7;
+use mapless_core::gen::vertex_count;
+use mapless_core::optimum::{optimum, OptimumKind};
 use mapless_core::*;
-use serde_json::{json, Map};
+use serde_json::{json, Map, Value};
+
+fn params(v: Value) -> Map<String, Value> {
+    v.as_object().unwrap().clone()
+}
+
+/// The passage whose sealing Γ is flat (open), one entry per flat Γ_1 … Γ_k.
+fn open_passages(s: &Scene, k: usize) -> Vec<usize> {
+    (0..k)
+        .filter(|&i| {
+            let v = s.obstacles[i + 1].outline();
+            v[4].y == v[5].y // top-right vertex level with the top-left: not raised
+        })
+        .collect()
+}
+
+/// Whether passage i alone connects to t: start in its horizontal run, the run below it cut
+/// off by a bar across the rising run (touching both walls, sealed); the exact optimum says
+/// whether t is reachable.
+fn passage_connects(s: &Scene, m: &Maze7, i: usize) -> bool {
+    let mut v = s.clone();
+    let x = 3.0 * (i + 1) as f64;
+    let y = m.y(i + 1);
+    v.start = vec![x + 0.5, y + 1.5];
+    let mid = (4.0 + y) / 2.0;
+    v.obstacles.push(Obstacle::new(Shape::Rect { min: p2(x - 2.0, mid), max: p2(x, mid + 1.0) }));
+    v.validate().unwrap();
+    let o = optimum(&v).unwrap();
+    o.kind != OptimumKind::Unreachable
+}
 
 #[test]
-fn explore() {
-    for k in [2usize, 3, 5] {
-        let mut p = Map::new();
-        p.insert("passages".into(), json!(k));
-        let s = gen::generate("maze7", 40.0, 1, &p).unwrap();
-        s.validate().unwrap();
-        let o = optimum::optimum(&s).unwrap();
-        eprintln!("k={k} |V|={} d={} {:?} path={:?}", gen::vertex_count(&s), o.length, o.kind, o.path);
-        for (st, sensor) in [("bug2", SensorKind::Tactile), ("bug2", SensorKind::Vision), ("greedy", SensorKind::Vision), ("greedy", SensorKind::Tactile)] {
-            let r = run(&s, &RunConfig::new(st, sensor)).unwrap();
-            let pen = common::penetration(&s, &common::tuples(&r), 1e-9);
-            eprintln!("  {st} {sensor:?} reached={} {} walked={} ratio={} pen={pen:?}", r.reached, r.reason, r.walked, r.walked / o.length);
+fn maze7_has_6k_plus_10_vertices_and_exactly_one_open_passage() {
+    let mut seen_open = std::collections::BTreeSet::new();
+    for k in 1..=7usize {
+        let m = Maze7::new(k, 20);
+        for seed in 0..4u64 {
+            let s = gen::generate("maze7", 40.0, seed, &params(json!({"passages": k}))).unwrap();
+            s.validate().unwrap();
+            assert_eq!(vertex_count(&s), 6 * k + 10, "k={k}");
+            assert_eq!((vertex_count(&s) - 10) / 6, k);
+            let open = open_passages(&s, k);
+            assert_eq!(open.len(), 1, "k={k} seed={seed}: open {open:?}");
+            if k == 7 {
+                seen_open.insert(open[0]);
+            }
+            let connects: Vec<usize> = (0..k).filter(|&i| passage_connects(&s, &m, i)).collect();
+            assert_eq!(connects, open, "k={k} seed={seed}: the passages that reach t");
+            let o = optimum(&s).unwrap();
+            assert_eq!(o.kind, OptimumKind::Exact, "k={k} seed={seed}");
+        }
+    }
+    // The open passage is drawn from the seed (not always the same one).
+    for seed in 4..40u64 {
+        let s = gen::generate("maze7", 40.0, seed, &params(json!({"passages": 7}))).unwrap();
+        seen_open.insert(open_passages(&s, 7)[0]);
+    }
+    assert!(seen_open.len() >= 5, "open passages drawn over 40 seeds: {seen_open:?}");
+    // `open` picks it; a passage that does not exist is a config error naming the family.
+    let s = gen::generate("maze7", 40.0, 0, &params(json!({"passages": 5, "open": 3}))).unwrap();
+    assert_eq!(open_passages(&s, 5), vec![3]);
+    let e = gen::generate("maze7", 40.0, 0, &params(json!({"passages": 5, "open": 5}))).unwrap_err();
+    assert!(e.to_string().contains("maze7") && e.to_string().contains("open"), "{e}");
+}
+
+/// One run against adversary:maze7 with k passages: (reached, reason, walked, d, |V|, ratio).
+fn adversary_run(strategy: &str, sensor: SensorKind, k: usize) -> (bool, String, f64, f64, usize) {
+    let cfg = RunConfig::new(strategy, sensor);
+    let r = adversary::run("maze7", 10.0 * k as f64, &params(json!({"passages": k})), &cfg).unwrap();
+    let fs = r.final_scene.clone().unwrap();
+    let name = format!("{strategy} {sensor:?} k={k}");
+    if let Some(p) = common::penetration(&fs, &common::tuples(&r), 1e-9) {
+        panic!("{name}: trace not clean under the validator: {p}");
+    }
+    let v = vertex_count(&fs);
+    assert_eq!(v, 6 * k + 10, "{name}");
+    if !r.reached {
+        return (false, r.reason.clone(), r.walked, f64::NAN, v);
+    }
+    // The committed scene is plain maze7: exactly one passage open, the family's scene with it.
+    let open = open_passages(&fs, k);
+    assert_eq!(open.len(), 1, "{name}: open {open:?}");
+    let plain = gen::generate("maze7", 10.0 * k as f64, 0, &params(json!({"passages": k, "open": open[0]}))).unwrap();
+    assert_eq!(fs.obstacles, plain.obstacles, "{name}: the final scene is not plain maze7");
+    let o = optimum(&fs).unwrap();
+    assert_eq!(o.kind, OptimumKind::Exact, "{name}");
+    (true, r.reason.clone(), r.walked, o.length, v)
+}
+
+/// Theorem 9.1 for deterministic strategies: against adversary:maze7 each pays at least
+/// (|V| − 10)/6 · d(S) (here k = 2 … 8; larger k in bench/experiments/maze7.py). Bug2 reaches
+/// under both sensors; greedy (no guarantee on non-convex scenes) must stop within its budget
+/// with a reason, and when it reaches it pays the bound too.
+#[test]
+fn theorem_9_1_every_deterministic_strategy_pays_the_bound() {
+    for k in [2usize, 3, 4, 6, 8] {
+        for (strategy, sensor, must_reach) in [
+            ("bug2", SensorKind::Tactile, true),
+            ("bug2", SensorKind::Vision, true),
+            ("greedy", SensorKind::Vision, false),
+            ("greedy", SensorKind::Tactile, false),
+        ] {
+            let (reached, reason, walked, d, v) = adversary_run(strategy, sensor, k);
+            let name = format!("{strategy} {sensor:?} k={k}");
+            assert!(!reason.is_empty(), "{name}: no reason");
+            if must_reach {
+                assert!(reached, "{name}: {reason}");
+            }
+            if reached {
+                let bound = (v as f64 - 10.0) / 6.0;
+                eprintln!("{name}: ratio {:.3} ≥ (|V| − 10)/6 = {bound}", walked / d);
+                assert!(walked >= bound * d, "{name}: walked {walked} < {bound} · d = {}", bound * d);
+            }
         }
     }
 }

@@ -9,9 +9,13 @@
 //! [`PyWall`]: the lower bound for the wall problem of Papadimitriou and Yannakakis ([26] in
 //! the paper, §1.3: every deterministic strategy has ratio Ω(√n) for oriented rectangles and a
 //! wall at distance n).
+//!
+//! [`Maze7Adversary`]: Theorem 9.1's maze (§9, Figure 7), the open passage the last one tried.
 
+mod maze7;
 mod py_wall;
 
+pub use maze7::Maze7Adversary;
 pub use py_wall::PyWall;
 
 use crate::error::{Error, Result};
@@ -25,7 +29,7 @@ use serde_json::{json, Map, Value};
 
 /// Every adversary, in a stable order.
 pub fn registry() -> Vec<AdversaryInfo> {
-    vec![py_wall::info()]
+    vec![py_wall::info(), maze7::info()]
 }
 
 /// A registered adversary: what it is, its parameters, the sensors it is sound for, and how

@@ -9,8 +9,11 @@ use crate::scene::Obstacle;
 use crate::space::SolidSet;
 
 /// Something that builds the scene while the robot moves (the lower-bound adversaries). It is
-/// asked before every straight piece of motion and may commit obstacles that the robot has not
-/// sensed yet; it must never contradict what the robot already knows.
+/// asked before every straight piece of motion (each `move_to`, and each piece of boundary
+/// following before it is walked) and may commit obstacles that the robot has not sensed yet
+/// (pushing them to the set and to `committed`, or, where the new solid and an existing one form
+/// one solid under the scene's touching rule, replacing that obstacle in `committed` by the
+/// union); it must never contradict what the robot already knows.
 pub trait Adversary {
     fn before_motion(&mut self, from: P2, to: P2, set: &mut SolidSet, committed: &mut Vec<Obstacle>);
 }

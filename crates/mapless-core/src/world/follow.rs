@@ -177,6 +177,12 @@ impl World {
                 return stop;
             }
             let (z, z_feature) = self.piece_end(x, ray, &mut f.near);
+            // The adversary sees each piece before it is walked (as each straight motion); if
+            // it committed an obstacle, the boundary here may have changed: choose again.
+            if self.ask_adversary(x, z) {
+                f.pieces -= 1;
+                continue;
+            }
             if let Some(stop) = self.walk_piece(&mut f, x, z, z_feature, ray) {
                 return stop;
             }

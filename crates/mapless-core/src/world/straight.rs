@@ -148,6 +148,16 @@ impl World {
         }
     }
 
+    /// Let the adversary, if any, commit obstacles before the robot walks p→q (a straight
+    /// motion or one piece of boundary following). Returns whether the world's solids changed.
+    pub(super) fn ask_adversary(&mut self, p: P2, q: P2) -> bool {
+        let Some(adv) = self.adversary.as_mut() else { return false };
+        let before = self.set.len();
+        adv.before_motion(p, q, &mut self.set, &mut self.committed);
+        self.ensure_known_len();
+        self.set.len() != before
+    }
+
     /// Move straight towards q: stops at the first contact, at the target, or at q.
     pub fn move_to(&mut self, q: P2) -> Stop {
         if let Some(s) = self.start_motion() {
@@ -158,10 +168,7 @@ impl World {
         }
         let p = self.pos;
         self.marks.clear();
-        if let Some(adv) = self.adversary.as_mut() {
-            adv.before_motion(p, q, &mut self.set, &mut self.committed);
-            self.ensure_known_len();
-        }
+        self.ask_adversary(p, q);
         // Budget: truncate the motion.
         let len = p.dist(q);
         let rem = self.remaining();
