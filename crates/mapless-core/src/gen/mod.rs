@@ -11,15 +11,19 @@
 //! [`random_rects`] is the benchmark scene (sized by obstacle count), not a family.
 
 mod bricks;
+mod cup_comb;
 mod long_thin;
 mod lopsided;
 pub mod maze7;
+pub mod perfect_maze;
+mod polyomino;
 mod place;
 mod random_rects;
 mod rects_point;
 mod rects_room;
 mod rects_wall;
 mod room_comb;
+mod spiral;
 mod staircase;
 
 pub use random_rects::random_rects;
@@ -44,6 +48,9 @@ pub fn families() -> Vec<FamilyInfo> {
         lopsided::info(),
         long_thin::info(),
         maze7::info(),
+        perfect_maze::info(),
+        spiral::info(),
+        cup_comb::info(),
     ]
 }
 
