@@ -30,6 +30,12 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--jobs", type=int, default=1, help="local processes for the scenes (with --versus)")
     p.add_argument("--max-distance", type=float, help="budget per run: distance (default: the core's for the scene)")
     p.add_argument("--max-motions", type=int, help="budget per run: motions")
+    p.add_argument("--by", choices=["n", "vertices"], default="n",
+                   help="x-axis: n (log-log exponent fit) or vertices: |V|, the obstacle vertex count (§9: linear fit, "
+                        "with the paper's lines in |V|)")
+    p.add_argument("--bound", action="append", choices=["9.1", "2V", "50.4V"], default=None,
+                   help="with --by vertices: a line to draw, (|V|-10)/6, 2|V| or 50.4|V| (repeatable; default 9.1 "
+                        "and the bound of each §9 strategy run)")
     p.add_argument("-o", "--out", help="the plot (.png or .svg)")
     p.add_argument("--json", dest="json_out", help="write the fit as JSON")
 
@@ -58,6 +64,10 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     for k, v in budget.items():
         if not v > 0:
             raise CliError("--" + k.replace("_", "-"), f"expected a positive number, got {v:g}")
+    if args.by == "vertices":
+        return _by_vertices(args, known, params, fparams, budget)
+    if args.bound:
+        raise CliError("--bound", "lines in |V| are drawn with --by vertices")
     if args.versus:
         return _compare(args, ns, known, params, fparams, budget)
     _check_params([experiment.Entry(args.strategy, params)], args.sensor, args.family, ns, fparams)
@@ -85,15 +95,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
 def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> int:
     from .. import experiments as experiment
 
-    entries = [experiment.Entry(args.strategy, params)]
-    for spec in args.versus:
-        try:
-            e = experiment.Entry.parse(spec)
-        except ValueError as err:
-            raise CliError("--versus", str(err)) from None
-        if not _known(e.strategy, known, "--versus"):
-            raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
-        entries.append(e)
+    entries = _entries(args, known, params)
     _check_params(entries, args.sensor, args.family, ns, fparams)
     if args.jobs < 1:
         raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
@@ -125,6 +127,53 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
     code = _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path),
                  any(math.isfinite(f.exponent) for f in cmp.fits))
     return _report_failures(cmp.failures, code)
+
+
+def _entries(args: argparse.Namespace, known, params):
+    from .. import experiments as experiment
+
+    entries = [experiment.Entry(args.strategy, params)]
+    for spec in args.versus:
+        try:
+            e = experiment.Entry.parse(spec)
+        except ValueError as err:
+            raise CliError("--versus", str(err)) from None
+        if not _known(e.strategy, known, "--versus"):
+            raise CliError("--versus", f"unknown strategy {e.strategy!r} (known: {', '.join(known)})")
+        entries.append(e)
+    return entries
+
+
+def _by_vertices(args: argparse.Namespace, known, params, fparams, budget) -> int:
+    """--by vertices: ratio against |V| for the strategy and each --versus on the same scenes."""
+    from .. import experiments as experiment
+    from ..experiments import vertices
+
+    ns = experiment.parse_ns(args.n, args.per_octave)
+    entries = _entries(args, known, params)
+    _check_params(entries, args.sensor, args.family, ns, fparams)
+    if args.jobs < 1:
+        raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
+    try:
+        g = vertices.by_vertices(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor, family_params=fparams,
+                                 jobs=args.jobs, budget=budget or None)
+    except MaplessError as e:
+        raise CliError(args.family, str(e)) from None
+    except ExecutorError as e:
+        print(f"mapless: {e}")
+        return EXIT_FAIL
+    print(g.summary())
+    print("|V|\t(|V|-10)/6\t" + "\t".join(f"mean ratio {e.label} [min, max] (runs)" for e in entries))
+    rows: dict = {}
+    for e in range(len(entries)):
+        for v, m, lo, hi, k in g.by_v(e):
+            rows.setdefault(v, {})[e] = f"{m:.4g} [{lo:.4g}, {hi:.4g}] ({k})"
+    for v in sorted(rows):
+        print(f"{v}\t{(v - 10) / 6:.4g}\t" + "\t".join(rows[v].get(e, "-") for e in range(len(entries))))
+    print(f"{g.seconds:.0f} s")
+    code = _save(args, g.to_dict(), lambda path: vertices.plot_vertices(g, path, args.bound),
+                 any(g.points))
+    return _report_failures(g.failures, code)
 
 
 def _known(name: str, registered, opt: str) -> bool:

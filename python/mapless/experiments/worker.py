@@ -142,6 +142,9 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         if keep:
             r["trace"] = trace.tolist()
         final = r.get("final_scene")  # an adversary's committed scene: d(S) is measured on it
+        from .vertices import vertex_count
+
+        row["vertices"] = vertex_count(final if final is not None else scene)  # |V| (§9), of that scene
         if final is not None:
             fj = json.dumps(final, separators=(",", ":"))
             opt, osec = _optimum(fj, hashlib.sha256(fj.encode()).hexdigest())
