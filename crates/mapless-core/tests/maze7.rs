@@ -71,6 +71,25 @@ fn maze7_has_6k_plus_10_vertices_and_exactly_one_open_passage() {
     assert!(e.to_string().contains("maze7") && e.to_string().contains("open"), "{e}");
 }
 
+/// The polyline's corners: the trace without repeated points and points on a straight run.
+fn bends(t: &[P2]) -> Vec<P2> {
+    let mut out: Vec<P2> = vec![];
+    for &p in t {
+        if out.last() == Some(&p) {
+            continue;
+        }
+        if out.len() >= 2 {
+            let (a, b) = (out[out.len() - 2], out[out.len() - 1]);
+            let straight = (b.x - a.x) * (p.y - b.y) - (b.y - a.y) * (p.x - b.x) == 0.0 && (b.x - a.x) * (p.x - b.x) + (b.y - a.y) * (p.y - b.y) > 0.0;
+            if straight {
+                out.pop();
+            }
+        }
+        out.push(p);
+    }
+    out
+}
+
 /// One run against adversary:maze7 with k passages: (reached, reason, walked, d, |V|, ratio).
 fn adversary_run(strategy: &str, sensor: SensorKind, k: usize) -> (bool, String, f64, f64, usize) {
     let cfg = RunConfig::new(strategy, sensor);
@@ -92,6 +111,13 @@ fn adversary_run(strategy: &str, sensor: SensorKind, k: usize) -> (bool, String,
     assert_eq!(fs.obstacles, plain.obstacles, "{name}: the final scene is not plain maze7");
     let o = optimum(&fs).unwrap();
     assert_eq!(o.kind, OptimumKind::Exact, "{name}");
+    // Replayed on the committed scene, the strategy walks the same path: the world's wedges
+    // and the raised Γs are the same free space.
+    let replay = run(&fs, &cfg).unwrap();
+    // (The adversary's run may have one more trace point where a follow piece along Γ_{i+1}'s
+    // raised edge met the wedge's corner: the same polyline, split.)
+    assert!(replay.reached && bends(&replay.trace) == bends(&r.trace), "{name}: the replay on the committed scene differs");
+    assert_eq!(replay.walked, r.walked, "{name}");
     (true, r.reason.clone(), r.walked, o.length, v)
 }
 

@@ -12,8 +12,8 @@ from ..errors import MaplessError
 
 
 def _adversary_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("name", help="the adversary (mapless.adversaries(): py-wall)")
-    p.add_argument("--n", required=True, type=float, help="the paper's n (py-wall: the wall at x = n)")
+    p.add_argument("name", help="the adversary (mapless.adversaries(): py-wall, maze7)")
+    p.add_argument("--n", required=True, type=float, help="the paper's n (py-wall: the wall at x = n; maze7: k = max(2, round(n/10)) passages)")
     p.add_argument("--strategy", default="wall-sweep")
     p.add_argument("--sensor", default="tactile", choices=["tactile", "vision"])
     p.add_argument("--param", "-p", action="append", default=[], metavar="K=V", help="a strategy parameter")
