@@ -148,6 +148,15 @@ def main() -> int:
     md.append(f"Whole run: {time.time() - t_all:.0f} s (`bench/experiments/sec9_maze.py{' --quick' if q else ''}`).")
     with open(os.path.join(FIG, "sec9-maze.md"), "w") as f:
         f.write("\n".join(md) + "\n")
+    if not q:  # the README embeds the full run's tables between its SEC9-MAZE markers
+        sys.path.insert(0, HERE)
+        from figures import splice
+
+        readme = os.path.join(ROOT, "README.md")
+        with open(readme) as f:
+            text = f.read()
+        with open(readme, "w") as f:
+            f.write(splice(text, "SEC9-MAZE", "\n".join(md)))
     print("\n".join(md))
     return 0
 

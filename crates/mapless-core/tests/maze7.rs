@@ -148,3 +148,26 @@ fn theorem_9_1_every_deterministic_strategy_pays_the_bound() {
         }
     }
 }
+
+/// The adversary decides from where the robot goes, not where it is sent: a straight motion sent
+/// from s into passage 0's top stops at the first bar, so no passage is decided; walking up passage 0 to its top decides passage 0 (sealed: not the last).
+#[test]
+fn adversary_decides_only_passages_the_robot_reaches() {
+    let k = 5;
+    let m = Maze7::new(k, 20);
+    let mut ses = adversary::session("maze7", 10.0 * k as f64, &Map::new(), SensorKind::Vision, 0, None).unwrap();
+    // Sent to passage 0's horizontal run: the line crosses passage 0's decision boxes, but the
+    // robot stops against Γ_3's bar low in passage 3's rising run.
+    let y1 = m.y(1);
+    let stop = ses.robot().move_to(p2(2.0, y1 + 1.0));
+    assert!(ses.robot().position().y < 30.0, "{stop:?} at {:?}", ses.robot().position());
+    assert_eq!(open_passages(&ses.final_scene(), k).len(), k, "a motion blocked low down decided a passage");
+    let mut ses = adversary::session("maze7", 10.0 * k as f64, &Map::new(), SensorKind::Vision, 0, None).unwrap();
+    // Passage 0's rising run is x ∈ [1, 3]; its decision boxes start 2 below Γ_1's arm top.
+    for q in [p2(2.0, 3.0), p2(2.0, y1 - 2.5)] {
+        ses.robot().move_to(q);
+    }
+    assert_eq!(open_passages(&ses.final_scene(), k).len(), k, "decided below the decision boxes");
+    ses.robot().move_to(p2(2.0, y1 - 1.0));
+    assert_eq!(open_passages(&ses.final_scene(), k), vec![1, 2, 3, 4], "passage 0 should be sealed on entry");
+}

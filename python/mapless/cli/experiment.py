@@ -104,14 +104,10 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
         if done == total or done % max(1, total // 10) == 0:
             print(f"  scenes done: {done}/{total}", flush=True)
 
-    try:
-        cmp = experiment.compare(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
-                                 family_params=fparams, level=args.level, jobs=args.jobs, progress=progress,
-                                 budget=budget or None)
-    except MaplessError as e:
-        raise CliError(args.family, str(e)) from None
-    except ExecutorError as e:
-        print(f"mapless: {e}")
+    cmp = _engine(args, lambda: experiment.compare(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
+                                                   family_params=fparams, level=args.level, jobs=args.jobs,
+                                                   progress=progress, budget=budget or None))
+    if cmp is None:
         return EXIT_FAIL
     print(cmp.summary())
     head = "n\t" + "\t".join(f"ratio {e.label}" for e in entries) + "".join(
@@ -127,6 +123,18 @@ def _compare(args: argparse.Namespace, ns, known, params, fparams, budget) -> in
     code = _save(args, cmp.to_dict(), lambda path: experiment.plot_comparison(cmp, path),
                  any(math.isfinite(f.exponent) for f in cmp.fits))
     return _report_failures(cmp.failures, code)
+
+
+def _engine(args: argparse.Namespace, work):
+    """``work()``, its bad input as a CliError naming the family; None (after saying so) when a
+    worker process died."""
+    try:
+        return work()
+    except MaplessError as e:
+        raise CliError(args.family, str(e)) from None
+    except ExecutorError as e:
+        print(f"mapless: {e}")
+        return None
 
 
 def _entries(args: argparse.Namespace, known, params):
@@ -154,13 +162,9 @@ def _by_vertices(args: argparse.Namespace, known, params, fparams, budget) -> in
     _check_params(entries, args.sensor, args.family, ns, fparams)
     if args.jobs < 1:
         raise CliError("--jobs", f"expected a positive number of processes, got {args.jobs}")
-    try:
-        g = vertices.by_vertices(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor, family_params=fparams,
-                                 jobs=args.jobs, budget=budget or None)
-    except MaplessError as e:
-        raise CliError(args.family, str(e)) from None
-    except ExecutorError as e:
-        print(f"mapless: {e}")
+    g = _engine(args, lambda: vertices.by_vertices(entries, args.family, ns, seeds=args.seeds, sensor=args.sensor,
+                                                   family_params=fparams, jobs=args.jobs, budget=budget or None))
+    if g is None:
         return EXIT_FAIL
     print(g.summary())
     print("|V|\t(|V|-10)/6\t" + "\t".join(f"mean ratio {e.label} [min, max] (runs)" for e in entries))

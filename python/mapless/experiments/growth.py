@@ -363,17 +363,9 @@ class Comparison:
         return "\n".join(lines)
 
     def to_dict(self) -> Dict[str, Any]:
-        from .. import __version__
-
         return _no_nan({
-            "format": "mapless/comparison@1",
-            "mapless_version": __version__,
-            "family": self.family,
-            "family_params": self.family_params,
-            "sensor": self.sensor,
-            "ns": self.ns,
-            "seeds": list(range(self.seeds)),
-            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+            **experiment_header("mapless/comparison@1", self.family, self.family_params, self.sensor, self.ns,
+                                self.seeds, self.entries),
             "walked": self.walked,
             "optimum": self.optimum,
             "fits": [f.to_dict() for f in self.fits],
@@ -381,6 +373,23 @@ class Comparison:
             "seconds": self.seconds,
             "failures": self.failures,
         })
+
+
+def experiment_header(fmt: str, family: str, family_params: Dict[str, Any], sensor: str, ns: List[float],
+                      seeds: int, entries: Sequence[Entry]) -> Dict[str, Any]:
+    """The fields every multi-strategy experiment's JSON starts with (comparison, growth by |V|)."""
+    from .. import __version__
+
+    return {
+        "format": fmt,
+        "mapless_version": __version__,
+        "family": family,
+        "family_params": family_params,
+        "sensor": sensor,
+        "ns": ns,
+        "seeds": list(range(seeds)),
+        "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in entries],
+    }
 
 
 def _no_nan(v: Any) -> Any:

@@ -20,7 +20,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-from .growth import Entry, parse_ns
+from .growth import Entry, _no_nan, experiment_header, parse_ns
 from .runner import make_task, run_tasks
 
 __all__ = ["VERTEX_BOUNDS", "STRATEGY_BOUNDS", "VertexGrowth", "by_vertices", "plot_vertices", "vertex_count"]
@@ -104,27 +104,16 @@ class VertexGrowth:
         return "\n".join(lines)
 
     def to_dict(self) -> Dict[str, Any]:
-        from .. import __version__
-
-        def clean(x: float) -> Optional[float]:
-            return None if x != x else x
-
-        return {
-            "format": "mapless/growth-vertices@1",
-            "mapless_version": __version__,
-            "family": self.family,
-            "family_params": self.family_params,
-            "sensor": self.sensor,
-            "ns": self.ns,
-            "seeds": list(range(self.seeds)),
-            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+        return _no_nan({
+            **experiment_header("mapless/growth-vertices@1", self.family, self.family_params, self.sensor, self.ns,
+                                self.seeds, self.entries),
             "points": [[{"n": n, "seed": s, "vertices": v, "ratio": r} for n, s, v, r in pts] for pts in self.points],
-            "fits": [{"intercept": clean(a), "slope": clean(b)} for a, b in self.fits],
+            "fits": [{"intercept": a, "slope": b} for a, b in self.fits],
             "by_vertices": [[{"vertices": v, "mean": m, "min": lo, "max": hi, "runs": k} for v, m, lo, hi, k in self.by_v(e)]
                             for e in range(len(self.entries))],
             "failures": self.failures,
             "seconds": self.seconds,
-        }
+        })
 
 
 def by_vertices(entries: Sequence[Entry], family: str, ns: Sequence[float], seeds: int = 5, sensor: str = "vision",

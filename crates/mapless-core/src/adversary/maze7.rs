@@ -41,8 +41,8 @@ pub fn info() -> AdversaryInfo {
 /// ([`Maze7::decision_boxes`]: the top of its rising run and its horizontal run, the only
 /// places from which the robot could see or touch how the passage ends), the adversary decides
 /// passage i: closed, unless it is the last undecided passage, which stays open. It decides from
-/// the robot's motion only (the segment it is about to walk), never from what the strategy
-/// knows or plans.
+/// the robot's motion only (the segment it is about to walk, up to its first block in the scene
+/// as it stands: [`Adversary::sees_walked_part`]), never from what the strategy knows or plans.
 ///
 /// **Closing** passage i raises Γ_{i+1}'s arm: the world gets the wedge
 /// [`Maze7::wedge`] (sharing Γ_{i+1}'s arm top edge; under `sealed` touching the two are one
@@ -118,6 +118,11 @@ fn enters_box(p: P2, q: P2, lo: P2, hi: P2) -> Option<f64> {
 }
 
 impl Adversary for Maze7Adversary {
+    /// Decide only passages the robot actually gets near: a motion sent through walls (to t,
+    /// say) is shown up to where it would stop.
+    fn sees_walked_part(&self) -> bool {
+        true
+    }
     fn before_motion(&mut self, from: P2, to: P2, set: &mut SolidSet, committed: &mut Vec<Obstacle>) {
         // Passages this motion would enter, in the order it would enter them.
         let mut hit: Vec<(f64, usize)> = (0..self.maze.k)

@@ -16,4 +16,9 @@ use crate::space::SolidSet;
 /// union); it must never contradict what the robot already knows.
 pub trait Adversary {
     fn before_motion(&mut self, from: P2, to: P2, set: &mut SolidSet, committed: &mut Vec<Obstacle>);
+    /// Whether a straight motion is shown as far as the robot would walk it in the scene as it
+    /// stands (to its first block), instead of to the point it was sent to (the default).
+    fn sees_walked_part(&self) -> bool {
+        false
+    }
 }

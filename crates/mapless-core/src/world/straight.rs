@@ -168,7 +168,20 @@ impl World {
         }
         let p = self.pos;
         self.marks.clear();
-        self.ask_adversary(p, q);
+        // An adversary that decides from where the robot goes is shown the part of p→q the
+        // robot would walk in the scene as it stands (up to the first block); py-wall is shown
+        // the whole intended motion, as before.
+        let shown = match self.adversary.as_ref() {
+            Some(a) if a.sees_walked_part() => {
+                let prev = self.prev_point();
+                match self.first_block(p, q, prev, self.touching) {
+                    Some(b) => b.exact.unwrap_or_else(|| p.lerp(q, b.t)),
+                    None => q,
+                }
+            }
+            _ => q,
+        };
+        self.ask_adversary(p, shown);
         // Budget: truncate the motion.
         let len = p.dist(q);
         let rem = self.remaining();
