@@ -76,9 +76,12 @@ def main() -> int:
             a, b = g.fits[e]
             pts = g.points[e]
             below = sum(1 for _, _, v, r in pts if r < (v - 10) / 6)
+            means = g.by_v(e)
+            mbelow = sum(1 for v, m, *_ in means if m < (v - 10) / 6)
             fails = [f for f in g.failures if f.startswith(entry.label + " ")]
-            fit = f"ratio ≈ {a:.3f} + {b:.4f}·|V|" if b == b else "no fit"
-            md.append(f"- {entry.label}: {fit}; {len(pts)} runs reached, {below} below (|V| − 10)/6; "
+            fit = f"ratio ≈ {a:.3f} + {b:.4f}·\\|V\\|" if b == b else "no fit"
+            md.append(f"- {entry.label}: {fit}; {len(pts)} runs reached, {below} of them below (\\|V\\| − 10)/6, "
+                      f"mean ratio below it at {mbelow} of {len(means)} values of \\|V\\|; "
                       f"{len(fails)} did not reach" + (f" (e.g. {fails[0].split(': ', 1)[-1]})" if fails else ""))
         md.append("")
         print(f"{tag}: {time.time() - t0:.0f} s", flush=True)
