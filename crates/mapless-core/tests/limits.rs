@@ -38,6 +38,13 @@ fn long_thin_count_above_the_limit_is_refused() {
 }
 
 #[test]
+fn maze_families_refuse_sizes_beyond_their_limits() {
+    assert!(gen_err("perfect-maze", 1e4, json!({})).contains("MAX_CELLS"));
+    assert!(gen_err("spiral", 1e4, json!({})).contains("MAX_CELLS"));
+    assert!(gen_err("maze7", 1e5, json!({})).contains("MAX_PASSAGES"));
+}
+
+#[test]
 fn lopsided_ratio_that_overflows_is_refused() {
     assert!(gen_err("lopsided", 64.0, json!({"ratio": 1e308})).contains("coordinates overflow"));
 }

@@ -4,7 +4,7 @@
 
 use super::AdversaryInfo;
 use crate::error::Error;
-use crate::gen::maze7::{passages_for_n, Maze7, MAX_PASSAGES};
+use crate::gen::maze7::{check_passages, passages_for_n, Maze7, MAX_PASSAGES};
 use crate::geom::P2;
 use crate::params::{ParamSpec, Params};
 use crate::scene::{Obstacle, Scene};
@@ -27,9 +27,7 @@ pub fn info() -> AdversaryInfo {
                 0 => passages_for_n(n),
                 k => k as usize,
             };
-            if k < 1 {
-                return Err(Error::Config("adversary maze7: passages must be at least 1".into()));
-            }
+            check_passages(k).map_err(|e| Error::Config(format!("adversary {e}")))?;
             let a = Maze7Adversary::new(Maze7::new(k, p.i64("depth") as usize));
             Ok((a.scene(), Box::new(a) as Box<dyn Adversary>))
         },

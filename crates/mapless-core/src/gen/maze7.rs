@@ -49,6 +49,14 @@ pub fn info() -> FamilyInfo {
     }
 }
 
+/// At least 1 passage and at most [`MAX_PASSAGES`] (n asks for round(n/10)).
+pub fn check_passages(k: usize) -> Result<()> {
+    if k < 1 || k as i64 > MAX_PASSAGES {
+        return Err(Error::Config(format!("maze7: {k} passages, expected 1 … {MAX_PASSAGES} (MAX_PASSAGES; n gives round(n/10))")));
+    }
+    Ok(())
+}
+
 /// The passages of a maze7 scene at the paper's n when `passages` is 0.
 pub fn passages_for_n(n: f64) -> usize {
     ((n / 10.0).round() as usize).max(2)
@@ -59,9 +67,7 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         0 => passages_for_n(n),
         k => k as usize,
     };
-    if k < 1 {
-        return Err(Error::Config("family maze7: passages must be at least 1".into()));
-    }
+    check_passages(k)?;
     let m = Maze7::new(k, p.i64("depth") as usize);
     let open = match p.i64("open") {
         -1 => rng.gen_range(0..k),

@@ -6,7 +6,7 @@
 
 use super::polyomino::{line, obstacles, Cells};
 use super::FamilyInfo;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::geom::{p2, P2};
 use crate::params::{ParamSpec, Params};
 use crate::scene::{Obstacle, Scene, Target, Touching};
@@ -18,8 +18,11 @@ use std::collections::BTreeSet;
 /// A cell (column, row) of the maze grid.
 pub type Cell = (i64, i64);
 
+/// The largest grid side (the walls are drawn as unit cells: 9c² of them).
+pub const MAX_CELLS: i64 = 200;
+
 pub fn info() -> FamilyInfo {
-    let params = vec![ParamSpec::int("cells", 0, Some(0.0), Some(200.0), "c, the grid is c × c cells; 0: c = max(2, round(n/(3√2)) + 1), so |s − t| ≈ n")];
+    let params = vec![ParamSpec::int("cells", 0, Some(0.0), Some(MAX_CELLS as f64), "c, the grid is c × c cells; 0: c = max(2, round(n/(3√2)) + 1), so |s − t| ≈ n")];
     FamilyInfo {
         name: "perfect-maze",
         summary: "a perfect maze carved on a c × c grid by a randomized depth-first search, its wall trees non-convex polygons \
@@ -35,10 +38,7 @@ pub fn cells_for_n(n: f64) -> i64 {
 }
 
 fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
-    let c = match p.i64("cells") {
-        0 => cells_for_n(n),
-        c => c,
-    };
+    let c = grid_side(p, cells_for_n(n))?;
     // Randomized depth-first search (the recursive backtracker), iteratively.
     let mut open = BTreeSet::new();
     let mut seen = BTreeSet::from([(0i64, 0i64)]);
@@ -58,6 +58,18 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
         stack.push(q);
     }
     Ok(grid_maze_scene(name, c, &open, (0, 0), (c - 1, c - 1)))
+}
+
+/// The grid side: the `cells` parameter, or `from_n` when it is 0 (at most [`MAX_CELLS`]).
+pub fn grid_side(p: &Params, from_n: i64) -> Result<i64> {
+    let c = match p.i64("cells") {
+        0 => from_n,
+        c => c,
+    };
+    if c > MAX_CELLS {
+        return Err(Error::Config(format!("n asks for a {c} × {c} grid, more than {MAX_CELLS} (MAX_CELLS); give cells or a smaller n")));
+    }
+    Ok(c)
 }
 
 /// The unordered pair of adjacent cells a passage joins.

@@ -3,7 +3,7 @@
 //! spiral path carved). d(S) is the whole spiral, about 3c² for |s − t| ≈ 2.1c: greedy walks
 //! into the first wall facing t, Bug2 follows the spiral's walls.
 
-use super::perfect_maze::{grid_maze_scene, passage, Cell};
+use super::perfect_maze::{grid_maze_scene, grid_side, passage, Cell, MAX_CELLS};
 use super::FamilyInfo;
 use crate::error::Result;
 use crate::params::{ParamSpec, Params};
@@ -12,7 +12,7 @@ use rand_chacha::ChaCha8Rng;
 use std::collections::BTreeSet;
 
 pub fn info() -> FamilyInfo {
-    let params = vec![ParamSpec::int("cells", 0, Some(0.0), Some(200.0), "c, the spiral fills c × c cells; 0: c = max(2, round(n/(1.5√2)) + 1), so |s − t| ≈ n")];
+    let params = vec![ParamSpec::int("cells", 0, Some(0.0), Some(MAX_CELLS as f64), "c, the spiral fills c × c cells; 0: c = max(2, round(n/(1.5√2)) + 1), so |s − t| ≈ n")];
     FamilyInfo {
         name: "spiral",
         summary: "a square spiral corridor from the room's corner to t at its centre, its walls non-convex polygons (§9): \
@@ -23,10 +23,7 @@ pub fn info() -> FamilyInfo {
 }
 
 fn generate(n: f64, p: &Params, _rng: &mut ChaCha8Rng, name: String) -> Result<Scene> {
-    let c = match p.i64("cells") {
-        0 => ((n / (1.5 * 2f64.sqrt())).round() as i64 + 1).max(2),
-        c => c,
-    };
+    let c = grid_side(p, ((n / (1.5 * 2f64.sqrt())).round() as i64 + 1).max(2))?;
     // The cells in spiral order: along the bottom row, up the right column, … inwards.
     let (mut lo_a, mut lo_b, mut hi_a, mut hi_b) = (0i64, 0i64, c - 1, c - 1);
     let mut order: Vec<Cell> = vec![];
