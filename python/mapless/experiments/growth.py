@@ -308,8 +308,8 @@ class Entry:
 
 
 @dataclass
-class Comparison:
-    """The growth of several strategies on the same scenes, and their head-to-head."""
+class Setup:
+    """What a multi-strategy experiment ran: the strategies on the same scenes of a family."""
 
     family: str
     sensor: str
@@ -317,6 +317,27 @@ class Comparison:
     seeds: int
     family_params: Dict[str, Any]
     entries: List[Entry]
+
+    def header(self, fmt: str) -> Dict[str, Any]:
+        """The fields its JSON starts with (comparison, growth by |V|)."""
+        from .. import __version__
+
+        return {
+            "format": fmt,
+            "mapless_version": __version__,
+            "family": self.family,
+            "family_params": self.family_params,
+            "sensor": self.sensor,
+            "ns": self.ns,
+            "seeds": list(range(self.seeds)),
+            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+        }
+
+
+@dataclass
+class Comparison(Setup):
+    """The growth of several strategies on the same scenes, and their head-to-head."""
+
     fits: List[Fit]
     #: walked[e][i][k]: distance walked by entry e on scene (ns[i], seed k)
     walked: List[List[List[float]]]
@@ -365,8 +386,7 @@ class Comparison:
 
     def to_dict(self) -> Dict[str, Any]:
         return _no_nan({
-            **experiment_header("mapless/comparison@1", self.family, self.family_params, self.sensor, self.ns,
-                                self.seeds, self.entries),
+            **self.header("mapless/comparison@1"),
             "walked": self.walked,
             "optimum": self.optimum,
             "fits": [f.to_dict() for f in self.fits],
@@ -374,23 +394,6 @@ class Comparison:
             "seconds": self.seconds,
             "failures": self.failures,
         })
-
-
-def experiment_header(fmt: str, family: str, family_params: Dict[str, Any], sensor: str, ns: List[float],
-                      seeds: int, entries: Sequence[Entry]) -> Dict[str, Any]:
-    """The fields every multi-strategy experiment's JSON starts with (comparison, growth by |V|)."""
-    from .. import __version__
-
-    return {
-        "format": fmt,
-        "mapless_version": __version__,
-        "family": family,
-        "family_params": family_params,
-        "sensor": sensor,
-        "ns": ns,
-        "seeds": list(range(seeds)),
-        "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in entries],
-    }
 
 
 def _no_nan(v: Any) -> Any:

@@ -20,7 +20,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-from .growth import Entry, _no_nan, experiment_header, parse_ns
+from .growth import Entry, Setup, _no_nan, parse_ns
 from .runner import make_task, run_tasks
 
 __all__ = ["VERTEX_BOUNDS", "STRATEGY_BOUNDS", "VertexGrowth", "by_vertices", "plot_vertices", "vertex_count"]
@@ -66,13 +66,9 @@ def _fit_line(xs: List[float], ys: List[float]) -> Tuple[float, float]:
 
 
 @dataclass
-class VertexGrowth:
-    family: str
-    sensor: str
-    ns: List[float]
-    seeds: int
-    family_params: Dict[str, Any]
-    entries: List[Entry]
+class VertexGrowth(Setup):
+    """Ratio against |V| of several strategies on the same scenes."""
+
     #: points[e]: (n, seed, |V|, ratio) of entry e's runs that reached
     points: List[List[Tuple[float, int, int, float]]]
     #: fits[e]: (a, b) of ratio ≈ a + b·|V|
@@ -105,8 +101,7 @@ class VertexGrowth:
 
     def to_dict(self) -> Dict[str, Any]:
         return _no_nan({
-            **experiment_header("mapless/growth-vertices@1", self.family, self.family_params, self.sensor, self.ns,
-                                self.seeds, self.entries),
+            **self.header("mapless/growth-vertices@1"),
             "points": [[{"n": n, "seed": s, "vertices": v, "ratio": r} for n, s, v, r in pts] for pts in self.points],
             "fits": [{"intercept": a, "slope": b} for a, b in self.fits],
             "by_vertices": [[{"vertices": v, "mean": m, "min": lo, "max": hi, "runs": k} for v, m, lo, hi, k in self.by_v(e)]
