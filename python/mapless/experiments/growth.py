@@ -308,8 +308,8 @@ class Entry:
 
 
 @dataclass
-class Comparison:
-    """The growth of several strategies on the same scenes, and their head-to-head."""
+class Setup:
+    """What a multi-strategy experiment ran: the strategies on the same scenes of a family."""
 
     family: str
     sensor: str
@@ -317,6 +317,27 @@ class Comparison:
     seeds: int
     family_params: Dict[str, Any]
     entries: List[Entry]
+
+    def header(self, fmt: str) -> Dict[str, Any]:
+        """The fields its JSON starts with (comparison, growth by |V|)."""
+        from .. import __version__
+
+        return {
+            "format": fmt,
+            "mapless_version": __version__,
+            "family": self.family,
+            "family_params": self.family_params,
+            "sensor": self.sensor,
+            "ns": self.ns,
+            "seeds": list(range(self.seeds)),
+            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+        }
+
+
+@dataclass
+class Comparison(Setup):
+    """The growth of several strategies on the same scenes, and their head-to-head."""
+
     fits: List[Fit]
     #: walked[e][i][k]: distance walked by entry e on scene (ns[i], seed k)
     walked: List[List[List[float]]]
@@ -364,17 +385,8 @@ class Comparison:
         return "\n".join(lines)
 
     def to_dict(self) -> Dict[str, Any]:
-        from .. import __version__
-
         return _no_nan({
-            "format": "mapless/comparison@1",
-            "mapless_version": __version__,
-            "family": self.family,
-            "family_params": self.family_params,
-            "sensor": self.sensor,
-            "ns": self.ns,
-            "seeds": list(range(self.seeds)),
-            "entries": [{"strategy": e.strategy, "params": e.params, "label": e.label} for e in self.entries],
+            **self.header("mapless/comparison@1"),
             "walked": self.walked,
             "optimum": self.optimum,
             "fits": [f.to_dict() for f in self.fits],

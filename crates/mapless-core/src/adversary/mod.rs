@@ -12,10 +12,13 @@
 //!
 //! [`Rings6Tactile`]: Theorem 6.2 (§6.1), the rings of Theorem 6.1 with every rectangle the
 //! robot never touched removed: Ω(√n) for rotated rectangles in the room.
+//! [`Maze7Adversary`]: Theorem 9.1's maze (§9, Figure 7), the open passage the last one tried.
 
+mod maze7;
 mod py_wall;
 mod rings6;
 
+pub use maze7::Maze7Adversary;
 pub use py_wall::PyWall;
 pub use rings6::Rings6Tactile;
 
@@ -30,7 +33,7 @@ use serde_json::{json, Map, Value};
 
 /// Every adversary, in a stable order.
 pub fn registry() -> Vec<AdversaryInfo> {
-    vec![py_wall::info(), rings6::info()]
+    vec![py_wall::info(), rings6::info(), maze7::info()]
 }
 
 /// A registered adversary: what it is, its parameters, the sensors it is sound for, and how

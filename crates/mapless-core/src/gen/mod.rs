@@ -1,7 +1,8 @@
 //! Seeded scene families for the paper's problems (§2 wall, §3 room, §4 point to point, §6.1
-//! rings) and the hard static cases, one file per family, and their registry. Every family
-//! returns a validated scene of oriented rectangles (`rings6`: rotated ones, §6.1), each at
-//! least 1×1 (§1.1's unit disc), with non-overlapping
+//! rings, §6 angled rooms, §9 mazes) and the hard static cases, one file per family, and their
+//! registry. Every family returns a validated scene, of oriented rectangles except `rings6` and the
+//! §6 families (rotated rectangles, convex polygons) and the §9 mazes (non-convex polygons,
+//! `touching: sealed`, touching the room's walls), each at least 1×1 (§1.1's unit disc), with non-overlapping
 //! interiors, inside the bounds when there are bounds (and not touching the room's walls, §3),
 //! none containing the start or a point target.
 //!
@@ -16,8 +17,12 @@ mod angled_room;
 mod bricks;
 pub mod convex;
 mod convex_room;
+mod cup_comb;
 mod long_thin;
 mod lopsided;
+pub mod maze7;
+pub mod perfect_maze;
+mod polyomino;
 mod place;
 mod random_polygons;
 mod random_rects;
@@ -26,9 +31,11 @@ mod rects_room;
 mod rects_wall;
 pub(crate) mod rings6;
 mod room_comb;
+mod spiral;
 mod staircase;
 
 pub use random_rects::random_rects;
+pub use maze7::vertex_count;
 
 use crate::error::{Error, Result};
 use crate::params::{resolve_params, specs_value, ParamSpec, Params};
@@ -54,6 +61,10 @@ pub fn families() -> Vec<FamilyInfo> {
         angled_excluded::info(),
         angled_any::info(),
         convex_room::info(),
+        maze7::info(),
+        perfect_maze::info(),
+        spiral::info(),
+        cup_comb::info(),
     ]
 }
 

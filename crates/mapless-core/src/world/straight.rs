@@ -143,6 +143,16 @@ impl World {
         }
     }
 
+    /// Let the adversary, if any, commit obstacles before the robot walks p→q (a straight
+    /// motion or one piece of boundary following). Returns whether the world's solids changed.
+    pub(super) fn ask_adversary(&mut self, p: P2, q: P2) -> bool {
+        let Some(adv) = self.adversary.as_mut() else { return false };
+        let before = self.set.len();
+        adv.before_motion(p, q, &mut self.set, &mut self.committed);
+        self.ensure_known_len();
+        self.set.len() != before
+    }
+
     /// Move straight towards q: stops at the first contact, at the target, or at q.
     pub fn move_to(&mut self, q: P2) -> Stop {
         if let Some(s) = self.start_motion() {
@@ -153,10 +163,20 @@ impl World {
         }
         let p = self.pos;
         self.marks.clear();
-        if let Some(adv) = self.adversary.as_mut() {
-            adv.before_motion(p, q, &mut self.set, &mut self.committed);
-            self.ensure_known_len();
-        }
+        // An adversary that decides from where the robot goes is shown the part of p→q the
+        // robot would walk in the scene as it stands (up to the first block); py-wall is shown
+        // the whole intended motion, as before.
+        let shown = match self.adversary.as_ref() {
+            Some(a) if a.sees_walked_part() => {
+                let prev = self.prev_point();
+                match self.first_block(p, q, prev, self.touching) {
+                    Some(b) => b.exact.unwrap_or_else(|| p.lerp(q, b.t)),
+                    None => q,
+                }
+            }
+            _ => q,
+        };
+        self.ask_adversary(p, shown);
         // Budget: truncate the motion.
         let len = p.dist(q);
         let rem = self.remaining();
