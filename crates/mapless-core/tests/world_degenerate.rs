@@ -566,6 +566,7 @@ fn sealed_start_on_a_seam_is_enclosed() {
             }
         }
     }
+}
 
 #[test]
 fn motion_along_an_oblique_edge_within_rounding_gives_a_finite_contact() {

@@ -356,6 +356,7 @@ pub fn bug1_bound(scene: &Scene, trace: &[(f64, f64)]) -> f64 {
         if on { 2.0 * (b.width() + b.height()) } else { 0.0 }
     });
     scene.n() + 1.5 * (walls + met(scene, trace).iter().map(|&i| perimeter(&scene.obstacles[i])).sum::<f64>())
+}
 
 // ---- §6.1, room-angled (the algorithm before Theorem 6.3; §6.2 convex polygons)
 
