@@ -11,6 +11,7 @@ pub mod error;
 pub mod gen;
 pub mod limits;
 pub mod geom;
+pub mod kserver;
 pub mod motion;
 pub mod movingai;
 pub mod optimum;
