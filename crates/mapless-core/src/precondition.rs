@@ -37,6 +37,12 @@ pub enum Precondition {
     StartAtCorner,
     /// §3 (Theorem 3.1): the target is the room's centre.
     TargetAtCentre,
+    /// §8 (Theorem 8.1): a column scene: the wall is x = const east of the start; every obstacle
+    /// is a vertical segment or an axis-parallel rectangle with its left side at an integral x;
+    /// obstacles with the same left x form a column, and consecutive columns leave a free gap
+    /// between them (so a robot in the gap sees the whole next column, §8); the start is west of
+    /// the first column.
+    ColumnScene,
 }
 
 impl Precondition {
@@ -51,14 +57,17 @@ impl Precondition {
             Precondition::SqueezeOrApart => "squeeze-or-apart",
             Precondition::StartAtCorner => "start-at-corner",
             Precondition::TargetAtCentre => "target-at-centre",
+            Precondition::ColumnScene => "column-scene",
         }
     }
 
     pub fn severity(self) -> Severity {
         match self {
-            Precondition::WallTarget | Precondition::PointTarget | Precondition::Room | Precondition::OrientedRects => {
-                Severity::Refuse
-            }
+            Precondition::WallTarget
+            | Precondition::PointTarget
+            | Precondition::Room
+            | Precondition::OrientedRects
+            | Precondition::ColumnScene => Severity::Refuse,
             _ => Severity::Assume,
         }
     }
@@ -111,6 +120,7 @@ impl Precondition {
                 let st = s.start2();
                 (!r.corners().contains(&st)).then(|| format!("the start ({}, {}) is not a corner of the room", st.x, st.y))
             }
+            Precondition::ColumnScene => column_scene(s),
             Precondition::TargetAtCentre => {
                 let r = b?;
                 let c = p2((r.min.x + r.max.x) / 2.0, (r.min.y + r.max.y) / 2.0);
@@ -122,6 +132,49 @@ impl Precondition {
             }
         }
     }
+}
+
+/// [`Precondition::ColumnScene`]: None when it holds, else the first place it fails.
+fn column_scene(s: &Scene) -> Option<String> {
+    let st = s.start2();
+    match &s.target {
+        Target::Wall { point, normal } if normal[1] == 0.0 && normal[0] != 0.0 && point[0] > st.x => {}
+        _ => return Some("§8 needs a wall x = const east of the start".into()),
+    }
+    let mut cols: Vec<(f64, f64, usize)> = vec![]; // (left x, right extent, an obstacle index)
+    for (i, o) in s.obstacles.iter().enumerate() {
+        let (x0, x1) = match &o.shape {
+            Shape::Segment { from, to } if from.x == to.x => (from.x, from.x),
+            Shape::Rect { min, max } => (min.x, max.x),
+            _ => return Some(format!("obstacles[{i}] is a {}, not a vertical segment or a rectangle (§8)", o.kind())),
+        };
+        if x0.fract() != 0.0 {
+            return Some(format!("obstacles[{i}] has its left side at x = {x0}, not an integer (§8)"));
+        }
+        cols.push((x0, x1, i));
+    }
+    cols.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut merged: Vec<(f64, f64, usize)> = vec![];
+    for c in cols {
+        match merged.last_mut() {
+            Some(m) if m.0 == c.0 => m.1 = m.1.max(c.1),
+            _ => merged.push(c),
+        }
+    }
+    if let Some(f) = merged.first() {
+        if st.x >= f.0 {
+            return Some(format!("the start x = {} is not west of the first column (x = {}, obstacles[{}])", st.x, f.0, f.2));
+        }
+    }
+    for w in merged.windows(2) {
+        if w[0].1 >= w[1].0 {
+            return Some(format!(
+                "the column at x = {} reaches x = {}, leaving no free gap before the column at x = {} (obstacles[{}], §8)",
+                w[0].0, w[0].1, w[1].0, w[1].2
+            ));
+        }
+    }
+    None
 }
 
 fn is_oriented_rect(s: &Shape) -> bool {

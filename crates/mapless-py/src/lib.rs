@@ -9,6 +9,7 @@ mod convert;
 mod errors;
 mod adversary;
 mod gen;
+mod kserver;
 mod movingai;
 mod robot;
 mod testscenes;
@@ -200,6 +201,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(theorem_curve, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
+    kserver::register(m)?;
     adversary::register(m)?;
     movingai::register(m)?;
     robot::register(m)?;

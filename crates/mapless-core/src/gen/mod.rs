@@ -10,6 +10,8 @@
 //! [`random_rects`] is the benchmark scene (sized by obstacle count), not a family.
 
 mod bricks;
+mod column_sweep;
+mod column_walls;
 mod long_thin;
 mod lopsided;
 mod place;
@@ -40,6 +42,8 @@ pub fn families() -> Vec<FamilyInfo> {
         staircase::info(),
         lopsided::info(),
         long_thin::info(),
+        column_walls::info(),
+        column_sweep::info(),
     ]
 }
 

@@ -105,3 +105,22 @@ pub fn measure(alg: Algorithm, n: usize, start: usize, requests: &[usize], rng: 
     let ratio = if offline == 0 { if online == 0 { 1.0 } else { online as f64 } } else { online as f64 / offline as f64 };
     Measured { online, offline, ratio }
 }
+
+/// The largest line the binding and the CLI accept (a work function is n words).
+pub const MAX_POINTS: usize = 1 << 26;
+
+/// Check a line, a start and requests before any algorithm runs (the algorithms assert them):
+/// one line naming what is wrong.
+pub fn check(n: usize, start: usize, requests: &[usize]) -> crate::Result<()> {
+    use crate::Error::Config;
+    if !(2..=MAX_POINTS).contains(&n) {
+        return Err(Config(format!("kserver: n = {n} points; need 2 ≤ n ≤ {MAX_POINTS}")));
+    }
+    if start >= n {
+        return Err(Config(format!("kserver: start {start} is not a point of 0..{n}")));
+    }
+    if let Some(i) = requests.iter().position(|&r| r >= n) {
+        return Err(Config(format!("kserver: requests[{i}] = {} is not a point of 0..{n}", requests[i])));
+    }
+    Ok(())
+}

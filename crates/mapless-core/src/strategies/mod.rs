@@ -12,6 +12,7 @@ pub mod kit;
 pub mod bug2;
 pub mod greedy;
 pub mod point_to_point;
+pub mod randomized_wall;
 pub mod room_find;
 pub mod wall_sweep;
 
@@ -24,7 +25,7 @@ use std::collections::BTreeMap;
 
 /// Every registered strategy, in a stable order.
 pub fn registry() -> Vec<StrategyInfo> {
-    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info()]
+    vec![greedy::info(), bug2::info(), wall_sweep::info(), room_find::info(), point_to_point::info(), randomized_wall::info()]
 }
 
 /// A registered strategy: what it is, where the paper defines it, what it needs.
@@ -57,6 +58,16 @@ pub const SQRT_N: RatioBound = RatioBound { label: "sqrt(n)", f: f64::sqrt };
 /// 2^√(3 log n): Theorem 3.2 (room, recursive); n clamped to at least 2 so that log n ≥ 1.
 pub const TWO_SQRT_3_LOG_N: RatioBound =
     RatioBound { label: "2^sqrt(3 log n)", f: |n| 2.0f64.powf((3.0 * n.max(2.0).log2()).sqrt()) };
+
+/// 2^√(log n · log log n): Theorem 8.1 (randomized wall, expected ratio; logs base 2, n clamped
+/// to at least 4 so that log log n ≥ 1).
+pub const TWO_SQRT_LOG_LOGLOG: RatioBound = RatioBound {
+    label: "2^sqrt(log n log log n)",
+    f: |n| {
+        let l = n.max(4.0).log2();
+        2.0f64.powf((l * l.log2()).sqrt())
+    },
+};
 
 /// The `theorem` of a baseline: none.
 pub fn no_theorem(_: &Params) -> Option<RatioBound> {

@@ -1,0 +1,154 @@
+//! Evidence for `randomized-wall` (§8, Theorem 8.1): the world's vision shows a robot in a gap
+//! the whole next column; the strategy reaches the wall with a clean trace on every column
+//! family (random, built-to-be-hard, and the scenes the PY adversary committed against the
+//! deterministic sweep), both server algorithms, fixed seeds; its walking obeys the mapping's
+//! accounting (vertical ≤ online server cost + W/n per column); a run is reproducible from its
+//! seed; non-column scenes are refused.
+mod common;
+use common::{penetration, tuples};
+use mapless_core::kserver::requests::columns_of_scene;
+use mapless_core::kserver::Algorithm;
+use mapless_core::run::{RunConfig, Session};
+use mapless_core::strategies::randomized_wall::{navigate, WallStats};
+use mapless_core::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{json, Map};
+
+fn py_wall_scene(n: f64) -> Scene {
+    let r = adversary::run("py-wall", n, &Map::new(), &RunConfig::new("wall-sweep", SensorKind::Tactile)).unwrap();
+    assert!(r.reached);
+    r.final_scene.unwrap()
+}
+
+fn scenes() -> Vec<(String, Scene)> {
+    let mut out = vec![];
+    for n in [16.0, 64.0, 200.0] {
+        for seed in 0..3 {
+            for fam in ["column-walls", "column-sweep"] {
+                out.push((format!("{fam} n={n} seed={seed}"), gen::generate(fam, n, seed, &Map::new()).unwrap()));
+            }
+        }
+        out.push((format!("py-wall n={n}"), py_wall_scene(n)));
+    }
+    // dense columns, and vertical segments at integral x (the paper's first form)
+    let dense: Map<_, _> = json!({"density": 1.0, "per_column": 8, "height": 4.0}).as_object().unwrap().clone();
+    out.push(("column-walls dense n=64".into(), gen::generate("column-walls", 64.0, 5, &dense).unwrap()));
+    let mut seg = gen::generate("column-walls", 40.0, 1, &Map::new()).unwrap();
+    seg.obstacles = seg
+        .obstacles
+        .iter()
+        .map(|o| {
+            let b = o.aabb();
+            Obstacle::new(Shape::Segment { from: p2(b.min.x, b.min.y), to: p2(b.min.x, b.max.y) })
+        })
+        .collect();
+    seg.validate().unwrap();
+    out.push(("segments n=40".into(), seg));
+    out
+}
+
+fn run_stats(scene: &Scene, kind: Algorithm, seed: u64) -> (RunResult, WallStats) {
+    let mut s = Session::new(scene, SensorKind::Vision, seed, None, None).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut st = WallStats::default();
+    let out = navigate(&mut s.robot(), &mut rng, 0.0, kind, &mut st);
+    (s.finish("randomized-wall", json!({}), &out), st)
+}
+
+#[test]
+fn a_robot_in_a_gap_has_seen_the_whole_next_column() {
+    // At every stop of the robot between two columns, every obstacle of the next column has
+    // been revealed (reveals are recorded at the trace index of the stop that saw them).
+    let mut checked = 0;
+    for (name, scene) in scenes() {
+        let cols = columns_of_scene(&scene);
+        let (r, _) = run_stats(&scene, Algorithm::Randomized, 1);
+        assert!(r.reached, "{name}: {}", r.reason);
+        let mut revealed_at = vec![usize::MAX; scene.obstacles.len()];
+        for v in &r.reveals {
+            revealed_at[v.obstacle] = revealed_at[v.obstacle].min(v.trace_index);
+        }
+        for (k, p) in r.trace.iter().enumerate() {
+            let Some(c) = cols.iter().position(|c| c.x > p.x) else { continue };
+            if c > 0 && cols[c - 1].right >= p.x {
+                continue; // inside a column, not in a gap
+            }
+            for (i, o) in scene.obstacles.iter().enumerate() {
+                if o.aabb().min.x == cols[c].x {
+                    assert!(revealed_at[i] <= k, "{name}: at trace[{k}] = {p:?}, obstacles[{i}] of the column x = {} unseen", cols[c].x);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 1000, "{checked}");
+}
+
+#[test]
+fn the_pruned_look_agrees_with_the_reference_look_on_column_scenes() {
+    for (name, scene) in scenes().into_iter().step_by(3) {
+        let check = std::sync::Arc::new(world::LookCheck::default());
+        let mut cfg = RunConfig::new("randomized-wall", SensorKind::Vision);
+        cfg.seed = 3;
+        let r = run::run_look_checked(&scene, &cfg, None, check.clone()).unwrap();
+        assert!(r.reached, "{name}");
+        let (c, m) = (check.checks.load(std::sync::atomic::Ordering::Relaxed), check.mismatches.load(std::sync::atomic::Ordering::Relaxed));
+        assert!(c > 0);
+        assert_eq!(m, 0, "{name}: {m} of {c} looks differ");
+    }
+}
+
+#[test]
+fn reaches_with_a_clean_trace_on_every_column_family() {
+    for (name, scene) in scenes() {
+        let n = match &scene.target { Target::Wall { point, .. } => point[0] - scene.start2().x, _ => unreachable!() };
+        let pts = (n.round() as usize).max(2) as f64;
+        for kind in [Algorithm::Randomized, Algorithm::Deterministic] {
+            for seed in 0..3 {
+                let (r, st) = run_stats(&scene, kind, seed);
+                let what = format!("{name} {kind:?} seed {seed}");
+                assert!(r.reached, "{what}: {}", r.reason);
+                assert!(penetration(&scene, &tuples(&r), 1e-9).is_none(), "{what}: {:?}", penetration(&scene, &tuples(&r), 1e-9));
+                // walked = n east + the vertical walking, exactly the strategy's account
+                assert!((r.walked - (n + st.vertical)).abs() <= 1e-9 * r.walked, "{what}: {} vs {} + {}", r.walked, n, st.vertical);
+                // §8: vertical ≤ online server cost + W/n per column (W: the window at the time ≤ W_f)
+                assert!(st.vertical <= st.online + st.columns as f64 * st.w_final / pts + 1e-9, "{what}: {st:?}");
+                assert_eq!(st.columns as usize, columns_of_scene(&scene).len(), "{what}");
+                assert!(st.w_final >= n && (st.w_final / n).log2().fract() == 0.0, "{what}: W_f {}", st.w_final);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_run_is_reproducible_from_its_seed_and_the_coins_matter() {
+    let scene = gen::generate("column-sweep", 200.0, 0, &Map::new()).unwrap();
+    let mut cfg = RunConfig::new("randomized-wall", SensorKind::Vision);
+    cfg.seed = 4;
+    let a = run(&scene, &cfg).unwrap();
+    let b = run(&scene, &cfg).unwrap();
+    assert_eq!(a.trace, b.trace);
+    cfg.seed = 5;
+    let c = run(&scene, &cfg).unwrap();
+    assert_ne!(a.trace, c.trace, "seeds 4 and 5 walk the same path");
+    // the deterministic server ignores the coins
+    cfg.params.insert("server".into(), json!("deterministic"));
+    let d = run(&scene, &cfg).unwrap();
+    cfg.seed = 4;
+    assert_eq!(d.trace, run(&scene, &cfg).unwrap().trace);
+}
+
+#[test]
+fn non_column_scenes_are_refused_by_name() {
+    let cfg = RunConfig::new("randomized-wall", SensorKind::Vision);
+    let rw = gen::generate("rects-wall", 30.0, 0, &Map::new()).unwrap();
+    let e = run(&rw, &cfg).unwrap_err().to_string();
+    assert!(e.contains("column-scene") || e.contains("integer") || e.contains("gap"), "{e}");
+    let tilted = gen::generate("rects-wall", 30.0, 0, &json!({"angle": 30.0}).as_object().unwrap().clone()).unwrap();
+    assert!(run(&tilted, &cfg).is_err());
+    let point = gen::generate("rects-point", 30.0, 0, &Map::new()).unwrap();
+    assert!(run(&point, &cfg).is_err());
+    let tactile = RunConfig::new("randomized-wall", SensorKind::Tactile);
+    assert!(run(&gen::generate("column-walls", 30.0, 0, &Map::new()).unwrap(), &tactile).is_err());
+}
