@@ -152,3 +152,26 @@ fn non_column_scenes_are_refused_by_name() {
     let tactile = RunConfig::new("randomized-wall", SensorKind::Tactile);
     assert!(run(&gen::generate("column-walls", 30.0, 0, &Map::new()).unwrap(), &tactile).is_err());
 }
+
+#[test]
+fn the_column_fast_path_walks_the_worlds_path_bit_for_bit() {
+    use mapless_core::strategies::randomized_wall::fast_run;
+    let mut runs = 0;
+    for (name, scene) in scenes() {
+        for kind in [Algorithm::Randomized, Algorithm::Deterministic] {
+            for seed in [0u64, 7] {
+                let (r, st) = run_stats(&scene, kind, seed);
+                let f = fast_run(&scene, kind, seed, None).unwrap();
+                assert_eq!(f.trace, r.trace, "{name} {kind:?} seed {seed}: the fast path walked elsewhere");
+                assert_eq!(f.walked, r.walked, "{name}");
+                assert!(f.outcome.reached());
+                assert_eq!(f.stats, st, "{name}");
+                runs += 1;
+            }
+        }
+    }
+    assert_eq!(runs, scenes().len() * 4);
+    // Not a column scene: refused by name.
+    let rw = gen::generate("rects-wall", 30.0, 0, &Map::new()).unwrap();
+    assert!(fast_run(&rw, Algorithm::Randomized, 0, None).unwrap_err().to_string().contains("column fast path"));
+}

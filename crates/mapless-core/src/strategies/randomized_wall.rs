@@ -46,6 +46,8 @@ use crate::scene::Target;
 use crate::sensor::SensorKind;
 use crate::strategies::{StrategyInfo, TWO_SQRT_LOG_LOGLOG};
 use crate::strategy::{Outcome, Strategy};
+use crate::world::columns::{ColumnView, ColumnWorld};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 pub struct RandomizedWall {
@@ -115,8 +117,9 @@ impl Strategy for RandomizedWall {
     }
 }
 
-/// The strategy, recording [`WallStats`] (set `st.log = Some(vec![])` to record the requests).
-pub fn navigate(robot: &mut Robot, rng: &mut ChaCha8Rng, n_param: f64, kind: Algorithm, st: &mut WallStats) -> Outcome {
+/// The strategy, recording [`WallStats`] (set `st.log = Some(vec![])` to record the requests),
+/// on the general world (a [`Robot`]) or the column fast path ([`ColumnWorld`]).
+pub fn navigate<V: ColumnView>(robot: &mut V, rng: &mut ChaCha8Rng, n_param: f64, kind: Algorithm, st: &mut WallStats) -> Outcome {
     let s = robot.position();
     let x_wall = match robot.target() {
         Target::Wall { point, normal } if normal[1] == 0.0 && point[0] > s.x => point[0],
@@ -138,19 +141,14 @@ pub fn navigate(robot: &mut Robot, rng: &mut ChaCha8Rng, n_param: f64, kind: Alg
             return Outcome::Reached;
         }
         let p = robot.position();
-        robot.look();
         // The next column: the least left x east of the robot among what it has seen.
-        let next = robot.known().iter().map(|k| k.aabb()).filter(|b| b.min.x > p.x).map(|b| b.min.x).reduce(f64::min);
-        let Some(cx) = next.filter(|&cx| cx < x_wall) else {
-            return finish(robot.move_to(p2(x_wall, p.y)), robot, st, &sv, w, close);
+        let Some(col) = robot.next_column().filter(|c| c.x < x_wall) else {
+            let stop = robot.move_to(p2(x_wall, p.y));
+            return finish(stop, robot.reached(), st, &sv, w, close);
         };
+        let (cx, right) = (col.x, col.right);
         st.columns += 1;
-        let (mut blocks, mut right) = (vec![], cx);
-        for b in robot.known().iter().map(|k| k.aabb()).filter(|b| b.min.x == cx) {
-            blocks.push((b.min.y, b.max.y));
-            right = right.max(b.max.x);
-        }
-        let merged = merge_open(blocks);
+        let merged = merge_open(col.blocks);
         // Requests until the hole is on a free point (doubling W when the offline cost reaches it).
         let mut rounds = 0u64;
         'requests: loop {
@@ -198,7 +196,7 @@ pub fn navigate(robot: &mut Robot, rng: &mut ChaCha8Rng, n_param: f64, kind: Alg
         if y != p.y {
             match robot.move_to(p2(p.x, y)) {
                 Stop::Arrived => st.vertical += (y - p.y).abs(),
-                other => return finish(other, robot, st, &sv, w, close),
+                other => return finish(other, robot.reached(), st, &sv, w, close),
             }
         }
         let x_stop = ((right + right.floor() + 1.0) / 2.0).min(x_wall);
@@ -210,17 +208,17 @@ pub fn navigate(robot: &mut Robot, rng: &mut ChaCha8Rng, n_param: f64, kind: Alg
                     t.point.x, t.point.y
                 ))
             }
-            other => return finish(other, robot, st, &sv, w, close),
+            other => return finish(other, robot.reached(), st, &sv, w, close),
         }
     }
 }
 
-fn finish(stop: Stop, robot: &Robot, st: &mut WallStats, sv: &Server, w: f64, close: impl Fn(&Server, &mut WallStats)) -> Outcome {
+fn finish(stop: Stop, reached: bool, st: &mut WallStats, sv: &Server, w: f64, close: impl Fn(&Server, &mut WallStats)) -> Outcome {
     close(sv, st);
     st.w_final = w;
     match stop {
         Stop::Target => Outcome::Reached,
-        _ if robot.reached() => Outcome::Reached,
+        _ if reached => Outcome::Reached,
         Stop::Budget => Outcome::Budget("distance or motion budget exhausted".into()),
         Stop::Contact(t) => Outcome::Failed(format!(
             "randomized-wall: blocked at ({}, {}) in the gap between columns (not a column scene?)",
@@ -228,4 +226,23 @@ fn finish(stop: Stop, robot: &Robot, st: &mut WallStats, sv: &Server, w: f64, cl
         )),
         other => Outcome::Failed(format!("randomized-wall: unexpected stop {other:?}")),
     }
+}
+
+/// A run on the column fast path ([`ColumnWorld`]): the same strategy, the same rng seeding as
+/// `run::run` (ChaCha8 from `seed`), for scenes that satisfy the column-scene precondition.
+#[derive(Clone, Debug)]
+pub struct FastRun {
+    pub outcome: Outcome,
+    pub walked: f64,
+    pub stats: WallStats,
+    pub trace: Vec<crate::geom::P2>,
+}
+
+pub fn fast_run(scene: &crate::scene::Scene, kind: Algorithm, seed: u64, max_distance: Option<f64>) -> crate::Result<FastRun> {
+    let budget = max_distance.unwrap_or_else(|| crate::run::default_budget(scene).max_distance);
+    let mut w = ColumnWorld::new(scene, budget)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut stats = WallStats::default();
+    let outcome = navigate(&mut w, &mut rng, 0.0, kind, &mut stats);
+    Ok(FastRun { outcome, walked: w.walked(), stats, trace: w.trace().to_vec() })
 }

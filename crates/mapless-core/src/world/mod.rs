@@ -28,6 +28,7 @@
 //! at each touching point on the motion.
 
 mod adversary;
+pub mod columns;
 mod follow;
 mod look;
 mod straight;
