@@ -54,3 +54,12 @@ def theorem_growth(n: float) -> float:
     """2^√(log₂ n · log₂ log₂ n): Theorem 10.1's (and 8.1's) growth, up to the constant in the exponent."""
     lg = math.log2(max(n, 2.0))
     return 2.0 ** math.sqrt(lg * max(math.log2(lg), 0.0))
+
+
+def randomized_wall_fast(scene: Any, seeds: Sequence[int], server: str = "randomized") -> List[Dict[str, Any]]:
+    """``randomized-wall`` (§8) on the column-scene fast path, once per seed: the same strategy and
+    path as ``mapless.run(scene, "randomized-wall", sensor="vision", seed=s)`` (held equal bit for
+    bit in the core's tests), without the general world's look, for large n. No d(S)."""
+    from .scene import Scene
+    sc = scene if isinstance(scene, Scene) else Scene.from_dict(scene)
+    return _core.randomized_wall_fast(sc.to_json(), [int(s) for s in seeds], server)

@@ -102,5 +102,37 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(kserver_requests, m)?)?;
     m.add_function(wrap_pyfunction!(kserver_run, m)?)?;
     m.add_function(wrap_pyfunction!(kserver_interval_size, m)?)?;
+    m.add_function(wrap_pyfunction!(randomized_wall_fast, m)?)?;
     Ok(())
+}
+
+/// `randomized-wall` on the column-scene fast path (`world::columns`, the same strategy and
+/// rng seeding as `run`; the differential test holds its trace equal to the world's), once per
+/// seed: [{seed, reached, reason, walked, columns, requests, online, offline, doublings,
+/// w_final, vertical}].
+#[pyfunction]
+#[pyo3(signature = (scene_json, seeds, server="randomized"))]
+pub fn randomized_wall_fast(py: Python<'_>, scene_json: &str, seeds: Vec<u64>, server: &str) -> PyResult<PyObject> {
+    errors::entry(py, || {
+        let scene = crate::parse_scene(py, scene_json)?;
+        let kind = core(
+            py,
+            Algorithm::parse(server).ok_or_else(|| Error::Config(format!("randomized-wall: unknown server {server:?} (known: randomized, deterministic)"))),
+        )?;
+        let out: Vec<serde_json::Value> = py
+            .allow_threads(|| {
+                seeds
+                    .iter()
+                    .map(|&seed| {
+                        let f = mapless_core::strategies::randomized_wall::fast_run(&scene, kind, seed, None)?;
+                        let s = &f.stats;
+                        Ok(json!({"seed": seed, "reached": f.outcome.reached(), "reason": f.outcome.reason(), "walked": f.walked,
+                            "columns": s.columns, "requests": s.requests, "online": s.online, "offline": s.offline,
+                            "doublings": s.doublings, "w_final": s.w_final, "vertical": s.vertical}))
+                    })
+                    .collect::<mapless_core::Result<Vec<_>>>()
+            })
+            .map_err(errors::err(py))?;
+        convert::to_py(py, &serde_json::Value::Array(out))
+    })
 }
