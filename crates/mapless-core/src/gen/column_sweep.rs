@@ -48,11 +48,14 @@ fn generate(n: f64, p: &Params, rng: &mut ChaCha8Rng, name: String) -> Result<Sc
     let mut x = 2.0;
     while x + 1.0 < n && !pl.exceeded() {
         pl.try_push(Aabb::new(p2(x, b as f64), p2(x + 1.0, (b + h) as f64)), 0.0);
-        for _ in 0..v {
-            if up && b + h >= hi || !up && b <= lo {
-                up = !up;
-            }
-            b += if up { 1 } else { -1 };
+        // v steps of one range, turning at the ends, in closed form: unfold the bounce onto a
+        // circle of 2L positions (L = the block's free play).
+        let l = hi - h - lo;
+        if l > 0 {
+            let u = b - lo;
+            let t = if up && u < l || u == 0 { u } else { 2 * l - u };
+            let t2 = (t + v) % (2 * l);
+            (b, up) = if t2 == 0 { (lo, false) } else if t2 <= l { (lo + t2, true) } else { (lo + 2 * l - t2, false) };
         }
         x += 2.0;
     }
