@@ -30,6 +30,8 @@ pub struct DoubleCoverage {
     vpos: Vec<usize>,
     /// Position → the virtual servers there.
     at: BTreeMap<usize, Vec<usize>>,
+    /// Virtual server id → its index in its position's list (O(1) removal).
+    slot: Vec<usize>,
     /// Real point (local index) → the virtual server its real server is paired with
     /// (usize::MAX at the hole).
     partner: Vec<usize>,
@@ -55,6 +57,7 @@ impl DoubleCoverage {
             vcost: 0,
             vpos: vec![],
             at: BTreeMap::new(),
+            slot: vec![],
             partner: vec![usize::MAX; len],
             real_of: vec![],
         };
@@ -64,6 +67,7 @@ impl DoubleCoverage {
                 dc.vpos.push(p);
                 dc.real_of.push(p);
                 dc.at.entry(p).or_default().push(id);
+                dc.slot.push(0);
                 dc.partner[p - lo] = id;
             }
         }
@@ -83,11 +87,17 @@ impl DoubleCoverage {
     fn move_virtual(&mut self, id: usize, to: usize) {
         let from = self.vpos[id];
         let v = self.at.get_mut(&from).unwrap();
-        v.retain(|&x| x != id);
+        let k = self.slot[id];
+        v.swap_remove(k);
+        if let Some(&moved) = v.get(k) {
+            self.slot[moved] = k;
+        }
         if v.is_empty() {
             self.at.remove(&from);
         }
-        self.at.entry(to).or_default().push(id);
+        let dest = self.at.entry(to).or_default();
+        self.slot[id] = dest.len();
+        dest.push(id);
         self.vpos[id] = to;
         self.vcost += from.abs_diff(to) as u64;
     }

@@ -17,18 +17,29 @@
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct WorkFunction {
     c: Vec<u64>,
+    /// How many points hold each value (so that the minimum is O(log n) per request).
+    hist: std::collections::BTreeMap<u64, usize>,
+}
+
+fn histogram(c: &[u64]) -> std::collections::BTreeMap<u64, usize> {
+    let mut h = std::collections::BTreeMap::new();
+    for &v in c {
+        *h.entry(v).or_insert(0) += 1;
+    }
+    h
 }
 
 impl WorkFunction {
     /// Step 2: every C(i) = 0 (the offline server may start anywhere).
     pub fn free_start(n: usize) -> WorkFunction {
         assert!(n >= 2, "a line of n = {n} points has no room for a hole to move");
-        WorkFunction { c: vec![0; n] }
+        WorkFunction { c: vec![0; n], hist: [(0, n)].into() }
     }
     /// A fixed start: C(i) = |i − s|.
     pub fn fixed_start(n: usize, s: usize) -> WorkFunction {
         assert!(n >= 2 && s < n, "start {s} is not a point of a line of {n} points");
-        WorkFunction { c: (0..n).map(|i| i.abs_diff(s) as u64).collect() }
+        let c: Vec<u64> = (0..n).map(|i| i.abs_diff(s) as u64).collect();
+        WorkFunction { hist: histogram(&c), c }
     }
     /// A request at `r`: the recurrence. Returns the old C(r) (the new one is never smaller).
     pub fn request(&mut self, r: usize) -> u64 {
@@ -36,7 +47,16 @@ impl WorkFunction {
         let left = if r > 0 { self.c[r - 1] } else { u64::MAX };
         let right = if r + 1 < n { self.c[r + 1] } else { u64::MAX };
         let old = self.c[r];
-        self.c[r] = left.min(right) + 1;
+        let new = left.min(right) + 1;
+        if new != old {
+            let k = self.hist.get_mut(&old).unwrap();
+            *k -= 1;
+            if *k == 0 {
+                self.hist.remove(&old);
+            }
+            *self.hist.entry(new).or_insert(0) += 1;
+            self.c[r] = new;
+        }
         old
     }
     pub fn values(&self) -> &[u64] {
@@ -47,7 +67,7 @@ impl WorkFunction {
     }
     /// The offline optimum so far: min over i of C(i).
     pub fn min(&self) -> u64 {
-        *self.c.iter().min().unwrap()
+        *self.hist.keys().next().unwrap()
     }
     /// min of C over the points lo..hi.
     pub fn min_on(&self, lo: usize, hi: usize) -> u64 {
@@ -55,6 +75,7 @@ impl WorkFunction {
     }
     pub fn reset(&mut self) {
         self.c.iter_mut().for_each(|v| *v = 0);
+        self.hist = [(0, self.c.len())].into();
     }
 }
 
