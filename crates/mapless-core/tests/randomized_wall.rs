@@ -175,3 +175,35 @@ fn the_column_fast_path_walks_the_worlds_path_bit_for_bit() {
     let rw = gen::generate("rects-wall", 30.0, 0, &Map::new()).unwrap();
     assert!(fast_run(&rw, Algorithm::Randomized, 0, None).unwrap_err().to_string().contains("column fast path"));
 }
+
+#[test]
+fn the_window_doubles_when_a_column_blocks_it_or_the_offline_cost_reaches_w() {
+    // A column at x = 2 that blocks the whole first window (y in [-40, 40] ⊃ [-16, 16]) and
+    // beyond: W doubles without requests until a range is free (W = 32 → 64 → 128).
+    let mut s = gen::generate("column-walls", 32.0, 0, &json!({"density": 0.0}).as_object().unwrap().clone()).unwrap();
+    s.obstacles = vec![Obstacle::new(Shape::Rect { min: p2(2.0, -40.0), max: p2(3.0, 40.0) })];
+    s.validate().unwrap();
+    for kind in [Algorithm::Randomized, Algorithm::Deterministic] {
+        let (r, st) = run_stats(&s, kind, 0);
+        assert!(r.reached && penetration(&s, &tuples(&r), 1e-9).is_none());
+        assert_eq!(st.w_final, 128.0, "{kind:?} {st:?}");
+        assert_eq!(st.doublings, 2);
+        // in the 128-wide window (ranges of 4) the rect blocks the 18 ranges strictly inside
+        // (−40, 40); the hole starts inside, so at least one request is made
+        let w = mapless_core::kserver::requests::Window::centred(0.0, 128.0, 32);
+        assert_eq!(w.blocked(&[(-40.0, 40.0)]).len(), 18);
+        assert!(st.requests >= 1, "{st:?}"); // Randomized-Line may leave at its first Step 3
+        // it passes at y = ±40 (the rect's edge) at the earliest: 32 east + at least 40 up or down
+        assert!(r.walked >= 72.0 && st.vertical >= 40.0, "{}", r.walked);
+    }
+    // Columns that keep the offline cost rising: dense tall columns; some run doubles.
+    let dense: Map<_, _> = json!({"density": 1.0, "per_column": 30, "height": 6.0, "span": 0.5}).as_object().unwrap().clone();
+    let mut doubled = 0;
+    for seed in 0..6 {
+        let sc = gen::generate("column-walls", 64.0, seed, &dense).unwrap();
+        let (r, st) = run_stats(&sc, Algorithm::Randomized, seed);
+        assert!(r.reached && penetration(&sc, &tuples(&r), 1e-9).is_none());
+        doubled += (st.doublings > 0) as u32;
+    }
+    assert!(doubled >= 1, "no doubling on dense scenes");
+}

@@ -109,6 +109,11 @@ impl Server {
     fn unit(&self) -> f64 {
         self.window.width / self.window.points as f64
     }
+    /// Add this window's server costs to the totals.
+    fn close(&self, st: &mut WallStats) {
+        st.online += self.alg.cost() as f64 * self.unit();
+        st.offline += self.offline.min() as f64 * self.unit();
+    }
 }
 
 impl Strategy for RandomizedWall {
@@ -130,9 +135,15 @@ pub fn navigate<V: ColumnView>(robot: &mut V, rng: &mut ChaCha8Rng, n_param: f64
     let mut w = n;
     let mut sv = Server::new(kind, Window::centred(s.y, w, points), s.y);
     let mut windows = 0u32;
-    let close = |sv: &Server, st: &mut WallStats| {
-        st.online += sv.alg.cost() as f64 * sv.unit();
-        st.offline += sv.offline.min() as f64 * sv.unit();
+    let close = |sv: &Server, st: &mut WallStats| sv.close(st);
+    // W doubles (the window stays centred on the start) and the server algorithm restarts from
+    // the range holding the robot's y.
+    let double = |sv: &mut Server, w: &mut f64, windows: &mut u32, st: &mut WallStats, y: f64| {
+        sv.close(st);
+        *w *= 2.0;
+        st.doublings += 1;
+        *windows += 1;
+        *sv = Server::new(kind, Window::centred(s.y, *w, points), y);
     };
     loop {
         if robot.reached() {
@@ -154,11 +165,7 @@ pub fn navigate<V: ColumnView>(robot: &mut V, rng: &mut ChaCha8Rng, n_param: f64
         'requests: loop {
             let blocked = sv.window.blocked(&merged);
             if blocked.len() == points {
-                close(&sv, st);
-                w *= 2.0;
-                st.doublings += 1;
-                windows += 1;
-                sv = Server::new(kind, Window::centred(s.y, w, points), p.y);
+                double(&mut sv, &mut w, &mut windows, st, p.y);
                 continue;
             }
             if blocked.binary_search(&sv.alg.hole()).is_err() {
@@ -177,11 +184,7 @@ pub fn navigate<V: ColumnView>(robot: &mut V, rng: &mut ChaCha8Rng, n_param: f64
                 }
                 if sv.offline.min() >= points as u64 {
                     // offline cost · W/n ≥ W
-                    close(&sv, st);
-                    w *= 2.0;
-                    st.doublings += 1;
-                    windows += 1;
-                    sv = Server::new(kind, Window::centred(s.y, w, points), p.y);
+                    double(&mut sv, &mut w, &mut windows, st, p.y);
                     continue 'requests;
                 }
                 if blocked.binary_search(&sv.alg.hole()).is_err() {
