@@ -196,14 +196,25 @@ fn the_window_doubles_when_a_column_blocks_it_or_the_offline_cost_reaches_w() {
         // it passes at y = ±40 (the rect's edge) at the earliest: 32 east + at least 40 up or down
         assert!(r.walked >= 72.0 && st.vertical >= 40.0, "{}", r.walked);
     }
-    // Columns that keep the offline cost rising: dense tall columns; some run doubles.
-    let dense: Map<_, _> = json!({"density": 1.0, "per_column": 30, "height": 6.0, "span": 0.5}).as_object().unwrap().clone();
-    let mut doubled = 0;
-    for seed in 0..6 {
-        let sc = gen::generate("column-walls", 64.0, seed, &dense).unwrap();
-        let (r, st) = run_stats(&sc, Algorithm::Randomized, seed);
-        assert!(r.reached && penetration(&sc, &tuples(&r), 1e-9).is_none());
-        doubled += (st.doublings > 0) as u32;
+    // A zigzag: free only above y = 12, then only below y = −12, …: an offline server that
+    // sees every blocked point pays 12 + 23 + … ranges. The requests stop once the online hole
+    // is free, so the offline cost (of the requests made) rises more slowly, but past W = 32
+    // within 14 columns: the window doubles from the offline cost (not from a blocked window).
+    let mut z = s.clone();
+    z.obstacles = (0..14)
+        .map(|k| {
+            let x = 2.0 + 2.0 * k as f64;
+            let (lo, hi) = if k % 2 == 0 { (-100.0, 12.0) } else { (-12.0, 100.0) };
+            Obstacle::new(Shape::Rect { min: p2(x, lo), max: p2(x + 1.0, hi) })
+        })
+        .collect();
+    z.validate().unwrap();
+    for kind in [Algorithm::Randomized, Algorithm::Deterministic] {
+        for seed in 0..3 {
+            let (r, st) = run_stats(&z, kind, seed);
+            assert!(r.reached && penetration(&z, &tuples(&r), 1e-9).is_none());
+            assert!(st.doublings >= 1 && st.w_final >= 64.0, "{kind:?} seed {seed}: {st:?}");
+            assert!(st.offline >= 32.0, "{st:?}");
+        }
     }
-    assert!(doubled >= 1, "no doubling on dense scenes");
 }
