@@ -89,11 +89,12 @@ def summarize(rows):
     return out
 
 
-def plot(rows, summary):
+def plot(rows, summary, name="separation"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, axes = plt.subplots(1, len(FAMILIES), figsize=(5 * len(FAMILIES), 4.2), squeeze=False)
+    axes = axes[0]
     for ax, fam in zip(axes, FAMILIES):
         s = summary[fam]
         ns = s["wall_sweep"]["ns"]
@@ -121,22 +122,29 @@ def plot(rows, summary):
         ax.set_title(fam)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(OUT / "separation.png", dpi=110)
+    fig.savefig(OUT / f"{name}.png", dpi=110)
 
 
 def main() -> None:
+    global CACHE, FAMILIES
     ap = argparse.ArgumentParser()
     ap.add_argument("--min-log", type=int, default=4)
     ap.add_argument("--max-log", type=int, default=14)
     ap.add_argument("--seeds", type=int, default=30)
     ap.add_argument("--scenes", type=int, default=3)
+    ap.add_argument("--per-octave", type=int, default=1, help="n values per octave (rounded to integers)")
+    ap.add_argument("--families", default=",".join(FAMILIES))
+    ap.add_argument("--name", default="separation", help="docs/figures/NAME.json and NAME.png")
     a = ap.parse_args()
+    CACHE = OUT / f"{a.name}.json"
+    fams = a.families.split(",")
+    FAMILIES = [f for f in FAMILIES if f in fams]
     OUT.mkdir(parents=True, exist_ok=True)
     rows = json.loads(CACHE.read_text())["rows"] if CACHE.exists() else []
     have = {(r["family"], r["n"], r["scene_seed"]) for r in rows if r["seeds"] >= a.seeds}
-    for lg in range(a.min_log, a.max_log + 1):
-        n = 2 ** lg
-        for fam in FAMILIES:
+    ns = sorted({round(2 ** (k / a.per_octave)) for k in range(a.min_log * a.per_octave, a.max_log * a.per_octave + 1)})
+    for n in ns:
+        for fam in fams:
             for seed in range(1 if fam == "py-wall" else a.scenes):
                 if (fam, n, seed) in have:
                     continue
@@ -149,7 +157,7 @@ def main() -> None:
                 CACHE.write_text(json.dumps({"rows": rows, "summary": summary}, indent=1))
     summary = summarize(rows)
     CACHE.write_text(json.dumps({"rows": rows, "summary": summary}, indent=1))
-    plot(rows, summary)
+    plot(rows, summary, a.name)
     for fam in FAMILIES:
         s = summary[fam]
         print(fam, {k: (round(v["exponent"], 3) if isinstance(v, dict) and v["exponent"] is not None else v) for k, v in s.items()})
