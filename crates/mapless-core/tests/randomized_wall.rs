@@ -218,3 +218,24 @@ fn the_window_doubles_when_a_column_blocks_it_or_the_offline_cost_reaches_w() {
         }
     }
 }
+
+#[test]
+fn the_strategy_requests_what_the_mapping_generator_produces() {
+    use mapless_core::kserver::requests::navigation;
+    for seed in 0..4 {
+        let scene = gen::generate("column-walls", 100.0, seed, &Map::new()).unwrap();
+        let (w, seq) = navigation(&scene, 1);
+        assert_eq!((w.lo, w.width, w.points), (-50.0, 100.0, 100));
+        let mut s = Session::new(&scene, SensorKind::Vision, seed, None, None).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut st = WallStats { log: Some(vec![]), ..Default::default() };
+        assert!(navigate(&mut s.robot(), &mut rng, 0.0, Algorithm::Deterministic, &mut st).reached());
+        let log = st.log.unwrap();
+        assert_eq!(log.len() as u64, st.requests);
+        // In the first window every request is a completely blocked point of some column, read
+        // in the same order as the generator's sequence (each column's rounds repeat a prefix).
+        let first: Vec<usize> = log.iter().filter(|(k, _)| *k == 0).map(|&(_, p)| p as usize).collect();
+        let allowed: std::collections::BTreeSet<usize> = seq.iter().copied().collect();
+        assert!(!first.is_empty() && first.iter().all(|p| allowed.contains(p)), "seed {seed}");
+    }
+}
