@@ -10,6 +10,7 @@ mod errors;
 mod adversary;
 mod gen;
 mod index;
+mod kserver;
 mod movingai;
 mod robot;
 mod testscenes;
@@ -248,6 +249,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(version, m)?)?;
     gen::register(m)?;
     index::register(m)?;
+    kserver::register(m)?;
     adversary::register(m)?;
     movingai::register(m)?;
     robot::register(m)?;

@@ -18,6 +18,8 @@ mod bricks;
 pub mod convex;
 mod convex_room;
 mod cup_comb;
+mod column_sweep;
+mod column_walls;
 mod long_thin;
 mod lopsided;
 pub mod maze7;
@@ -65,6 +67,8 @@ pub fn families() -> Vec<FamilyInfo> {
         perfect_maze::info(),
         spiral::info(),
         cup_comb::info(),
+        column_walls::info(),
+        column_sweep::info(),
     ]
 }
 

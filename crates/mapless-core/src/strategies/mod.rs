@@ -18,6 +18,7 @@ pub mod hybrid_wall;
 pub mod point_to_point;
 pub mod rao_map;
 pub mod room_angled;
+pub mod randomized_wall;
 pub mod room_find;
 pub mod tangent_bug;
 pub mod wall_sweep;
@@ -44,6 +45,7 @@ pub fn registry() -> Vec<StrategyInfo> {
         rao_map::info(),
         cone_walk::info(),
         room_angled::info(),
+        randomized_wall::info(),
     ]
 }
 
@@ -77,6 +79,16 @@ pub const SQRT_N: RatioBound = RatioBound { label: "sqrt(n)", f: f64::sqrt };
 /// 2^√(3 log n): Theorem 3.2 (room, recursive); n clamped to at least 2 so that log n ≥ 1.
 pub const TWO_SQRT_3_LOG_N: RatioBound =
     RatioBound { label: "2^sqrt(3 log n)", f: |n| 2.0f64.powf((3.0 * n.max(2.0).log2()).sqrt()) };
+
+/// 2^√(log n · log log n): Theorem 8.1 (randomized wall, expected ratio; logs base 2, n clamped
+/// to at least 4 so that log log n ≥ 1).
+pub const TWO_SQRT_LOG_LOGLOG: RatioBound = RatioBound {
+    label: "2^sqrt(log n log log n)",
+    f: |n| {
+        let l = n.max(4.0).log2();
+        2.0f64.powf((l * l.log2()).sqrt())
+    },
+};
 
 /// The `theorem` of a baseline: none.
 pub fn no_theorem(_: &Params) -> Option<RatioBound> {

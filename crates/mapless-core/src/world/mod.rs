@@ -30,6 +30,7 @@
 
 mod adversary;
 mod cones;
+pub mod columns;
 mod follow;
 mod look;
 mod straight;
