@@ -149,6 +149,56 @@ fn theorem_9_1_every_deterministic_strategy_pays_the_bound() {
     }
 }
 
+/// Theorem 9.1 for rao-map (Rao et al.'s map builder, deterministic): against adversary:maze7 it
+/// reaches with a clean trace (checked in `adversary_run`, with the replay on the committed scene)
+/// and pays at least (|V| − 10)/6 · d(S). Larger k in bench/experiments/sec9_maze.py.
+#[test]
+fn theorem_9_1_rao_map_pays_the_bound_against_the_adversary() {
+    for k in [2usize, 3, 4, 6] {
+        let (reached, reason, walked, d, v) = adversary_run("rao-map", SensorKind::Vision, k);
+        let name = format!("rao-map k={k}");
+        assert!(reached, "{name}: {reason}");
+        let bound = (v as f64 - 10.0) / 6.0;
+        eprintln!("{name}: ratio {:.3} ≥ (|V| − 10)/6 = {bound}", walked / d);
+        assert!(walked >= bound * d, "{name}: walked {walked} < {bound} · d = {}", bound * d);
+    }
+}
+
+/// Theorem 9.1 in expectation for the randomized cone-walk (Theorem 9.3's walk): on maze7 with the
+/// open passage drawn from the family's seed, over 50 seeds (scene seed and walk seed both vary),
+/// every run reaches within the default budget with a clean trace, and the mean ratio is at least
+/// (|V| − 10)/6. k = 2 and 4 here; larger k in bench/experiments/sec9_maze.py.
+#[test]
+fn theorem_9_1_cone_walk_pays_the_bound_in_expectation_on_maze7() {
+    for k in [2usize, 4] {
+        let mut ratios = vec![];
+        let mut opens = std::collections::BTreeSet::new();
+        for seed in 0..50u64 {
+            let s = gen::generate("maze7", 10.0 * k as f64, seed, &params(json!({"passages": k}))).unwrap();
+            let v = vertex_count(&s);
+            assert_eq!(v, 6 * k + 10);
+            opens.insert(open_passages(&s, k)[0]);
+            let o = optimum(&s).unwrap();
+            assert_eq!(o.kind, OptimumKind::Exact, "k={k} seed={seed}");
+            let mut cfg = RunConfig::new("cone-walk", SensorKind::Vision);
+            cfg.seed = 7919 + seed;
+            let r = run(&s, &cfg).unwrap();
+            let name = format!("cone-walk k={k} seed={seed}");
+            assert!(r.reached, "{name}: {}", r.reason);
+            if let Some(p) = common::penetration(&s, &common::tuples(&r), 1e-9) {
+                panic!("{name}: trace not clean under the validator: {p}");
+            }
+            assert!(r.walked >= o.length * (1.0 - 1e-12), "{name}: walked {} < d {}", r.walked, o.length);
+            ratios.push(r.walked / o.length);
+        }
+        assert_eq!(opens.len(), k, "k={k}: the open passage is not drawn over all passages: {opens:?}");
+        let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+        let bound = (k * 6) as f64 / 6.0;
+        eprintln!("cone-walk k={k}: mean ratio {mean:.3} over 50 seeds ≥ (|V| − 10)/6 = {bound}");
+        assert!(mean >= bound, "cone-walk k={k}: mean ratio {mean} < {bound}");
+    }
+}
+
 /// The adversary decides from where the robot goes, not where it is sent: a straight motion sent
 /// from s into passage 0's top stops at the first bar, so no passage is decided; walking up passage 0 to its top decides passage 0 (sealed: not the last).
 #[test]
