@@ -4,6 +4,10 @@
 //! Lemma 9.2 on COUNT seeded scenes (half `random-polygons` at n = 10..40, half the property
 //! tests' random scenes: rects, convex and L/U polygons, segments, some bounded): ℓ_st from
 //! G(S) against the exact d_st(S); every ratio, the worst factor and its scene.
+//! `... -- lemma COUNT OUT.json FAMILY,FAMILY,... [N,N,...]`: the same on the given families
+//! instead (scene k: family k mod F at n = N[(k / F) mod |N|], default 12,24,48; seed k / F);
+//! a sixth argument `squeeze` sets `touching: squeeze` (the lemma's model; under `sealed` G(S)
+//! passes pinches, so ℓ_st < d_st there is a relaxation, counted among the violations).
 //!
 //! `... -- walk SCENES SEEDS OUT.json [FAMILY [N,N,...]]`: Theorem 9.3 and the 2|V| bound on
 //! FAMILY's scenes (default `random-polygons` at n = 8..128, density 0.25 and 0.5 alternating;
@@ -24,12 +28,22 @@ fn clean(s: &Scene, r: &RunResult) -> bool {
     common::penetration(s, &common::tuples(r), 1e-9).is_none()
 }
 
-fn lemma(count: u64, out: &str) {
+fn lemma(count: u64, out: &str, families: &[String], ns: &[f64], squeeze: bool) {
     let t0 = Instant::now();
     let (mut rows, mut worst) = (vec![], (0.0f64, String::new()));
     let (mut reachable, mut unreachable, mut broken) = (0, 0, 0);
     for k in 0..count {
-        let s = if k % 2 == 0 {
+        let s = if !families.is_empty() {
+            // Given families: scene k is families[k mod F] at ns[(k / F) mod |ns|], seed k / F.
+            let f = families.len() as u64;
+            let n = ns[((k / f) % ns.len() as u64) as usize];
+            let mut s = generate(&families[(k % f) as usize], n, k / f, &Map::new()).unwrap();
+            if squeeze {
+                // The paper's model (§1.1): under sealed, G(S) is a relaxation (it passes pinches).
+                s.touching = Touching::Squeeze;
+            }
+            s
+        } else if k % 2 == 0 {
             let n = [10.0, 15.0, 20.0, 30.0, 40.0][(k / 2 % 5) as usize];
             generate("random-polygons", n, k / 2, &Map::new()).unwrap()
         } else {
@@ -127,7 +141,13 @@ fn walk(scenes: u64, seeds: u64, out: &str, family: &str, ns: &[f64]) {
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     match a.get(1).map(String::as_str) {
-        Some("lemma") => lemma(a[2].parse().expect("COUNT"), &a[3]),
+        Some("lemma") => {
+            let families: Vec<String> = a.get(4).map_or(vec![], |l| l.split(',').map(String::from).collect());
+            let ns: Vec<f64> = a.get(5).map_or(vec![12.0, 24.0, 48.0], |l| {
+                l.split(',').map(|x| x.parse().expect("N,N,...")).collect()
+            });
+            lemma(a[2].parse().expect("COUNT"), &a[3], &families, &ns, a.get(6).map(String::as_str) == Some("squeeze"))
+        }
         Some("walk") => {
             let family = a.get(5).map_or("random-polygons", String::as_str);
             let ns: Vec<f64> = a.get(6).map_or(vec![8.0, 16.0, 32.0, 64.0, 128.0], |l| {
@@ -135,6 +155,6 @@ fn main() {
             });
             walk(a[2].parse().expect("SCENES"), a[3].parse().expect("SEEDS"), &a[4], family, &ns)
         }
-        _ => panic!("usage: sec9_evidence lemma COUNT OUT.json | walk SCENES SEEDS OUT.json [FAMILY [N,N,...]]"),
+        _ => panic!("usage: sec9_evidence lemma COUNT OUT.json [FAMILY,... [N,N,... [squeeze]]] | walk SCENES SEEDS OUT.json [FAMILY [N,N,...]]"),
     }
 }
