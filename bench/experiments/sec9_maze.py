@@ -34,6 +34,9 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="small ranges (a smoke run; not for the README)")
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--queries", type=int, default=None, help="MovingAI queries to run (default 20, quick 4)")
+    ap.add_argument("--fam-ns", default=None, help="n values for perfect-maze/spiral/cup-comb (default 12,24,48,96)")
+    ap.add_argument("--movingai-sec9", choices=("yes", "no"), default="yes",
+                    help="run rao-map/cone-walk on the MovingAI queries too (slow: cone-walk on |V| in the thousands)")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(ROOT, "python"))
     import mapless
@@ -99,7 +102,7 @@ def main() -> int:
     experiment("maze7-random", "maze7", rnd_ns, 6 if q else 50, "vision", ["bug2"] + sec9,
                "Theorem 9.1 in expectation: maze7, open passage uniform from the seed")
     # The other maze families.
-    fam_ns = [12, 24] if q else [12, 24, 48, 96]
+    fam_ns = [float(x) for x in args.fam_ns.split(",")] if args.fam_ns else ([12, 24] if q else [12, 24, 48, 96])
     for fam in ("perfect-maze", "spiral", "cup-comb"):
         experiment(fam, fam, fam_ns, 3 if q else 10, "vision", ["bug2", "greedy"] + sec9, f"{fam}")
 
@@ -114,9 +117,11 @@ def main() -> int:
         shutil.copy(os.path.join(MAPS, "maze512-2-5.map.scen"), mp + ".scen")
         with open(os.path.join(MAPS, "maze512-2-5.euclid.csv")) as f:
             ref = list(csv.DictReader(f))
-        strategies = [("bug2", "tactile"), ("bug2", "vision"), ("greedy", "vision")] + [(s, "vision") for s in sec9]
+        strategies = [("bug2", "tactile"), ("bug2", "vision"), ("greedy", "vision")] + [(s, "vision") for s in sec9 if args.movingai_sec9 == "yes"]
         md.append(f"**MovingAI maze512-2-5** (512x512, corridors 2 wide; queries 0…{nq - 1} of its 200; "
                   "d(S) is mapless's exact optimum, against Anya's published length)")
+        if sec9 and args.movingai_sec9 == "no":
+            md.append(f" {', '.join(sec9)} not run here (`--movingai-sec9 no`).")
         md.append("")
         md.append("| query | \\|V\\| | d(S) | Anya | \\|d − Anya\\| | " + " | ".join(f"{s} ({sen})" for s, sen in strategies) + " |")
         md.append("|---|---|---|---|---|" + "---|" * len(strategies))
@@ -148,7 +153,8 @@ def main() -> int:
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
-    md.append(f"Whole run: {time.time() - t_all:.0f} s (`bench/experiments/sec9_maze.py{' --quick' if q else ''}`).")
+    argv = " ".join(sys.argv[1:])
+    md.append(f"Whole run: {time.time() - t_all:.0f} s (`bench/experiments/sec9_maze.py{' ' + argv if argv else ''}`).")
     with open(os.path.join(FIG, "sec9-maze.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     if not q:  # the README embeds the full run's tables between its SEC9-MAZE markers
