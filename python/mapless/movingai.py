@@ -33,31 +33,30 @@ def default_scen_path(map_path: str) -> Optional[str]:
 def load_movingai(map_path: str, scen_path: Optional[str] = None, query: Optional[int] = None) -> List[Scene]:
     """Scenes for one query (``query``, 0-based) or all queries of a scenario file."""
     from .errors import ConfigError
-    from .scene import read_text
 
     if query is not None and (isinstance(query, bool) or not isinstance(query, int) or query < 0):
         raise ConfigError(f"query must be a non-negative integer, got {query!r}")
+    map_text, scen_text = _texts(map_path, scen_path)
+    return [Scene.from_dict(d) for d in _core.movingai_scenes(map_text, scen_text, query)]
+
+
+def _texts(map_path: str, scen_path: Optional[str]) -> "tuple[str, str]":
+    """The map's text and its scenario's (given, or found beside the map)."""
+    from .scene import read_text
+
     map_text = read_text(map_path, "map")
     if scen_path is None:
         scen_path = default_scen_path(map_path)
         if scen_path is None:
             raise FileNotFoundError(2, "no scenario file beside the map (give --scen)", map_path)
-    scen_text = read_text(scen_path, "scenario")
-    return [Scene.from_dict(d) for d in _core.movingai_scenes(map_text, scen_text, query)]
+    return map_text, read_text(scen_path, "scenario")
 
 
 def load_movingai_map(map_path: str, scen_path: Optional[str] = None) -> "tuple[Scene, List[dict]]":
     """The map as one scene (start and target of the first query) and every query of the
     scenario file as ``{sx, sy, tx, ty, scen_optimal}`` in the scene's coordinates: the obstacles
     are merged once, not copied into a scene per query."""
-    from .scene import read_text
-
-    map_text = read_text(map_path, "map")
-    if scen_path is None:
-        scen_path = default_scen_path(map_path)
-        if scen_path is None:
-            raise FileNotFoundError(2, "no scenario file beside the map (give --scen)", map_path)
-    scen_text = read_text(scen_path, "scenario")
+    map_text, scen_text = _texts(map_path, scen_path)
     d, qs = _core.movingai_map(map_text, scen_text)
     queries = [{"sx": a, "sy": b, "tx": c, "ty": e, "scen_optimal": o} for a, b, c, e, o in qs]
     return Scene.from_dict(d), queries

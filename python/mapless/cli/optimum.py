@@ -126,12 +126,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
     if not args.all and args.query is None:
         return _import_map(args)
-    try:
-        scenes = load_movingai(args.map, args.scen, None if args.all else args.query)
-    except OSError as e:
-        raise CliError(e.filename or args.map, e.strerror or str(e)) from None
-    except MaplessError as e:
-        raise CliError(args.scen or args.map, str(e)) from None
+    scenes = _loading(args, lambda: load_movingai(args.map, args.scen, None if args.all else args.query))
     try:
         os.makedirs(args.out, exist_ok=True)
     except OSError as e:
@@ -151,12 +146,7 @@ def _import_map(args: argparse.Namespace) -> int:
     from ..movingai import load_movingai_map
     from ..queries import write_queries
 
-    try:
-        scene, queries = load_movingai_map(args.map, args.scen)
-    except OSError as e:
-        raise CliError(e.filename or args.map, e.strerror or str(e)) from None
-    except MaplessError as e:
-        raise CliError(args.scen or args.map, str(e)) from None
+    scene, queries = _loading(args, lambda: load_movingai_map(args.map, args.scen))
     try:
         os.makedirs(args.out, exist_ok=True)
         base = os.path.join(args.out, scene.name or "map")
@@ -166,3 +156,13 @@ def _import_map(args: argparse.Namespace) -> int:
         raise CliError(e.filename or args.out, e.strerror or str(e)) from None
     print(f"{args.map}: wrote {base}.json ({len(scene)} obstacles) and {base}.queries.csv ({len(queries)} queries)")
     return 0
+
+
+def _loading(args: argparse.Namespace, load):
+    """`load()` with its errors as one CLI line naming the map or the scenario file."""
+    try:
+        return load()
+    except OSError as e:
+        raise CliError(e.filename or args.map, e.strerror or str(e)) from None
+    except MaplessError as e:
+        raise CliError(args.scen or args.map, str(e)) from None
