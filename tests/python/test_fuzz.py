@@ -85,7 +85,7 @@ def test_scene_from_dict_and_runs_raise_only_mapless_errors(d):
 @PROPS
 @given(st.sampled_from([f["name"] for f in mapless.families()]), numbers,
        st.one_of(st.integers(min_value=-(2**65), max_value=2**65), st.floats(), st.text(max_size=3)),
-       st.dictionaries(st.text(max_size=8), json_values, max_size=2))
+       st.dictionaries(st.text(max_size=8).filter(lambda k: k not in ("family", "n", "seed")), json_values, max_size=2))
 def test_generate_raises_only_mapless_errors(family, n, seed, params):
     try:
         sc = mapless.generate(family, n, seed=seed, **params)

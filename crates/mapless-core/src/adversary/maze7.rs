@@ -116,6 +116,10 @@ fn enters_box(p: P2, q: P2, lo: P2, hi: P2) -> Option<f64> {
 }
 
 impl Adversary for Maze7Adversary {
+    /// Shown each piece of boundary following too: bug2 follows walls into passages.
+    fn sees_follow_pieces(&self) -> bool {
+        true
+    }
     /// Decide only passages the robot actually gets near: a motion sent through walls (to t,
     /// say) is shown up to where it would stop.
     fn sees_walked_part(&self) -> bool {

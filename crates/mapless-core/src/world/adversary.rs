@@ -9,8 +9,8 @@ use crate::scene::Obstacle;
 use crate::space::SolidSet;
 
 /// Something that builds the scene while the robot moves (the lower-bound adversaries). It is
-/// asked before every straight piece of motion (each `move_to`, and each piece of boundary
-/// following before it is walked) and may commit obstacles that the robot has not sensed yet
+/// asked before every straight motion (each `move_to`, and, if it asks for them with
+/// [`Adversary::sees_follow_pieces`], each piece of boundary following before it is walked) and may commit obstacles that the robot has not sensed yet
 /// (pushing them to the set and to `committed`, or, where the new solid and an existing one form
 /// one solid under the scene's touching rule, replacing that obstacle in `committed` by the
 /// union); it must never contradict what the robot already knows.
@@ -19,6 +19,14 @@ pub trait Adversary {
     /// Whether a straight motion is shown as far as the robot would walk it in the scene as it
     /// stands (to its first block), instead of to the point it was sent to (the default).
     fn sees_walked_part(&self) -> bool {
+        false
+    }
+    /// Whether each piece of boundary following is shown too, before it is walked (maze7: a
+    /// robot following a wall into a passage must meet the passage's decision). Off by default:
+    /// py-wall and rings6 decide on straight motions only, as they were built and tested (rings6
+    /// commits what a motion would touch; a follow piece can end early, at an `Until`, short of
+    /// what it would touch).
+    fn sees_follow_pieces(&self) -> bool {
         false
     }
 }

@@ -189,7 +189,7 @@ impl World {
             let (z, z_feature) = self.piece_end(x, ray, &mut f.near);
             // The adversary sees each piece before it is walked (as each straight motion); if
             // it committed an obstacle, the boundary here may have changed: choose again.
-            if self.ask_adversary(x, z) {
+            if self.adversary.as_ref().is_some_and(|a| a.sees_follow_pieces()) && self.ask_adversary(x, z) {
                 f.pieces -= 1;
                 continue;
             }
