@@ -218,7 +218,38 @@ pub(crate) struct Scan {
     best_cone: Vec<(f64, u32)>,
     ob_stamp: Vec<u32>,
     stamp_id: u32,
+    /// Bend candidates held back until the walk ends (see [`Search::flush_rays`]).
+    rays: Vec<RayCand>,
     pub(crate) scratch: LegScratch,
+}
+
+/// A bend candidate of one expansion that passed the direction tests (cone, tangency, not
+/// hidden): its direction's angle (float, for grouping only) and its node number.
+#[derive(Clone, Copy)]
+pub(crate) struct RayCand {
+    ang: f64,
+    w: u32,
+}
+
+/// Do a and b (both ≠ v) lie on one ray from v? Exact: collinear, and on the same side of v in
+/// each coordinate.
+#[inline]
+fn same_ray(v: P2, a: P2, b: P2) -> bool {
+    let side = |c: f64, o: f64| (c > o) as i8 - (c < o) as i8;
+    orient_i(v, a, b) == 0 && side(a.x, v.x) == side(b.x, v.x) && side(a.y, v.y) == side(b.y, v.y)
+}
+
+/// For a and b on one ray from v: is a strictly nearer to v than b? Exact (coordinate
+/// comparisons along a coordinate the ray moves in).
+#[inline]
+fn nearer_on_ray(v: P2, a: P2, b: P2) -> bool {
+    if a.x != v.x {
+        if a.x > v.x { a.x < b.x } else { a.x > b.x }
+    } else if a.y > v.y {
+        a.y < b.y
+    } else {
+        a.y > b.y
+    }
 }
 
 /// What an expansion does with an accepted neighbour.
@@ -478,6 +509,18 @@ impl<'a> Search<'a> {
             c = st.parent[c as usize];
         }
         path.reverse();
+        // A straight pass through a bend (a ray's nearer candidate standing for the farther
+        // ones, `flush_rays`) is no vertex of the path: drop it (exact: collinear and between).
+        let mut out: Vec<P2> = Vec::with_capacity(path.len());
+        for (i, &q) in path.iter().enumerate() {
+            if let (Some(&a), Some(&b)) = (out.last(), path.get(i + 1)) {
+                if orient_i(a, q, b) == 0 && crate::geom::between(a, b, q) && q != a && q != b {
+                    continue;
+                }
+            }
+            out.push(q);
+        }
+        let path = out;
         if std::env::var("MAPLESS_OPT_STATS").is_ok() {
             eprintln!("expanded {expanded} scanned {} legs {} nodes {}", self.stats.0.get(), self.stats.1.get(), self.n_nodes());
         }
@@ -626,11 +669,15 @@ impl<'a> Search<'a> {
     fn expand(&self, v: usize, cone: &Cone, up: Option<P2>, mode: Mode, sc: &mut Scan, sink: &mut Sink, with_q: bool) {
         let vn = self.node(v);
         let vp = vn.p;
-        let Scan { hid, pending, trav, chain, best_cone, ob_stamp, stamp_id, scratch } = sc;
+        let Scan { hid, pending, trav, chain, best_cone, ob_stamp, stamp_id, rays, scratch } = sc;
+        rays.clear();
+        // Ray shadows (`seals`): only where a dropped candidate is reached through a nearer one.
+        let shadow_on = matches!(mode, Mode::Exact) && !matches!(sink, Sink::Into(_));
         let (a0, width) = cone.angles();
         // Pruning may use the cone only where `consider` requires it (wall crossings are
         // accepted outside it).
         let prune_width = if matches!(self.goal, Goal::Wall { .. }) && matches!(sink, Sink::Relax { .. }) { 2.0 * PI } else { width };
+        let fr = Frame::new(a0, prune_width);
         hid.clear();
         pending.clear();
         trav.clear();
@@ -670,10 +717,11 @@ impl<'a> Search<'a> {
                     break;
                 }
                 let pp = pending.pop().unwrap();
-                self.activate(vp, pp, thr, a0, hid, pending, chain);
+                let shadow = if shadow_on { Some(&rays[..]) } else { None };
+                self.activate(vp, pp, thr, fr.org, hid, pending, chain, shadow);
             }
             let keep = t == 2 && self.qtree_computed[id as usize];
-            if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, a0, prune_width, hid) {
+            if d2 > 0.0 && !keep && box_pruned(vp, bn.min, bn.max, &fr, hid) {
                 continue;
             }
             let Some((tree, items)) = walk.open(t, bn) else { continue };
@@ -683,7 +731,7 @@ impl<'a> Search<'a> {
                     0 | 2 => {
                         let w = if t == 0 { self.bend_node(it) } else { it as usize };
                         self.stats.0.set(self.stats.0.get() + 1);
-                        self.consider(v, w, vp, cone, up, &vn.cross, best_cone, sink, scratch, a0, hid);
+                        self.consider(v, w, vp, cone, up, &vn.cross, best_cone, sink, scratch, fr.org, hid, rays);
                     }
                     _ => {
                         let o = it as usize;
@@ -693,13 +741,16 @@ impl<'a> Search<'a> {
                         ob_stamp[o] = *stamp_id;
                         let (bmin, bmax) = self.pre.ob_box[o];
                         let od2 = box_d2(bmin, bmax, vp);
-                        if od2 > 0.0 && box_pruned(vp, bmin, bmax, a0, prune_width, hid) {
+                        if od2 > 0.0 && box_pruned(vp, bmin, bmax, &fr, hid) {
                             continue;
                         }
                         self.push_pieces(vp, o, pending, chain);
                     }
                 }
             }
+        }
+        if !rays.is_empty() {
+            self.flush_rays(v, vp, up, &vn.cross, sink, scratch, rays);
         }
         if let (true, Sink::Relax { st, weight }) = (ncones > 0, sink) {
             let gv = st.g[v];
@@ -735,6 +786,7 @@ impl<'a> Search<'a> {
         scratch: &mut LegScratch,
         a0: f64,
         hid: &Hidden,
+        rays: &mut Vec<RayCand>,
     ) {
         if w == v {
             return;
@@ -746,17 +798,12 @@ impl<'a> Search<'a> {
         }
         let (st, weight) = match sink {
             Sink::Relax { st, weight } => (st, *weight),
-            Sink::Adjacent(out) => {
+            Sink::Adjacent(_) => {
                 // `cone` is one half of the exact union of v's taut cones (`Cone::taut_union`;
-                // the halves are disjoint, so no w is listed twice), or all directions.
-                if wn.bend
-                    && cone.allows(wp)
-                    && in_taut_union(self.node(v), wp)
-                    && wrap_side(wn, vp).is_some()
-                    && !hides_dir(hid, vp, wp, a0)
-                    && self.dom.leg_ok(vp, wp, scratch)
-                {
-                    out.push(Edge { p: wp, d: vp.dist(wp), w: (w - self.qnodes.len()) as u32 });
+                // the halves are disjoint, so no w is listed twice), or all directions. The
+                // leg test waits for the walk's end (`flush_rays`).
+                if wn.bend && cone.allows(wp) && in_taut_union(self.node(v), wp) && wrap_side(wn, vp).is_some() && !hides_dir(hid, vp, wp, a0) {
+                    rays.push(RayCand { ang: wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x)), w: w as u32 });
                 }
                 return;
             }
@@ -767,7 +814,8 @@ impl<'a> Search<'a> {
                 return;
             }
         };
-        if st.closed[w] {
+        // (A closed bend still goes to `flush_rays`: it may stand for the farther ones on its ray.)
+        if st.closed[w] && !(wn.bend && best_cone.is_empty()) {
             return;
         }
         // Computed end points (wall crossings) may sit a hair off the straight continuation:
@@ -780,6 +828,15 @@ impl<'a> Search<'a> {
         if wn.bend && wrap_side(wn, vp).is_none() {
             return;
         }
+        let ncones = best_cone.len();
+        if wn.bend && ncones == 0 {
+            // Exact mode: the bends wait for the walk's end, when of those on one ray from v only
+            // the nearest are tested (`flush_rays`).
+            if !hides_dir(hid, vp, wp, a0) {
+                rays.push(RayCand { ang: wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x)), w: w as u32 });
+            }
+            return;
+        }
         let dw = vp.dist(wp);
         let gw = st.g[v] + dw;
         if gw >= st.g[w] {
@@ -788,7 +845,6 @@ impl<'a> Search<'a> {
         if !turn_ok(up, cross, wp) {
             return;
         }
-        let ncones = best_cone.len();
         if ncones > 0 {
             let ang = wrap2pi((wp.y - vp.y).atan2(wp.x - vp.x));
             let c = ((ang / (2.0 * PI)) * ncones as f64) as usize % ncones;
@@ -808,6 +864,74 @@ impl<'a> Search<'a> {
         st.g[w] = gw;
         st.parent[w] = v as u32;
         st.heap.push(HeapItem { f: gw + weight * self.goal.h(wp), g: gw, idx: w as u32 });
+    }
+
+    /// The bend candidates of one expansion (`rays`: each in v's cone, tangent at w, not hidden),
+    /// grouped by exact ray from v: of the candidates on one ray only those at the nearest point
+    /// w1 go on to the remaining tests (A*'s, the segment-turn rule, the leg test); the farther
+    /// ones are dropped, exactly: a leg v→w valid through the bend w1 (a candidate: it wraps
+    /// tautly for the arrival from v) splits into the valid legs v→w1 and w1→w (the leg rules
+    /// are per point, and a straight sealed pass at w1 meets both end rules), the straight
+    /// continuation at w1 lies in w1's taut cone (its closed edge) and crosses no segment (it
+    /// would cross it properly), so w is reached through w1 at the same length, and when the
+    /// leg v→w1 fails, so does v→w. The grouping uses float angles only to bring candidates
+    /// together; a ray split by rounding keeps a nearest in each part (nothing is dropped that
+    /// is not proved reachable). Dense grids: the corners along a corridor line are all visible
+    /// and tangent, and each long leg along the line meets O(k) edges; here one short leg is
+    /// tested per ray (issue 19).
+    #[allow(clippy::too_many_arguments)]
+    fn flush_rays(&self, v: usize, vp: P2, up: Option<P2>, cross: &[(P2, P2)], sink: &mut Sink, scratch: &mut LegScratch, rays: &mut Vec<RayCand>) {
+        rays.sort_unstable_by(|a, b| a.ang.total_cmp(&b.ang));
+        let nq = self.qnodes.len();
+        let mut i = 0;
+        while i < rays.len() {
+            let r = self.node(rays[i].w as usize).p;
+            let mut near = r;
+            let mut j = i + 1;
+            while j < rays.len() {
+                let q = self.node(rays[j].w as usize).p;
+                if !same_ray(vp, r, q) {
+                    break;
+                }
+                if nearer_on_ray(vp, q, near) {
+                    near = q;
+                }
+                j += 1;
+            }
+            for k in i..j {
+                let w = rays[k].w as usize;
+                let wp = self.node(w).p;
+                if wp != near {
+                    continue;
+                }
+                match sink {
+                    Sink::Adjacent(out) => {
+                        if self.dom.leg_ok(vp, wp, scratch) {
+                            out.push(Edge { p: wp, d: vp.dist(wp), w: (w - nq) as u32 });
+                        }
+                    }
+                    Sink::Relax { st, weight } => {
+                        if st.closed[w] {
+                            continue;
+                        }
+                        let gw = st.g[v] + vp.dist(wp);
+                        if gw >= st.g[w] || !turn_ok(up, cross, wp) {
+                            continue;
+                        }
+                        self.stats.1.set(self.stats.1.get() + 1);
+                        if !self.dom.leg_ok(vp, wp, scratch) {
+                            continue;
+                        }
+                        st.g[w] = gw;
+                        st.parent[w] = v as u32;
+                        st.heap.push(HeapItem { f: gw + *weight * self.goal.h(wp), g: gw, idx: w as u32 });
+                    }
+                    Sink::Into(_) => {}
+                }
+            }
+            i = j;
+        }
+        rays.clear();
     }
 
     /// The open angular interval that obstacle i hides from x beyond the farthest point of
@@ -893,11 +1017,13 @@ impl<'a> Search<'a> {
     /// Move a pending piece into the hidden set (or back to the queue when, computed, it
     /// reaches beyond `thr`), and queue the next radius.
     #[allow(clippy::too_many_arguments)]
-    fn activate(&self, x: P2, pp: Piece, thr: f64, a0: f64, hid: &mut Hidden, pending: &mut BinaryHeap<Piece>, chain: &mut Vec<P2>) {
+    #[allow(clippy::too_many_arguments)]
+    fn activate(&self, x: P2, pp: Piece, thr: f64, a0: f64, hid: &mut Hidden, pending: &mut BinaryHeap<Piece>, chain: &mut Vec<P2>, shadow: Option<&[RayCand]>) {
+        let shadow = shadow.map(|r| (r, thr));
         let i = pp.slot as usize;
         if pp.level == WHOLE {
             if let Some(o) = self.occluder(x, i) {
-                self.hide(x, a0, hid, o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)));
+                self.hide(x, a0, hid, o.lo, o.hi, Some((o.ob, o.lo_pt)), Some((o.ob, o.hi_pt)), shadow);
             }
             return;
         }
@@ -917,7 +1043,7 @@ impl<'a> Search<'a> {
             if hi > lo && hi - lo < PI {
                 // (a span of π or more: the ends' angles were reversed by rounding; skip it)
                 let info = |exact: bool, q: P2| if exact { Some((pp.slot, q)) } else { None };
-                self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp));
+                self.hide(x, a0, hid, lo, hi, info(lx, lp), info(hx, hp), shadow);
             }
         }
         let r2 = pp.r * 16.0;
@@ -930,9 +1056,9 @@ impl<'a> Search<'a> {
     /// in cone coordinates; a piece that wraps past 2 pi is stored as two pieces that reach
     /// past [0, 2 pi] (queries stay inside it).
     #[allow(clippy::too_many_arguments)]
-    fn hide(&self, x: P2, a0: f64, hid: &mut Hidden, lo: f64, hi: f64, le: End, he: End) {
+    fn hide(&self, x: P2, a0: f64, hid: &mut Hidden, lo: f64, hi: f64, le: End, he: End, shadow: Option<(&[RayCand], f64)>) {
         let seal = |e1: End, e2: End| match (e1, e2) {
-            (Some((a, pa)), Some((b, pb))) => self.seals(x, a, pa, b, pb),
+            (Some((a, pa)), Some((b, pb))) => self.seals(x, a, pa, b, pb) || self.ray_shadowed(x, pa, pb, shadow),
             _ => false,
         };
         let s = wrap2pi(lo - a0);
@@ -960,6 +1086,25 @@ impl<'a> Search<'a> {
             (0..n).any(|k| crate::geom::on_segment(o.verts[k], o.verts[(k + 1) % n], q))
         };
         on(a, pb) || on(b, pa)
+    }
+
+    /// The ray shadow: the exact ends pa and pb of two hidden intervals lie on one ray from x
+    /// (so everything strictly beside the ray is hidden there), and a bend candidate of this
+    /// expansion (`shadow`: the candidates so far, the activation threshold, squared) lies on
+    /// that ray strictly nearer than any point the walk has still to read. Every later point on
+    /// the ray is then strictly farther than that candidate, so `flush_rays` would drop it (and
+    /// a point target there is reached through it the same way): the gap may be closed.
+    /// Dense grids with touching squares: it stops the walk along every grid line.
+    fn ray_shadowed(&self, x: P2, pa: P2, pb: P2, shadow: Option<(&[RayCand], f64)>) -> bool {
+        let Some((rays, thr)) = shadow else { return false };
+        if pa == x || pb == x || !(pa == pb || same_ray(x, pa, pb)) {
+            return false;
+        }
+        let lim = thr * (1.0 - 1e-9);
+        rays.iter().any(|c| {
+            let q = self.node(c.w as usize).p;
+            q.dist_2(x) < lim && same_ray(x, q, pa)
+        })
     }
 }
 
@@ -991,34 +1136,61 @@ fn hides_dir(hid: &Hidden, x: P2, w: P2, a0: f64) -> bool {
     hid.covers(r, r)
 }
 
+/// The angle coordinates of one expansion's hidden set: `org` is their zero (radians); the cone
+/// is [cs, ce] in them. A cone under a full turn is put in the middle of [0, 2π] (its edges
+/// away from the coordinates' seam, so that hidden intervals on both sides of a direction at
+/// the cone's edge meet and can be sealed, `ray_shadowed`); the full cone starts at 0.
+#[derive(Clone, Copy)]
+struct Frame {
+    org: f64,
+    cs: f64,
+    ce: f64,
+    full: bool,
+}
+
+impl Frame {
+    fn new(a0: f64, width: f64) -> Frame {
+        if width + 2.0 * MARGIN >= 2.0 * PI {
+            Frame { org: a0, cs: 0.0, ce: 2.0 * PI, full: true }
+        } else {
+            let off = 0.5 * (2.0 * PI - width);
+            Frame { org: a0 - off, cs: off, ce: off + width, full: false }
+        }
+    }
+}
+
 /// May the box [bmin, bmax] (x outside it) be skipped: is the part of its angular extent
-/// seen from x that lies in the cone [a0, a0 + width] (widened by the margin) hidden, or
-/// empty? Conservative: the extent is widened by the margin too.
-fn box_pruned(x: P2, bmin: P2, bmax: P2, a0: f64, width: f64, hid: &Hidden) -> bool {
-    let full = width + 2.0 * MARGIN >= 2.0 * PI;
-    if full && hid.is_empty() {
+/// seen from x that lies in the cone (widened by the margin) hidden, or empty? Conservative:
+/// the extent is widened by the margin too.
+fn box_pruned(x: P2, bmin: P2, bmax: P2, fr: &Frame, hid: &Hidden) -> bool {
+    if fr.full && hid.is_empty() {
         return false;
     }
     // The box's directions: from its clockwise-most corner, counter-clockwise.
     let Some((t1, len)) = box_arc(x, bmin, bmax) else {
         return false; // x in the closed box
     };
-    let mut s = wrap2pi(t1 - a0) - MARGIN;
-    if s < 0.0 {
-        s += 2.0 * PI;
-    }
-    let e = s + len + 2.0 * MARGIN;
     let tau = 2.0 * PI;
-    let cend = if full { tau } else { width + MARGIN };
-    // [s, min(e, tau)] inside the cone [0, cend] and its start margin [tau - M, tau].
+    let s = wrap2pi(t1 - fr.org) - MARGIN;
+    let e = s + len + 2.0 * MARGIN;
+    if !fr.full {
+        // The cone [cs - M, ce + M] lies inside (0, 2π): the extent's part there, and the part
+        // past 2π brought back.
+        for shift in [0.0, -tau] {
+            let (a, b) = ((s + shift).max(fr.cs - MARGIN), (e + shift).min(fr.ce + MARGIN));
+            if a <= b && !hid.covers(a, b) {
+                return false;
+            }
+        }
+        return true;
+    }
+    let s = if s < 0.0 { s + tau } else { s };
+    let e = s + len + 2.0 * MARGIN;
     let e1 = e.min(tau);
-    if s <= cend && !hid.covers(s, e1.min(cend)) {
+    if !hid.covers(s, e1) {
         return false;
     }
-    if !full && e1 >= tau - MARGIN && !hid.covers(s.max(tau - MARGIN), e1) {
-        return false;
-    }
-    if e > tau && !hid.covers(0.0, (e - tau).min(cend)) {
+    if e > tau && !hid.covers(0.0, e - tau) {
         return false;
     }
     true
