@@ -160,8 +160,13 @@ pub(crate) struct Prepared {
     /// Items: bend numbers (into `Domain::bends`).
     btree: Bvh,
     otree: Bvh,
-    /// Bounding box of each obstacle (min, max).
+    /// Bounding box of each occluder id (min, max): the obstacles (ids 0..obs.len()), then the
+    /// edges of the non-convex polygons (`edge_occ`).
     ob_box: Vec<(P2, P2)>,
+    /// Occluder ids from obs.len() on: (obstacle, edge) of a non-convex polygon. Each edge hides
+    /// the directions strictly between its ends beyond its farther end (a leg there crosses the
+    /// edge's relative interior); a convex obstacle is one occluder.
+    edge_occ: Vec<(u32, u32)>,
     /// Per bend, its geometry packed.
     geo: Vec<BendGeo>,
 }
@@ -170,7 +175,7 @@ impl Prepared {
     pub fn build(dom: &Domain) -> Prepared {
         let bboxes: Vec<(P2, P2)> = dom.bends.iter().map(|n| (n.p, n.p)).collect();
         let btree = Bvh::build(bboxes, (0..dom.bends.len() as u32).collect(), 8);
-        let ob_box: Vec<(P2, P2)> = dom
+        let mut ob_box: Vec<(P2, P2)> = dom
             .obs
             .iter()
             .map(|ob| {
@@ -178,15 +183,31 @@ impl Prepared {
                 (bb.min, bb.max)
             })
             .collect();
-        let occluding: Vec<u32> = (0..dom.obs.len() as u32)
+        let mut occluding: Vec<u32> = (0..dom.obs.len() as u32)
             .filter(|&k| {
                 let ob = &dom.obs[k as usize];
                 ob.kind != SolidKind::Outside && ob.convex
             })
             .collect();
+        let mut edge_occ = vec![];
+        for (i, ob) in dom.obs.iter().enumerate() {
+            if ob.kind == SolidKind::Polygon && !ob.convex {
+                for k in 0..ob.n_edges() {
+                    let (a, b) = ob.edge(k);
+                    occluding.push(ob_box.len() as u32);
+                    ob_box.push((p2(a.x.min(b.x), a.y.min(b.y)), p2(a.x.max(b.x), a.y.max(b.y))));
+                    edge_occ.push((i as u32, k as u32));
+                }
+            }
+        }
         let otree = Bvh::build(occluding.iter().map(|&k| ob_box[k as usize]).collect(), occluding, 4);
         let geo = dom.bends.iter().map(|n| BendGeo { p: n.p, b1: n.b1, b2: n.b2, cross: !n.cross.is_empty() }).collect();
-        Prepared { btree, otree, ob_box, geo }
+        Prepared { btree, otree, ob_box, geo, edge_occ }
+    }
+
+    /// Number of occluder ids (obstacles and polygon edges).
+    fn n_occ(&self) -> usize {
+        self.ob_box.len()
     }
 }
 
@@ -454,7 +475,7 @@ impl<'a> Search<'a> {
         let start = self.qnodes[0].p;
         st.g[0] = 0.0;
         st.heap.push(HeapItem { f: weight * self.goal.h(start), g: 0.0, idx: 0 });
-        let mut sc = Scan { ob_stamp: vec![0u32; self.dom.obs.len()], ..Scan::default() };
+        let mut sc = self.scan();
         let mut expanded = 0usize;
         while let Some(HeapItem { f, idx, .. }) = st.heap.pop() {
             let v = idx as usize;
@@ -659,7 +680,7 @@ impl<'a> Search<'a> {
 
     /// A fresh scan scratch for this search's domain.
     pub fn scan(&self) -> Scan {
-        Scan { ob_stamp: vec![0u32; self.dom.obs.len()], ..Scan::default() }
+        Scan { ob_stamp: vec![0u32; self.pre.n_occ()], ..Scan::default() }
     }
 
     /// One expansion of node v: the best-first walk of the trees by box distance from v (bends
@@ -682,6 +703,12 @@ impl<'a> Search<'a> {
         pending.clear();
         trav.clear();
         *stamp_id += 1;
+        // v's own blocked sector: a direction strictly inside it enters the obstacle at v
+        // (exact; a sealed bend's arc is a union that may hold free gaps, so not there).
+        if vn.bend && vn.b1 != vn.b2 && !self.dom.sealed {
+            let (lo, hi) = dir_arc(vp, vn.b1, vn.b2);
+            self.hide(vp, fr.org, hid, lo + MARGIN, hi - MARGIN, Some((OWN_SECTOR, vn.b1)), Some((OWN_SECTOR, vn.b2)), None);
+        }
         let ncones = match mode {
             Mode::Cones(k) => k.max(1),
             Mode::Exact => 0,
@@ -938,6 +965,19 @@ impl<'a> Search<'a> {
     /// its facing edges.
     /// None when x is on or in its bounding box, or the interval is degenerate.
     fn occluder(&self, x: P2, i: usize) -> Option<Occ> {
+        if let Some((a, b)) = self.occ_edge(i) {
+            let (lo_pt, hi_pt) = match orient(x, a, b) {
+                Orientation::Ccw => (a, b),
+                Orientation::Cw => (b, a),
+                Orientation::Collinear => return None,
+            };
+            let (lo, hi) = dir_arc(x, lo_pt, hi_pt);
+            if hi - lo <= 4.0 * MARGIN || hi - lo >= PI {
+                return None;
+            }
+            let far = a.dist(x).max(b.dist(x));
+            return Some(Occ { far, lo: lo + MARGIN, hi: hi - MARGIN, ob: i as u32, lo_pt, hi_pt });
+        }
         let ob = &self.dom.obs[i];
         let bb = crate::geom::Aabb::of_points(&ob.verts);
         if bb.contains(x) {
@@ -1008,10 +1048,29 @@ impl<'a> Search<'a> {
     /// [`OPTIMUM_CHAIN_MAX`] edges.
     fn chain<'c>(&self, x: P2, i: usize, out: &'c mut Vec<P2>) -> &'c [P2] {
         out.clear();
+        if let Some((a, b)) = self.occ_edge(i) {
+            match orient(x, a, b) {
+                Orientation::Cw => out.extend([a, b]),
+                Orientation::Ccw => out.extend([b, a]),
+                Orientation::Collinear => {}
+            }
+            return out;
+        }
         if !self.dom.obs[i].facing_chain(x, out, OPTIMUM_CHAIN_MAX) {
             out.clear();
         }
         out
+    }
+
+    /// The edge of occluder id i when it is a polygon edge (ids past the obstacles).
+    #[inline]
+    fn occ_edge(&self, i: usize) -> Option<(P2, P2)> {
+        let n = self.dom.obs.len();
+        if i < n || i - n >= self.pre.edge_occ.len() {
+            return None;
+        }
+        let (o, k) = self.pre.edge_occ[i - n];
+        Some(self.dom.obs[o as usize].edge(k as usize))
     }
 
     /// Move a pending piece into the hidden set (or back to the queue when, computed, it
@@ -1074,18 +1133,71 @@ impl<'a> Search<'a> {
     /// Sealed scenes: do obstacles a and b touch at a point of the ray from x through pa and
     /// pb (their extreme vertices on a common ray)? Then the ray cannot pass between them.
     fn seals(&self, x: P2, a: u32, pa: P2, b: u32, pb: P2) -> bool {
+        if pa == pb && self.vertex_seals(x, a, b, pa) {
+            return true;
+        }
         if !self.dom.sealed || orient(x, pa, pb) != Orientation::Collinear {
             return false;
         }
         if pa == pb {
             return true;
         }
-        let on = |ob: u32, q: P2| {
-            let o = &self.dom.obs[ob as usize];
+        let on = |id: u32, q: P2| {
+            if let Some((c, d)) = self.occ_edge(id as usize) {
+                return crate::geom::on_segment(c, d, q);
+            }
+            let Some(o) = self.dom.obs.get(id as usize) else { return false };
             let n = o.verts.len();
             (0..n).any(|k| crate::geom::on_segment(o.verts[k], o.verts[(k + 1) % n], q))
         };
         on(a, pb) || on(b, pa)
+    }
+
+    /// Two hidden intervals meeting at the direction of a polygon vertex p: edge occluders a
+    /// and b of one polygon (a simple polygon's two edges at p), or one of them x's own sector
+    /// ([`OWN_SECTOR`], when x is p's neighbour on that polygon). No leg from x passes p along
+    /// the line x→p when one of the line's two rays from p points strictly into the polygon:
+    /// when p's neighbours lie strictly on opposite sides of the line, or when one lies on the
+    /// line towards x (an edge run along) and p is reflex. Then the hair-width gap between the
+    /// two intervals is hidden too. Exact (orientation signs).
+    fn vertex_seals(&self, x: P2, a: u32, b: u32, p: P2) -> bool {
+        if a == b || p == x {
+            return false;
+        }
+        let n = self.dom.obs.len();
+        let edge_of = |id: u32| -> Option<(u32, u32)> {
+            let i = (id as usize).checked_sub(n)?;
+            self.pre.edge_occ.get(i).copied()
+        };
+        let (ea, eb) = (edge_of(a), edge_of(b));
+        let (ob, k) = match (ea, eb) {
+            (Some(e1), Some(e2)) if e1.0 == e2.0 => e1,
+            (Some(e), None) if b == OWN_SECTOR => e,
+            (None, Some(e)) if a == OWN_SECTOR => e,
+            _ => return false,
+        };
+        let poly = &self.dom.obs[ob as usize].verts;
+        let m = poly.len();
+        let k = k as usize;
+        // p's index on the polygon: an end of edge k.
+        let ip = if poly[k] == p {
+            k
+        } else if poly[(k + 1) % m] == p {
+            (k + 1) % m
+        } else {
+            return false;
+        };
+        let (prev, next) = (poly[(ip + m - 1) % m], poly[(ip + 1) % m]);
+        if (a == OWN_SECTOR || b == OWN_SECTOR) && prev != x && next != x {
+            return false;
+        }
+        let (o1, o2) = (orient_i(x, p, prev), orient_i(x, p, next));
+        if o1 * o2 < 0 {
+            return true;
+        }
+        let reflex = orient_i(prev, p, next) < 0;
+        let behind = |q: P2| same_ray(p, q, x);
+        reflex && ((o1 == 0 && o2 != 0 && behind(prev)) || (o2 == 0 && o1 != 0 && behind(next)))
     }
 
     /// The ray shadow: the exact ends pa and pb of two hidden intervals lie on one ray from x
@@ -1119,8 +1231,12 @@ pub(crate) struct Occ {
     hi_pt: P2,
 }
 
-/// An exact end of a hidden interval: the obstacle and its extreme vertex (for the seal rule).
+/// An exact end of a hidden interval: the occluder id and its extreme vertex (for the seal
+/// rules), or [`OWN_SECTOR`] and an end of the expanded bend's own sector.
 type End = Option<(u32, P2)>;
+
+/// The `End` id of the expanded bend's own blocked sector.
+const OWN_SECTOR: u32 = u32::MAX;
 
 /// Hidden directions in cone coordinates (radians from the cone's start direction); an
 /// interval may reach past [0, 2 pi].
