@@ -426,3 +426,108 @@ fn agrees_with_brute_force_on_random_polygon_scenes() {
     }
     assert!(detours >= 20, "too few scenes where the polygons matter: {detours}");
 }
+
+/// Dense grids (issue 19): k×k unit squares with unit gaps (corridors) or edge to edge (every
+/// inner vertex shared by four squares, the grid lines zero-width passages under squeeze), the
+/// corners collinear along every line, so the search's nearest-on-a-ray rule and its ray
+/// shadows decide nearly every expansion. Start and target at random lattice points (and
+/// half-integer points) not inside a square; both searches against the brute force.
+#[test]
+fn dense_square_grids_agree_with_brute_force() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(19);
+    let (mut checked, mut detours) = (0, 0);
+    let mut failures = vec![];
+    for k in 2..=5i64 {
+        for gap in [0i64, 1] {
+            let p = 1 + gap;
+            let w = k * p - gap;
+            let squares: Vec<Sh> = (0..k)
+                .flat_map(|i| (0..k).map(move |j| Sh::Poly(vec![(i * p, j * p), (i * p + 1, j * p), (i * p + 1, j * p + 1), (i * p, j * p + 1)])))
+                .collect();
+            // Doubled coordinates: half-integer points are integers there.
+            let dbl = doubled(&squares);
+            let inside = |c: (I, I)| {
+                (0..k).any(|i| (0..k).any(|j| c.0 > 2 * (i * p) as I && c.0 < 2 * (i * p + 1) as I && c.1 > 2 * (j * p) as I && c.1 < 2 * (j * p + 1) as I))
+            };
+            let mut n_ok = 0;
+            while n_ok < 6 {
+                let pick = |rng: &mut rand_chacha::ChaCha8Rng| (rng.gen_range(-2..=2 * w + 2) as I, rng.gen_range(-2..=2 * w + 2) as I);
+                let (s2, t2) = (pick(&mut rng), pick(&mut rng));
+                if inside(s2) || inside(t2) {
+                    continue;
+                }
+                n_ok += 1;
+                let half = |c: (I, I)| (c.0 as f64 / 2.0, c.1 as f64 / 2.0);
+                let obs: Vec<Value> = squares
+                    .iter()
+                    .map(|sh| match sh {
+                        Sh::Poly(v) => json!({"kind": "rect", "min": [v[0].0 as f64, v[0].1 as f64], "max": [v[2].0 as f64, v[2].1 as f64]}),
+                        Sh::Seg(..) => unreachable!(),
+                    })
+                    .collect();
+                let (s, t) = (half(s2), half(t2));
+                let v = json!({"format": "mapless/scene@1", "name": format!("grid k={k} gap={gap} {s:?}->{t:?}"),
+                    "start": [s.0, s.1], "target": {"kind": "point", "at": [t.0, t.1]}, "obstacles": obs});
+                let scene = Scene::from_value(&v).unwrap();
+                let want = brute(&dbl, s2, t2).map(|d| d / 2.0).expect("squeeze grids are connected");
+                let got = optimum(&scene).unwrap();
+                checked += 1;
+                detours += (want > s2_dist(s2, t2) / 2.0 + 1e-9) as usize;
+                if got.kind != OptimumKind::Exact || (got.length - want).abs() > 1e-9 * want.max(1.0) {
+                    failures.push(format!("{}: brute {want}, got {:?} {} {:?}", scene.name, got.kind, got.length, got.path));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
+    assert!(detours >= 20, "too few queries where the grid matters: {detours} of {checked}");
+}
+
+fn s2_dist(a: (I, I), b: (I, I)) -> f64 {
+    (((a.0 - b.0) as f64).powi(2) + ((a.1 - b.1) as f64).powi(2)).sqrt()
+}
+
+/// Star polygons (issue 19: non-convex polygons hide through their edges, and two edges at a
+/// vertex seal the gap between them): integer stars with tips at radius 40 and inner vertices at
+/// radius 4..12, queries from random outside points, against the brute force.
+#[test]
+fn star_polygons_agree_with_brute_force() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1919);
+    let (mut checked, mut detours) = (0, 0);
+    let mut failures = vec![];
+    while checked < 60 {
+        let m = rng.gen_range(3..=12usize);
+        let inner = rng.gen_range(4.0..12.0);
+        let v: Vec<(I, I)> = (0..2 * m)
+            .map(|i| {
+                let a = std::f64::consts::PI * i as f64 / m as f64 + 0.1;
+                let r = if i % 2 == 0 { 40.0 } else { inner };
+                ((r * a.cos()).round() as I, (r * a.sin()).round() as I)
+            })
+            .collect();
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| (rng.gen_range(-50..=50) as I, rng.gen_range(-50..=50) as I);
+        let (s, t) = (pick(&mut rng), pick(&mut rng));
+        let shapes = vec![Sh::Poly(v)];
+        let v2: Vec<(I, I)> = match &shapes[0] {
+            Sh::Poly(v) => v.iter().map(|c| (2 * c.0, 2 * c.1)).collect(),
+            Sh::Seg(..) => unreachable!(),
+        };
+        if strictly_inside(&v2, (2 * s.0, 2 * s.1)) || strictly_inside(&v2, (2 * t.0, 2 * t.1)) {
+            continue;
+        }
+        let Some(scene) = to_scene(&shapes, s, t, None, 0.0) else { continue };
+        if scene.validate().is_err() {
+            continue;
+        }
+        let Ok(got) = optimum(&scene) else { continue }; // a point on the boundary may be refused
+        let want = brute(&doubled(&shapes), (2 * s.0, 2 * s.1), (2 * t.0, 2 * t.1)).map(|d| d / 2.0);
+        let Some(want) = want else { continue };
+        checked += 1;
+        detours += (want > s2_dist(s, t) + 1e-9) as usize;
+        if got.kind != OptimumKind::Exact || (got.length - want).abs() > 1e-9 * want.max(1.0) {
+            failures.push(format!("star m={m} {s:?}->{t:?}: brute {want}, got {:?} {} {:?}", got.kind, got.length, got.path));
+        }
+    }
+    assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
+    assert!(detours >= 20, "too few queries where the star matters: {detours} of {checked}");
+}

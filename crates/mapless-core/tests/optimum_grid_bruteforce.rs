@@ -285,3 +285,52 @@ fn one_index_many_queries_on_sealed_grids() {
     assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
     assert!(checked >= 1000 && unreachable >= 50, "{checked} {unreachable}");
 }
+
+/// Dense grids, sealed (issue 19): k×k blocked unit cells with unit gaps (corridors, each
+/// square its own obstacle), and k×k cells edge to edge given as k² separate touching squares
+/// (one solid under sealed: every inner vertex shared by four of them), inside a free margin;
+/// random queries between free lattice points, both searches against the lattice brute force.
+#[test]
+fn dense_square_grids_sealed_agree_with_lattice_brute_force() {
+    use mapless_core::geom::p2;
+    use mapless_core::scene::{Obstacle, Shape};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1919);
+    let mut failures = vec![];
+    let (mut checked, mut detours) = (0, 0);
+    for k in 2..=5i64 {
+        for gap in [0i64, 1] {
+            let p = 1 + gap;
+            let side = k * p - gap + 2; // one free cell of margin on each side
+            let cells: Vec<(i64, i64)> = (0..k).flat_map(|i| (0..k).map(move |j| (1 + i * p, 1 + j * p))).collect();
+            let mut b = vec![false; (side * side) as usize];
+            for &(x, y) in &cells {
+                b[(y * side + x) as usize] = true;
+            }
+            let g = G { w: side, h: side, b: b.clone() };
+            let free: Vec<(i64, i64)> = (0..side).flat_map(|y| (0..side).map(move |x| (x, y))).filter(|&(x, y)| !g.blocked(x, y)).collect();
+            for _ in 0..8 {
+                let s = free[rng.gen_range(0..free.len())];
+                let t = free[rng.gen_range(0..free.len())];
+                let grid = Grid { width: side as usize, height: side as usize, blocked: b.clone() };
+                let q = Query { bucket: 0, map: "grid".into(), width: side as usize, height: side as usize, sx: s.0 as usize, sy: s.1 as usize, gx: t.0 as usize, gy: t.1 as usize, optimal: 0.0 };
+                let mut scene = grid_to_scene(&grid, &q);
+                // One obstacle per square (the import merges touching cells into one rectangle).
+                scene.obstacles = cells
+                    .iter()
+                    .map(|&(x, y)| Obstacle::new(Shape::Rect { min: p2(x as f64, y as f64), max: p2(x as f64 + 1.0, y as f64 + 1.0) }))
+                    .collect();
+                scene.name = format!("grid k={k} gap={gap} {s:?}->{t:?}");
+                scene.validate().unwrap();
+                let got = optimum(&scene).unwrap();
+                let want = brute(&g, s, t).expect("the margin connects every free cell");
+                checked += 1;
+                detours += (want > (((s.0 - t.0).pow(2) + (s.1 - t.1).pow(2)) as f64).sqrt() + 1e-9) as usize;
+                if got.kind != OptimumKind::Exact || (got.length - want).abs() > 1e-9 * want.max(1.0) {
+                    failures.push(format!("{}: brute {want}, got {:?} {} {:?}", scene.name, got.kind, got.length, got.path));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
+    assert!(detours >= 20, "too few queries where the grid matters: {detours} of {checked}");
+}

@@ -98,19 +98,22 @@ impl Domain {
         let mut out = Vec::new();
         let mut sec = Vec::new();
         if !self.sealed {
+            // `cross` lists segment obstacles only: without any, skip the per-vertex R-tree query.
+            let any_seg = self.obs[..n_real].iter().any(|o| o.kind == SolidKind::Segment);
+            let cross_at = |x: P2| if any_seg { self.cross_at(x) } else { vec![] };
             for ob in &self.obs[..n_real] {
                 let n = ob.verts.len();
                 match ob.kind {
                     SolidKind::Segment => {
                         for (p, q) in [(ob.verts[0], ob.verts[1]), (ob.verts[1], ob.verts[0])] {
-                            out.push(Node { p, b1: q, b2: q, bend: true, cross: self.cross_at(p) });
+                            out.push(Node { p, b1: q, b2: q, bend: true, cross: cross_at(p) });
                         }
                     }
                     _ => {
                         for k in 0..n {
                             let (prev, v, next) = (ob.verts[(k + n - 1) % n], ob.verts[k], ob.verts[(k + 1) % n]);
                             if orient(prev, v, next) == Orientation::Ccw {
-                                out.push(Node { p: v, b1: next, b2: prev, bend: true, cross: self.cross_at(v) });
+                                out.push(Node { p: v, b1: next, b2: prev, bend: true, cross: cross_at(v) });
                             }
                         }
                     }
