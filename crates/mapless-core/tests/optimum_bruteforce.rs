@@ -442,7 +442,8 @@ fn dense_square_grids_agree_with_brute_force() {
             let p = 1 + gap;
             let w = k * p - gap;
             let squares: Vec<Sh> = (0..k)
-                .flat_map(|i| (0..k).map(move |j| Sh::Poly(vec![(i * p, j * p), (i * p + 1, j * p), (i * p + 1, j * p + 1), (i * p, j * p + 1)])))
+                .flat_map(|i| (0..k).map(move |j| (i as I, j as I, p as I)))
+                .map(|(i, j, p)| Sh::Poly(vec![(i * p, j * p), (i * p + 1, j * p), (i * p + 1, j * p + 1), (i * p, j * p + 1)]))
                 .collect();
             // Doubled coordinates: half-integer points are integers there.
             let dbl = doubled(&squares);
@@ -530,4 +531,63 @@ fn star_polygons_agree_with_brute_force() {
     }
     assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
     assert!(detours >= 20, "too few queries where the star matters: {detours} of {checked}");
+}
+
+/// Straight through a zero-width grid line from outside the grid (gap 0, squeeze): the first
+/// lattice point on the line wraps no square for that arrival (the ray leaves along the
+/// squares' edges there), so it cannot stand for the farther ones; the search must still see
+/// the target along the line (a ray shadow needs a candidate nearer than the walk's front).
+#[test]
+fn straight_along_a_grid_line_from_outside() {
+    for k in [2i64, 3, 5, 8] {
+        for j in 1..k {
+            let obs: Vec<Value> = (0..k)
+                .flat_map(|i| (0..k).map(move |jj| json!({"kind": "rect", "min": [i as f64, jj as f64], "max": [i as f64 + 1.0, jj as f64 + 1.0]})))
+                .collect();
+            let (a, b, c) = (-1.0, j as f64, k as f64 + 1.0);
+            // Along x, along y, and both backwards (the rays at every angle of the hidden set's frame).
+            for (s, t) in [([a, b], [c, b]), ([b, a], [b, c]), ([c, b], [a, b]), ([b, c], [b, a])] {
+                let v = json!({"format": "mapless/scene@1", "name": format!("line k={k} {s:?}->{t:?}"), "start": s,
+                    "target": {"kind": "point", "at": t}, "obstacles": obs.clone()});
+                let scene = Scene::from_value(&v).unwrap();
+                let got = optimum(&scene).unwrap();
+                assert_eq!(got.kind, OptimumKind::Exact);
+                assert!((got.length - (k + 2) as f64).abs() <= 1e-9, "{}: {} {:?}", scene.name, got.length, got.path);
+            }
+        }
+    }
+}
+
+/// The same line entered from a bend outside the grid (a post whose corner lies on the line's
+/// extension): from that corner the first lattice point on the line wraps nothing, the first
+/// candidate is one farther, beyond where the squares' hidden intervals meet; the ray may be
+/// shadowed only once a candidate nearer than the walk's front is known. Against the brute force.
+#[test]
+fn along_a_grid_line_from_a_post_outside() {
+    for k in [3i64, 5, 8] {
+        for j in 1..k {
+            let mut shapes: Vec<Sh> = (0..k)
+                .flat_map(|i| (0..k).map(move |jj| (i as I, jj as I)))
+                .map(|(i, jj)| Sh::Poly(vec![(i, jj), (i + 1, jj), (i + 1, jj + 1), (i, jj + 1)]))
+                .collect();
+            let j = j as I;
+            shapes.push(Sh::Poly(vec![(-3, j - 1), (-2, j - 1), (-2, j), (-3, j)]));
+            // Doubled: the start at (-4, j - 1/2).
+            let (s2, t2) = ((-8, 2 * j - 1), (2 * (k as I + 1), 2 * j));
+            let want = brute(&doubled(&shapes), s2, t2).map(|d| d / 2.0).unwrap();
+            let obs: Vec<Value> = shapes
+                .iter()
+                .map(|sh| match sh {
+                    Sh::Poly(v) => json!({"kind": "rect", "min": [v[0].0 as f64, v[0].1 as f64], "max": [v[2].0 as f64, v[2].1 as f64]}),
+                    Sh::Seg(..) => unreachable!(),
+                })
+                .collect();
+            let v = json!({"format": "mapless/scene@1", "name": format!("post k={k} j={j}"), "start": [-4.0, j as f64 - 0.5],
+                "target": {"kind": "point", "at": [k as f64 + 1.0, j as f64]}, "obstacles": obs});
+            let scene = Scene::from_value(&v).unwrap();
+            let got = optimum(&scene).unwrap();
+            assert!((want - (1.25f64.sqrt() + k as f64 + 4.0)).abs() <= 1e-9, "{}: brute {want}", scene.name);
+            assert!(got.kind == OptimumKind::Exact && (got.length - want).abs() <= 1e-9 * want, "{}: brute {want}, got {} {:?}", scene.name, got.length, got.path);
+        }
+    }
 }

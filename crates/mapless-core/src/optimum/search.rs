@@ -1311,3 +1311,41 @@ fn box_pruned(x: P2, bmin: P2, bmax: P2, fr: &Frame, hid: &Hidden) -> bool {
     }
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The ray shadow's condition, directly (end-to-end it is hard to reach: a start and target
+    /// on one line share a tree box that is never pruned): from a bend outside a gap-0 grid on a
+    /// grid line's extension, the first lattice point on the line wraps nothing; the squares'
+    /// intervals meet at the line from distance √5 on, the first candidate is at distance 3.
+    #[test]
+    fn a_ray_is_shadowed_only_beyond_a_nearer_candidate() {
+        let mut obs = vec![];
+        for i in 0..3 {
+            for j in 0..3 {
+                obs.push(serde_json::json!({"kind": "rect", "min": [i as f64, j as f64], "max": [i as f64 + 1.0, j as f64 + 1.0]}));
+            }
+        }
+        let v = serde_json::json!({"format": "mapless/scene@1", "start": [-2.0, 1.0], "target": {"kind": "point", "at": [4.0, 1.0]}, "obstacles": obs});
+        let sc = crate::Scene::from_value(&v).unwrap();
+        let dom = Domain::build(&sc);
+        let pre = Prepared::build(&dom);
+        let x = p2(-2.0, 1.0);
+        let search = Search::new(&dom, &pre, x, Goal::Point(p2(4.0, 1.0)));
+        let wraps_at = |q: P2| (0..dom.bends.len() as u32).filter(|&b| dom.bends[b as usize].p == q && wrap_side(&dom.bends[b as usize], x).is_some()).collect::<Vec<_>>();
+        assert!(wraps_at(p2(0.0, 1.0)).is_empty(), "the first lattice point wraps nothing");
+        let first = wraps_at(p2(1.0, 1.0));
+        assert!(!first.is_empty());
+        let cand = [RayCand { ang: 0.0, w: search.bend_node(first[0]) as u32 }];
+        let (pa, pb) = (p2(0.0, 1.0), p2(0.0, 1.0));
+        // At the squares' activation (distance² 5) the candidate (distance² 9) is not nearer.
+        assert!(!search.ray_shadowed(x, pa, pb, Some((&cand, 5.0))));
+        assert!(!search.ray_shadowed(x, pa, pb, Some((&[], 100.0))));
+        assert!(!search.ray_shadowed(x, pa, pb, None));
+        assert!(search.ray_shadowed(x, pa, pb, Some((&cand, 9.5))));
+        // Two ends on different rays never.
+        assert!(!search.ray_shadowed(x, p2(0.0, 1.0), p2(0.0, 2.0), Some((&cand, 100.0))));
+    }
+}
