@@ -459,13 +459,7 @@ fn dense_square_grids_agree_with_brute_force() {
                 }
                 n_ok += 1;
                 let half = |c: (I, I)| (c.0 as f64 / 2.0, c.1 as f64 / 2.0);
-                let obs: Vec<Value> = squares
-                    .iter()
-                    .map(|sh| match sh {
-                        Sh::Poly(v) => json!({"kind": "rect", "min": [v[0].0 as f64, v[0].1 as f64], "max": [v[2].0 as f64, v[2].1 as f64]}),
-                        Sh::Seg(..) => unreachable!(),
-                    })
-                    .collect();
+                let obs = rects_json(&squares);
                 let (s, t) = (half(s2), half(t2));
                 let v = json!({"format": "mapless/scene@1", "name": format!("grid k={k} gap={gap} {s:?}->{t:?}"),
                     "start": [s.0, s.1], "target": {"kind": "point", "at": [t.0, t.1]}, "obstacles": obs});
@@ -482,6 +476,17 @@ fn dense_square_grids_agree_with_brute_force() {
     }
     assert!(failures.is_empty(), "{} of {checked} disagree:\n{}", failures.len(), failures.join("\n"));
     assert!(detours >= 20, "too few queries where the grid matters: {detours} of {checked}");
+}
+
+/// Axis-parallel squares (counter-clockwise from the lower-left corner) as scene rects.
+fn rects_json(shapes: &[Sh]) -> Vec<Value> {
+    shapes
+        .iter()
+        .map(|sh| match sh {
+            Sh::Poly(v) => json!({"kind": "rect", "min": [v[0].0 as f64, v[0].1 as f64], "max": [v[2].0 as f64, v[2].1 as f64]}),
+            Sh::Seg(..) => unreachable!(),
+        })
+        .collect()
 }
 
 fn s2_dist(a: (I, I), b: (I, I)) -> f64 {
@@ -575,13 +580,7 @@ fn along_a_grid_line_from_a_post_outside() {
             // Doubled: the start at (-4, j - 1/2).
             let (s2, t2) = ((-8, 2 * j - 1), (2 * (k as I + 1), 2 * j));
             let want = brute(&doubled(&shapes), s2, t2).map(|d| d / 2.0).unwrap();
-            let obs: Vec<Value> = shapes
-                .iter()
-                .map(|sh| match sh {
-                    Sh::Poly(v) => json!({"kind": "rect", "min": [v[0].0 as f64, v[0].1 as f64], "max": [v[2].0 as f64, v[2].1 as f64]}),
-                    Sh::Seg(..) => unreachable!(),
-                })
-                .collect();
+            let obs = rects_json(&shapes);
             let v = json!({"format": "mapless/scene@1", "name": format!("post k={k} j={j}"), "start": [-4.0, j as f64 - 0.5],
                 "target": {"kind": "point", "at": [k as f64 + 1.0, j as f64]}, "obstacles": obs});
             let scene = Scene::from_value(&v).unwrap();

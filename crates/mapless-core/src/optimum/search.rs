@@ -884,6 +884,13 @@ impl<'a> Search<'a> {
         if !computed && hides_dir(hid, vp, wp, a0) {
             return;
         }
+        self.relax_if_valid(st, v, w, gw, weight, vp, wp, scratch);
+    }
+
+    /// The last step of a relaxation: the leg test, then g, parent and the open list.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn relax_if_valid(&self, st: &mut AStar, v: usize, w: usize, gw: f64, weight: f64, vp: P2, wp: P2, scratch: &mut LegScratch) {
         self.stats.1.set(self.stats.1.get() + 1);
         if !self.dom.leg_ok(vp, wp, scratch) {
             return;
@@ -945,13 +952,7 @@ impl<'a> Search<'a> {
                         if gw >= st.g[w] || !turn_ok(up, cross, wp) {
                             continue;
                         }
-                        self.stats.1.set(self.stats.1.get() + 1);
-                        if !self.dom.leg_ok(vp, wp, scratch) {
-                            continue;
-                        }
-                        st.g[w] = gw;
-                        st.parent[w] = v as u32;
-                        st.heap.push(HeapItem { f: gw + *weight * self.goal.h(wp), g: gw, idx: w as u32 });
+                        self.relax_if_valid(st, v, w, gw, *weight, vp, wp, scratch);
                     }
                     Sink::Into(_) => {}
                 }
