@@ -8,6 +8,7 @@
 //! - [`local`]: the boundary at a point (rays, wedges, sectors), the exact angular predicates,
 //!   the sealed rule's arcs.
 //! - [`occlusion`]: facing chains, radius pieces, the one hidden-interval set.
+//! - `edge_grid`: the index of a large polygon's edges (a prefilter of the exact tests).
 //! - `bvh`: the bounding-volume tree and the one best-first walk with a prune predicate.
 //!
 //! The independent oracles (the test validator in `tests/common`, the i128 and lattice brute
@@ -34,6 +35,7 @@ macro_rules! heap_order {
 pub(crate) use heap_order;
 
 pub(crate) mod bvh;
+pub(crate) mod edge_grid;
 pub mod local;
 pub(crate) mod occlusion;
 mod outside;

@@ -13,23 +13,23 @@ pub(crate) struct Outside<'a>(pub(crate) &'a [P2], pub(crate) &'a Aabb);
 impl MotionQuery for Outside<'_> {
     #[inline]
     fn first_entry(&self, p: P2, q: P2, seg_side: Option<i32>) -> Option<Entry> {
-        Polygon(self.0).first_entry(p, q, seg_side)
+        Polygon(self.0, None).first_entry(p, q, seg_side)
     }
     #[inline]
     fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
-        Polygon(self.0).stays_out_with(f, x, |c| self.contains_strictly(c))
+        Polygon(self.0, None).stays_out_with(f, x, |c| self.contains_strictly(c))
     }
 }
 
 impl LocalQuery for Outside<'_> {
     fn rays_at(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
-        Polygon(self.0).rays_at(si, x, hint, rays, wedges)
+        Polygon(self.0, None).rays_at(si, x, hint, rays, wedges)
     }
     fn feature_at(&self, x: P2) -> Feature {
-        Polygon(self.0).feature_at(x)
+        Polygon(self.0, None).feature_at(x)
     }
     fn tangent(&self, f: Feature) -> (P2, bool) {
-        Polygon(self.0).tangent(f)
+        Polygon(self.0, None).tangent(f)
     }
 }
 

@@ -2,13 +2,16 @@
 //! edge. Its boundary rules also serve the outside of the bounds ([`super::outside`]), a
 //! clockwise box.
 
+use super::edge_grid::EdgeGrid;
 use super::local::{edge_local, wedge_contains, EdgeLocal, Ray, Wedge};
 use super::solid::{Entry, Feature, LocalQuery, MotionQuery, OcclusionQuery, PointQuery};
 use crate::geom::{between, crossing_param, dist_point_segment, on_segment, orient, orient_i, p2, project_param, Orientation, P2};
 
-/// A view of a closed boundary with its interior on the left.
+/// A view of a closed boundary with its interior on the left, with the index of its edges
+/// when it is large ([`EdgeGrid`]: a prefilter, the exact tests below decide).
 #[derive(Clone, Copy)]
-pub(crate) struct Polygon<'a>(pub(crate) &'a [P2]);
+pub(crate) struct Polygon<'a>(pub(crate) &'a [P2], pub(crate) Option<&'a EdgeGrid>);
+
 
 impl Polygon<'_> {
     #[inline]
@@ -24,6 +27,38 @@ impl Polygon<'_> {
         self.0[(k + self.0.len() - 1) % self.0.len()]
     }
 
+    /// The entries of motion p→q at edge k (a transversal crossing or a start on it) and at
+    /// vertex k (on the motion, before q), exact decisions; `bx` the motion's box: an edge whose
+    /// box misses it can neither cross the motion nor have its vertex on it (comparisons of
+    /// input coordinates, exact), which spares the orientation tests.
+    #[inline]
+    fn entries_at(&self, k: usize, p: P2, q: P2, bx: (f64, f64, f64, f64)) -> [Option<Entry>; 2] {
+        let v = self.0;
+        let (lx, hx, ly, hy) = bx;
+        let (a, b) = (v[k], if k + 1 < v.len() { v[k + 1] } else { v[0] });
+        if (a.x < lx && b.x < lx) || (a.x > hx && b.x > hx) || (a.y < ly && b.y < ly) || (a.y > hy && b.y > hy) {
+            return [None, None];
+        }
+        let mut out = [None, None];
+        let oa = orient_i(p, q, a);
+        let ob = orient_i(p, q, b);
+        if oa * ob < 0 {
+            let sp = orient_i(a, b, p);
+            let sq = orient_i(a, b, q);
+            if sp < 0 && sq > 0 {
+                let t = crossing_param(p, q, a, b);
+                out[0] = Some(Entry { t, feature: Feature::Edge(k), exact: axis_parallel_contact(p, q, a, b, t) });
+            } else if sp == 0 && sq > 0 {
+                out[0] = Some(Entry { t: 0.0, feature: Feature::Edge(k), exact: Some(p) });
+            }
+        }
+        if oa == 0 && between(p, q, a) && a != q && wedge_contains(self.prev(k), a, b, q) {
+            let t = project_param(p, q, a);
+            out[1] = Some(Entry { t, feature: Feature::Vertex(k), exact: Some(a) });
+        }
+        out
+    }
+
     /// [`MotionQuery::stays_out`] for a boundary with the given containment.
     pub(crate) fn stays_out_with(&self, f: Feature, x: P2, contains: impl Fn(P2) -> bool) -> bool {
         if let Feature::Edge(k) = f {
@@ -35,47 +70,34 @@ impl Polygon<'_> {
 }
 
 impl MotionQuery for Polygon<'_> {
+    /// The first entry: the least parameter t, ties to the lowest edge number, an edge's
+    /// crossing before its start vertex (the order of the scan over every edge). A large
+    /// polygon asks its index for the edges near the motion, band by band from p, and stops
+    /// once the best entry lies before every band not yet walked (space/edge_grid.rs): the
+    /// same entry as the scan of all, by that order.
     #[inline]
     fn first_entry(&self, p: P2, q: P2, _seg_side: Option<i32>) -> Option<Entry> {
-        let mut best: Option<Entry> = None;
-        let mut consider = |b: Entry| {
-            if best.map_or(true, |c| b.t < c.t) {
-                best = Some(b);
-            }
-        };
-        let v = self.0;
-        let n = v.len();
-        // The motion's box: an edge whose box misses it can neither cross the motion nor have
-        // its vertex on it (comparisons of input coordinates, exact); this spares the
-        // orientation tests on all but the nearby edges of a large polygon (a maze wall).
-        let (lx, hx, ly, hy) = (p.x.min(q.x), p.x.max(q.x), p.y.min(q.y), p.y.max(q.y));
-        let mut prev = v[n - 1];
-        for k in 0..n {
-            let (a, b) = (v[k], if k + 1 < n { v[k + 1] } else { v[0] });
-            if (a.x < lx && b.x < lx) || (a.x > hx && b.x > hx) || (a.y < ly && b.y < ly) || (a.y > hy && b.y > hy) {
-                prev = a;
-                continue;
-            }
-            let oa = orient_i(p, q, a);
-            let ob = orient_i(p, q, b);
-            if oa * ob < 0 {
-                let sp = orient_i(a, b, p);
-                let sq = orient_i(a, b, q);
-                if sp < 0 && sq > 0 {
-                    let t = crossing_param(p, q, a, b);
-                    consider(Entry { t, feature: Feature::Edge(k), exact: axis_parallel_contact(p, q, a, b, t) });
-                } else if sp == 0 && sq > 0 {
-                    consider(Entry { t: 0.0, feature: Feature::Edge(k), exact: Some(p) });
+        let bx = (p.x.min(q.x), p.x.max(q.x), p.y.min(q.y), p.y.max(q.y));
+        // (entry, edge number, 0 for the edge's crossing / 1 for its vertex)
+        let mut best: Option<(Entry, usize, u8)> = None;
+        let consider = |best: &mut Option<(Entry, usize, u8)>, k: usize| {
+            for (sub, e) in self.entries_at(k, p, q, bx).into_iter().enumerate() {
+                if let Some(e) = e {
+                    let key = (k, sub as u8);
+                    if best.map_or(true, |(c, ck, cs)| e.t < c.t || (e.t == c.t && key < (ck, cs))) {
+                        *best = Some((e, k, sub as u8));
+                    }
                 }
             }
-            // Vertex k on the motion, before q.
-            if oa == 0 && between(p, q, a) && a != q && wedge_contains(prev, a, b, q) {
-                let t = project_param(p, q, a);
-                consider(Entry { t, feature: Feature::Vertex(k), exact: Some(a) });
-            }
-            prev = a;
+        };
+        match self.1 {
+            Some(g) => g.walk(p, q, |ks, t_next| {
+                ks.iter().for_each(|&k| consider(&mut best, k as usize));
+                best.map_or(false, |(c, _, _)| c.t < t_next)
+            }),
+            None => (0..self.0.len()).for_each(|k| consider(&mut best, k)),
         }
-        best
+        best.map(|b| b.0)
     }
     #[inline]
     fn stays_out(&self, _p: P2, f: Feature, x: P2) -> bool {
@@ -85,15 +107,19 @@ impl MotionQuery for Polygon<'_> {
 
 impl LocalQuery for Polygon<'_> {
     fn rays_at(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
-        let n = self.n();
         let mut found = false;
-        for k in 0..n {
+        let mut at = |k: usize| {
             match edge_local(self.v(k), self.v(k + 1), || self.prev(k), x) {
                 Some(EdgeLocal::Vertex { next, prev }) => Ray::vertex(si, x, next, prev, rays, wedges),
                 Some(EdgeLocal::Interior { a, b }) => Ray::edge(si, a, b, rays, wedges),
-                None => continue,
+                None => return,
             }
             found = true;
+        };
+        match self.1 {
+            // A large polygon: only the edges listed in x's cell can hold x (space/edge_grid.rs).
+            Some(g) => g.at_point(x).iter().for_each(|&k| at(k as usize)),
+            None => (0..self.n()).for_each(at),
         }
         if found {
             return;
@@ -109,14 +135,26 @@ impl LocalQuery for Polygon<'_> {
         }
     }
     fn feature_at(&self, x: P2) -> Feature {
-        for (k, &v) in self.0.iter().enumerate() {
-            if v == x {
-                return Feature::Vertex(k);
+        // A large polygon: a vertex equal to x or an edge through x is listed in x's cell
+        // (space/edge_grid.rs), and the lowest such k is found first either way.
+        if let Some(g) = self.1 {
+            let ks = g.at_point(x);
+            if let Some(&k) = ks.iter().find(|&&k| self.0[k as usize] == x) {
+                return Feature::Vertex(k as usize);
             }
-        }
-        for k in 0..self.n() {
-            if on_segment(self.v(k), self.v(k + 1), x) {
-                return Feature::Edge(k);
+            if let Some(&k) = ks.iter().find(|&&k| on_segment(self.v(k as usize), self.v(k as usize + 1), x)) {
+                return Feature::Edge(k as usize);
+            }
+        } else {
+            for (k, &v) in self.0.iter().enumerate() {
+                if v == x {
+                    return Feature::Vertex(k);
+                }
+            }
+            for k in 0..self.n() {
+                if on_segment(self.v(k), self.v(k + 1), x) {
+                    return Feature::Edge(k);
+                }
             }
         }
         // A rounded point: the nearest edge.

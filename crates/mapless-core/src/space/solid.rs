@@ -10,6 +10,7 @@
 //! **Adding an obstacle kind**: one file in `space/` implementing the four traits, one
 //! variant of [`SolidKind`] and one arm of `with_shape!`, and its parser in `scene.rs`.
 
+use super::edge_grid::EdgeGrid;
 use super::local::{Ray, Wedge};
 use super::outside::Outside;
 use super::polygon::Polygon;
@@ -36,6 +37,9 @@ pub struct Solid {
     pub aabb: Aabb,
     /// Convex (a segment is; the outside is not): it can hide what lies behind it.
     pub convex: bool,
+    /// The index of a large polygon's edges (a maze wall), `None` for small ones: a
+    /// prefilter of the exact tests ([`super::edge_grid`]).
+    pub(crate) grid: Option<std::sync::Arc<EdgeGrid>>,
 }
 
 /// Where on a solid's boundary a point is, symbolically (the point may be a rounded point
@@ -102,7 +106,7 @@ macro_rules! with_shape {
     ($s:expr, $sh:ident => $body:expr) => {
         match $s.kind {
             SolidKind::Polygon => {
-                let $sh = Polygon(&$s.verts);
+                let $sh = Polygon(&$s.verts, $s.grid.as_deref());
                 $body
             }
             SolidKind::Segment => {
@@ -132,12 +136,13 @@ impl Solid {
             Shape::Rect { .. } => (SolidKind::Polygon, true),
             _ => (SolidKind::Polygon, is_convex(&verts)),
         };
-        Solid { kind, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex }
+        let grid = if kind == SolidKind::Polygon { EdgeGrid::build(&verts).map(std::sync::Arc::new) } else { None };
+        Solid { kind, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex, grid }
     }
     /// The outside of the box b, as a clockwise box.
     pub fn outside(b: Aabb) -> Solid {
         let verts = vec![b.min, p2(b.min.x, b.max.y), b.max, p2(b.max.x, b.min.y)];
-        Solid { kind: SolidKind::Outside, verts, obstacle: None, aabb: b, convex: false }
+        Solid { kind: SolidKind::Outside, verts, obstacle: None, aabb: b, convex: false, grid: None }
     }
     #[inline]
     pub fn n(&self) -> usize {
