@@ -208,6 +208,37 @@ impl Solid {
     pub fn facing_chain(&self, x: P2, out: &mut Vec<P2>, max: usize) -> bool {
         with_shape!(self, sh => sh.facing_chain(x, out, max))
     }
+
+    /// Testing only: has this solid an edge index ([`super::edge_grid`])?
+    #[doc(hidden)]
+    pub fn has_edge_index(&self) -> bool {
+        self.grid.is_some()
+    }
+    /// Testing only: [`Solid::first_entry`] by the scan over every edge (no index), the
+    /// reference of the indexed query (`tests/edge_index.rs`).
+    #[doc(hidden)]
+    pub fn first_entry_reference(&self, p: P2, q: P2) -> Option<Entry> {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).first_entry(p, q, None),
+            _ => self.first_entry(p, q, None),
+        }
+    }
+    /// Testing only: [`Solid::rays_at`] with no index.
+    #[doc(hidden)]
+    pub fn rays_at_reference(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).rays_at(si, x, hint, rays, wedges),
+            _ => self.rays_at(si, x, hint, rays, wedges),
+        }
+    }
+    /// Testing only: [`Solid::feature_at`] with no index.
+    #[doc(hidden)]
+    pub fn feature_at_reference(&self, x: P2) -> Feature {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).feature_at(x),
+            _ => self.feature_at(x),
+        }
+    }
 }
 
 /// The obstacles as solids, with a spatial index. Adversaries add solids while the robot moves.
