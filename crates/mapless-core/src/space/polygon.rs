@@ -59,6 +59,20 @@ impl Polygon<'_> {
         out
     }
 
+    /// Has motion p→q an entry ([`MotionQuery::first_entry`]) at a parameter t ≤ `tmax`? A
+    /// large polygon walks its index only as far as `tmax` (every entry in the bands beyond
+    /// lies past it).
+    pub(crate) fn enters_by(&self, p: P2, q: P2, tmax: f64) -> bool {
+        let Some(g) = self.1 else { return self.first_entry(p, q, None).map_or(false, |e| e.t <= tmax) };
+        let bx = (p.x.min(q.x), p.x.max(q.x), p.y.min(q.y), p.y.max(q.y));
+        let mut found = false;
+        g.walk(p, q, |ks, t_next| {
+            found |= ks.iter().any(|&k| self.entries_at(k as usize, p, q, bx).iter().flatten().any(|e| e.t <= tmax));
+            found || t_next > tmax
+        });
+        found
+    }
+
     /// [`MotionQuery::stays_out`] for a boundary with the given containment.
     pub(crate) fn stays_out_with(&self, f: Feature, x: P2, contains: impl Fn(P2) -> bool) -> bool {
         if let Feature::Edge(k) = f {

@@ -183,6 +183,14 @@ impl Solid {
     pub fn first_entry(&self, p: P2, q: P2, seg_side: Option<i32>) -> Option<Entry> {
         with_shape!(self, sh => sh.first_entry(p, q, seg_side))
     }
+    /// Has motion p→q an entry into this solid ([`Solid::first_entry`]) at a parameter
+    /// t ≤ `tmax`? (A large polygon reads its edge index only that far.)
+    pub fn enters_by(&self, p: P2, q: P2, tmax: f64) -> bool {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, self.grid.as_deref()).enters_by(p, q, tmax),
+            _ => self.first_entry(p, q, None).map_or(false, |e| e.t <= tmax),
+        }
+    }
     #[inline]
     pub fn stays_out(&self, p: P2, f: Feature, x: P2) -> bool {
         with_shape!(self, sh => sh.stays_out(p, f, x))

@@ -18,10 +18,10 @@
 //! open. Vertices shared by touching obstacles count once.
 
 use super::World;
-use crate::geom::{cmp_dist, cone12, P2};
+use crate::geom::{cmp_dist, cone12, orient_i, P2};
 use crate::scene::Target;
 use crate::space::local::wedge_contains;
-use crate::space::SolidKind;
+use crate::space::{Feature, SolidKind};
 use std::cmp::Ordering;
 
 /// The twelve cones: the nearest visible vertex in each, if any.
@@ -103,7 +103,22 @@ impl World {
     /// then y). `prev` as in [`World::straight_free`].
     pub(super) fn visible_vertices_from(&mut self, x: P2, prev: Option<P2>) -> Vec<P2> {
         let (cand, inward) = self.candidates(x, false, &[]);
-        cand.into_iter().filter(|&v| !into_own_solid(x, &inward, v) && self.straight_free(x, v, prev)).collect()
+        let mut hide = Blockers::default();
+        cand.into_iter().filter(|&v| !into_own_solid(x, &inward, v) && self.free_or_blocker(x, v, prev, &mut hide)).collect()
+    }
+
+    /// [`World::straight_free`], first asking `hide` (edges that blocked earlier tests from
+    /// x), and adding the edge that blocks x→v to it when that block is a crossing.
+    fn free_or_blocker(&mut self, x: P2, v: P2, prev: Option<P2>, hide: &mut Blockers) -> bool {
+        if x == v {
+            return true;
+        }
+        if hide.hides(x, v) {
+            return false;
+        }
+        let Some(b) = self.from_viewpoint(x, |w| w.first_block(x, v, prev, w.touching)) else { return true };
+        hide.add_block(self, x, v, &b);
+        false
     }
 
     /// The nearest visible vertex in each cone about x among the obstacle vertices and
@@ -114,12 +129,14 @@ impl World {
         let (cand, inward) = self.candidates(x, all, extra);
         let mut cones: Cones = [None; 12];
         let mut open = 12;
+        // The reference (`all`) tests every candidate by the motion test.
+        let mut hide = if all { Blockers::off() } else { Blockers::default() };
         for v in cand {
             if open == 0 {
                 break;
             }
             let c = cone12(x, v).expect("v != x");
-            if cones[c].is_none() && !into_own_solid(x, &inward, v) && self.straight_free(x, v, prev) {
+            if cones[c].is_none() && !into_own_solid(x, &inward, v) && self.free_or_blocker(x, v, prev, &mut hide) {
                 cones[c] = Some(v);
                 open -= 1;
             }
@@ -175,6 +192,71 @@ impl World {
     }
 }
 
+/// Edges of solids (polygons, the outside of the bounds) that blocked earlier visibility tests
+/// from one viewpoint, most recently useful first. A segment x→v that crosses one of them
+/// transversally from its outer side to its inner side ([`crosses_inward`]) enters that solid
+/// at a point strictly inside both, so the motion test would find a block there (the crossing
+/// rule of the polygon's entry test, `space/polygon.rs`), under either touching rule: v is
+/// not visible, and the motion test is saved. In a maze most candidates lie behind a few
+/// nearby walls, so most tests are answered here. Exact (orientation signs only).
+/// (`off`: records nothing and hides nothing: the reference paths of the differential tests.)
+#[derive(Default)]
+pub(super) struct Blockers(Vec<(P2, P2, usize)>, bool);
+
+impl Blockers {
+    const MAX: usize = 48;
+    pub(super) fn off() -> Blockers {
+        Blockers(vec![], true)
+    }
+    /// Is x→v hidden by a recorded edge (of a solid other than `not`, if given)?
+    pub(super) fn hides(&mut self, x: P2, v: P2) -> bool {
+        self.hides_by_other(x, v, usize::MAX).is_some()
+    }
+    /// The recorded edge of a solid other than `not` that x→v crosses inward, moved forward.
+    pub(super) fn hides_by_other(&mut self, x: P2, v: P2, not: usize) -> Option<(P2, P2)> {
+        match self.0.iter().position(|&(a, b, j)| j != not && crosses_inward(x, v, a, b)) {
+            Some(i) => {
+                // Move it one place forward: the walls hiding the most stay in front.
+                let (a, b, _) = self.0[i];
+                if i > 0 {
+                    self.0.swap(i, i - 1);
+                }
+                Some((a, b))
+            }
+            None => None,
+        }
+    }
+    /// Record edge a→b of solid j, which blocked a test from this viewpoint by a crossing.
+    pub(super) fn add(&mut self, a: P2, b: P2, j: usize) {
+        if self.1 {
+            return;
+        }
+        if self.0.len() == Self::MAX {
+            self.0.pop();
+        }
+        self.0.push((a, b, j));
+    }
+    /// Record the block b of x→v when it is an inward crossing of a polygon's (or the
+    /// bounds') edge.
+    pub(super) fn add_block(&mut self, w: &World, x: P2, v: P2, b: &super::straight::Block) {
+        if let Feature::Edge(k) = b.feature {
+            let s = w.set.get(b.solid);
+            if !s.is_segment() {
+                let (a, c) = s.edge(k);
+                if crosses_inward(x, v, a, c) {
+                    self.add(a, c, b.solid);
+                }
+            }
+        }
+    }
+}
+
+/// Does p→q cross the edge a→b (interior on its left) from its right to its left, at a point
+/// strictly inside both? Exact: the four orientation signs of the polygon's entry test.
+pub(super) fn crosses_inward(p: P2, q: P2, a: P2, b: P2) -> bool {
+    orient_i(p, q, a) * orient_i(p, q, b) < 0 && orient_i(a, b, p) < 0 && orient_i(a, b, q) > 0
+}
+
 /// Does the direction x→v point strictly into the interior wedge of a solid that has x as a
 /// vertex (`inward`: that vertex's neighbours (prev, next), interior on the left)? Then the
 /// open segment x→v enters the solid at once and v is not visible, under either touching
@@ -187,3 +269,4 @@ fn into_own_solid(x: P2, inward: &[(P2, P2)], v: P2) -> bool {
 fn lex(a: &P2, b: &P2) -> Ordering {
     a.x.partial_cmp(&b.x).unwrap().then(a.y.partial_cmp(&b.y).unwrap())
 }
+

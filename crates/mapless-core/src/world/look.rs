@@ -3,6 +3,7 @@
 //! ([`crate::space::occlusion`]); the reference look (R-tree order, ray casts for every
 //! candidate) is kept for the differential test. Both stop at the horizon.
 
+use super::cones::Blockers;
 use super::World;
 use crate::geom::{p2, P2};
 use crate::scene::Touching;
@@ -76,6 +77,7 @@ impl World {
             .collect();
         let mut horizon = Horizon::default();
         let mut visible = vec![];
+        let mut hide = Blockers::off();
         for (i, dmin) in order {
             if horizon.reached(dmin) {
                 break;
@@ -86,7 +88,7 @@ impl World {
             if known && !all {
                 continue;
             }
-            if self.sees(x, i, r) {
+            if self.sees(x, i, r, &mut hide) {
                 visible.push(i);
             }
         }
@@ -104,6 +106,7 @@ impl World {
         let r = self.vision_range;
         let mut horizon = Horizon::default();
         let mut visible = vec![];
+        let mut hide = Blockers::default();
         let mut occ = Occlusion::new(x);
         let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
         let bvh = self.set.bvh.take().expect("built");
@@ -148,7 +151,7 @@ impl World {
                         occ.add(s);
                     }
                     let known = s.obstacle.map_or(true, |o| o < self.known.len() && self.known[o]);
-                    if !(known && !all) && !occ.hides(s, r) && self.sees(x, i, r) {
+                    if !(known && !all) && !occ.hides(s, r) && self.sees(x, i, r, &mut hide) {
                         visible.push(i);
                     }
                 }
@@ -160,7 +163,8 @@ impl World {
 
     /// Is some probe point of solid i in the line of sight from x (within range r)?
     /// Line of sight is the squeeze rule whatever the scene's touching (a seam hides nothing).
-    fn sees(&mut self, x: P2, i: usize, r: f64) -> bool {
+    /// `hide`: edges that blocked earlier probes from x (see [`super::cones::Blockers`]).
+    fn sees(&mut self, x: P2, i: usize, r: f64, hide: &mut Blockers) -> bool {
         let s = self.set.get(i);
         let mut probes: Vec<P2> = s.verts.clone();
         let n = s.verts.len();
@@ -176,6 +180,13 @@ impl World {
                 probes.push(if u <= 0.0 { a } else if u >= 1.0 { b } else { a.lerp(b, u) });
             }
         }
+        // Nearest first: the answer (is some probe seen?) does not depend on the order, the
+        // cost does: a large non-convex solid (a maze wall) has hundreds of probes, most of
+        // them hidden, and the nearest are the likeliest seen.
+        if n > 8 {
+            let d2 = |y: &P2| (y.x - x.x) * (y.x - x.x) + (y.y - x.y) * (y.y - x.y);
+            probes.sort_by(|a, b| d2(a).total_cmp(&d2(b)));
+        }
         for y in probes {
             if y.dist(x) > r {
                 continue;
@@ -183,13 +194,24 @@ impl World {
             if y == x {
                 return true;
             }
+            // A recorded edge of another solid j that x→y crosses inward at parameter tj (as
+            // the entry test computes it) below 1, while x→y does not enter i at any t ≤ tj:
+            // then the motion test's first block is at t ≤ tj < 1 and not i's (i's entries
+            // lie strictly later), so the probe is not seen, exactly as the test below would
+            // say (squeeze: no pinch blocks).
+            if let Some((a, c)) = hide.hides_by_other(x, y, i) {
+                let tj = crate::geom::crossing_param(x, y, a, c);
+                if tj < 1.0 && !self.set.get(i).enters_by(x, y, tj) {
+                    continue;
+                }
+            }
             // Line of sight: nothing blocks x→y before i does (if i itself blocks first, the
             // blocking point of i is visible).
             let b = self.first_block(x, y, None, Touching::Squeeze);
             match b {
                 None => return true,
                 Some(b) if b.solid == i || b.t >= 1.0 => return true,
-                _ => {}
+                Some(b) => hide.add_block(self, x, y, &b),
             }
         }
         false

@@ -29,7 +29,7 @@
 //! at each touching point on the motion.
 
 mod adversary;
-mod cones;
+pub mod cones;
 pub mod columns;
 mod follow;
 mod look;
