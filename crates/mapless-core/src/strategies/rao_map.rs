@@ -13,6 +13,11 @@
 //! - "nearest to the visited vertices" is the Euclidean length of the shortest recorded edge
 //!   from a visited vertex (the Prim order); ties go to the one nearer the robot in its map,
 //!   then to the lexicographically smaller point (x, then y).
+//! - Cost (issue 14: |V| in the thousands): the unvisited vertices are kept ordered by that
+//!   key, and each step's Dijkstra in the map stops once the tied vertices are settled
+//!   ([`crate::shortest::Search`], stamped arrays), so a step costs what it visits, not the
+//!   map's size; the choice and the path are those of a search of the whole map
+//!   (`tests/rao_map_reference.rs`: the traces of the version that searched it all, bit for bit).
 //! - As soon as t is visible from a visited vertex, t is in the map and the robot walks the
 //!   map's shortest path to it.
 //! - When every vertex of the map is visited and t was never seen, t is not reachable from s
@@ -29,7 +34,8 @@ use crate::strategies::{no_theorem, StrategyInfo};
 use crate::strategy::{Outcome, Strategy};
 use rand_chacha::ChaCha8Rng;
 use serde_json::json;
-use std::collections::HashMap;
+use crate::shortest::Search;
+use std::collections::{BTreeSet, HashMap};
 
 /// The paper's bound for Rao et al.'s robot: ratio ≤ 2|V|.
 pub const RATIO_PER_VERTEX: f64 = 2.0;
@@ -84,10 +90,6 @@ impl Map {
             self.adj[b].push(a);
         }
     }
-    /// Shortest map distances and predecessors from `a`.
-    fn dijkstra(&self, a: usize) -> (Vec<f64>, Vec<usize>) {
-        crate::shortest::dijkstra(&self.nodes, &self.adj, a, None)
-    }
     fn to_value(&self) -> serde_json::Value {
         let mut edges = vec![];
         for (a, vs) in self.adj.iter().enumerate() {
@@ -101,11 +103,11 @@ impl Map {
     }
 }
 
-/// Walk the map's shortest path from `from` to `to` (`pred` from `from`'s Dijkstra).
-fn walk(robot: &mut Robot, map: &Map, pred: &[usize], from: usize, to: usize) -> Result<(), Outcome> {
+/// Walk the map's shortest path from `from` to `to` (`search` from `from`, `to` settled).
+fn walk(robot: &mut Robot, map: &Map, search: &Search, from: usize, to: usize) -> Result<(), Outcome> {
     let mut path = vec![to];
     while *path.last().unwrap() != from {
-        path.push(pred[*path.last().unwrap()]);
+        path.push(search.pred(*path.last().unwrap()));
     }
     for &k in path.iter().rev().skip(1) {
         match robot.move_to(map.nodes[k]) {
@@ -126,14 +128,21 @@ impl Strategy for RaoMap {
         let t = robot.target_point().expect("precondition: a point target");
         let mut map = Map::default();
         let mut cur = map.node(robot.position());
-        // best[w]: the shortest recorded edge from a visited vertex to w (Prim's key).
+        // best[w]: the shortest recorded edge from a visited vertex to w (Prim's key); the
+        // frontier: the unvisited vertices by (key bits, node), so the least key's vertices are
+        // its first entries (keys are positive lengths: their bits order as the numbers do).
         let mut best: Vec<f64> = vec![];
+        let mut frontier: BTreeSet<(u64, usize)> = BTreeSet::new();
+        let mut search = Search::default();
         let outcome = loop {
             if robot.reached() {
                 break Outcome::Reached;
             }
             map.visited[cur] = true;
             map.order.push(cur);
+            if let Some(&b) = best.get(cur) {
+                frontier.remove(&(b.to_bits(), cur));
+            }
             let view = robot.visible_vertices();
             let here = map.nodes[cur];
             for &v in &view.vertices {
@@ -146,32 +155,47 @@ impl Strategy for RaoMap {
             }
             best.resize(map.nodes.len(), f64::INFINITY);
             for &k in &map.adj[cur] {
-                best[k] = best[k].min(here.dist(map.nodes[k]));
+                let d = here.dist(map.nodes[k]);
+                if d < best[k] && !map.visited[k] {
+                    if best[k].is_finite() {
+                        frontier.remove(&(best[k].to_bits(), k));
+                    }
+                    frontier.insert((d.to_bits(), k));
+                }
+                best[k] = best[k].min(d);
             }
-            let (dist, pred) = map.dijkstra(cur);
             if let Some(&tk) = map.id.get(&(t.x.to_bits(), t.y.to_bits())) {
-                if dist[tk].is_finite() {
-                    break match walk(robot, &map, &pred, cur, tk) {
+                search.run(&map.nodes, &map.adj, cur, &[tk]);
+                if search.dist(tk).is_finite() {
+                    break match walk(robot, &map, &search, cur, tk) {
                         Ok(()) | Err(Outcome::Reached) => Outcome::Reached,
                         Err(o) => o,
                     };
                 }
             }
-            let next = (0..map.nodes.len()).filter(|&k| !map.visited[k]).min_by(|&a, &b| {
-                best[a]
-                    .partial_cmp(&best[b])
-                    .unwrap()
-                    .then(dist[a].partial_cmp(&dist[b]).unwrap())
-                    .then(map.nodes[a].x.partial_cmp(&map.nodes[b].x).unwrap())
-                    .then(map.nodes[a].y.partial_cmp(&map.nodes[b].y).unwrap())
-            });
-            let Some(w) = next else {
+            // The unvisited vertices of least key; among them the nearest to the robot in its
+            // map, then the lexicographically smaller (the search stops once all are settled:
+            // their distances are then those of a search of the whole map).
+            let Some(&(key, _)) = frontier.first() else {
                 break Outcome::Unreachable(format!(
                     "visited all {} vertices reachable in its map; the target was never visible",
                     map.order.len() - 1
                 ));
             };
-            if let Err(o) = walk(robot, &map, &pred, cur, w) {
+            let ties: Vec<usize> = frontier.range((key, 0)..=(key, usize::MAX)).map(|&(_, k)| k).collect();
+            search.run(&map.nodes, &map.adj, cur, &ties);
+            let w = *ties
+                .iter()
+                .min_by(|&&a, &&b| {
+                    search
+                        .dist(a)
+                        .partial_cmp(&search.dist(b))
+                        .unwrap()
+                        .then(map.nodes[a].x.partial_cmp(&map.nodes[b].x).unwrap())
+                        .then(map.nodes[a].y.partial_cmp(&map.nodes[b].y).unwrap())
+                })
+                .unwrap();
+            if let Err(o) = walk(robot, &map, &search, cur, w) {
                 break o;
             }
             cur = w;
