@@ -93,21 +93,11 @@ impl EdgeGrid {
 
     #[inline]
     fn cx(&self, x: f64) -> usize {
-        let c = ((x - self.min.x) / self.size.x).floor();
-        if c.is_nan() || c < 0.0 {
-            0
-        } else {
-            (c as usize).min(self.nx - 1)
-        }
+        cell_index(x, self.min.x, self.size.x, self.nx)
     }
     #[inline]
     fn cy(&self, y: f64) -> usize {
-        let c = ((y - self.min.y) / self.size.y).floor();
-        if c.is_nan() || c < 0.0 {
-            0
-        } else {
-            (c as usize).min(self.ny - 1)
-        }
+        cell_index(y, self.min.y, self.size.y, self.ny)
     }
     #[inline]
     fn cell(&self, ix: usize, iy: usize) -> &[u32] {
@@ -135,22 +125,8 @@ impl EdgeGrid {
         let (mmin, msize, nmin, nsize) =
             if rows { (self.min.y, self.size.y, self.min.x, self.size.x) } else { (self.min.x, self.size.x, self.min.y, self.size.y) };
         let (nm, nn) = if rows { (self.ny, self.nx) } else { (self.nx, self.ny) };
-        let band = |v: f64| {
-            let c = ((v - mmin) / msize).floor();
-            if c.is_nan() || c < 0.0 {
-                0
-            } else {
-                (c as usize).min(nm - 1)
-            }
-        };
-        let minor = |v: f64| {
-            let c = ((v - nmin) / nsize).floor();
-            if c.is_nan() || c < 0.0 {
-                0
-            } else {
-                (c as usize).min(nn - 1)
-            }
-        };
+        let band = |v: f64| cell_index(v, mmin, msize, nm);
+        let minor = |v: f64| cell_index(v, nmin, nsize, nn);
         let (b0, b1) = (band(pm), band(qm));
         let up = b1 >= b0;
         let count = if up { b1 - b0 } else { b0 - b1 };
@@ -185,5 +161,17 @@ impl EdgeGrid {
                 return;
             }
         }
+    }
+}
+
+/// The cell of coordinate v on an axis of `n` cells of `size` from `min`: floor((v − min) / size)
+/// clamped to 0..n, monotone in v (the prefilter's argument in the module doc).
+#[inline]
+fn cell_index(v: f64, min: f64, size: f64, n: usize) -> usize {
+    let c = ((v - min) / size).floor();
+    if c.is_nan() || c < 0.0 {
+        0
+    } else {
+        (c as usize).min(n - 1)
     }
 }
