@@ -10,6 +10,7 @@
 //! **Adding an obstacle kind**: one file in `space/` implementing the four traits, one
 //! variant of [`SolidKind`] and one arm of `with_shape!`, and its parser in `scene.rs`.
 
+use super::edge_grid::EdgeGrid;
 use super::local::{Ray, Wedge};
 use super::outside::Outside;
 use super::polygon::Polygon;
@@ -36,6 +37,9 @@ pub struct Solid {
     pub aabb: Aabb,
     /// Convex (a segment is; the outside is not): it can hide what lies behind it.
     pub convex: bool,
+    /// The index of a large polygon's edges (a maze wall), `None` for small ones: a
+    /// prefilter of the exact tests ([`super::edge_grid`]).
+    pub(crate) grid: Option<std::sync::Arc<EdgeGrid>>,
 }
 
 /// Where on a solid's boundary a point is, symbolically (the point may be a rounded point
@@ -102,7 +106,7 @@ macro_rules! with_shape {
     ($s:expr, $sh:ident => $body:expr) => {
         match $s.kind {
             SolidKind::Polygon => {
-                let $sh = Polygon(&$s.verts);
+                let $sh = Polygon(&$s.verts, $s.grid.as_deref());
                 $body
             }
             SolidKind::Segment => {
@@ -132,12 +136,13 @@ impl Solid {
             Shape::Rect { .. } => (SolidKind::Polygon, true),
             _ => (SolidKind::Polygon, is_convex(&verts)),
         };
-        Solid { kind, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex }
+        let grid = if kind == SolidKind::Polygon { EdgeGrid::build(&verts).map(std::sync::Arc::new) } else { None };
+        Solid { kind, aabb: Aabb::of_points(&verts), verts, obstacle: Some(idx), convex, grid }
     }
     /// The outside of the box b, as a clockwise box.
     pub fn outside(b: Aabb) -> Solid {
         let verts = vec![b.min, p2(b.min.x, b.max.y), b.max, p2(b.max.x, b.min.y)];
-        Solid { kind: SolidKind::Outside, verts, obstacle: None, aabb: b, convex: false }
+        Solid { kind: SolidKind::Outside, verts, obstacle: None, aabb: b, convex: false, grid: None }
     }
     #[inline]
     pub fn n(&self) -> usize {
@@ -178,6 +183,14 @@ impl Solid {
     pub fn first_entry(&self, p: P2, q: P2, seg_side: Option<i32>) -> Option<Entry> {
         with_shape!(self, sh => sh.first_entry(p, q, seg_side))
     }
+    /// Has motion p→q an entry into this solid ([`Solid::first_entry`]) at a parameter
+    /// t ≤ `tmax`? (A large polygon reads its edge index only that far.)
+    pub fn enters_by(&self, p: P2, q: P2, tmax: f64) -> bool {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, self.grid.as_deref()).enters_by(p, q, tmax),
+            _ => self.first_entry(p, q, None).map_or(false, |e| e.t <= tmax),
+        }
+    }
     #[inline]
     pub fn stays_out(&self, p: P2, f: Feature, x: P2) -> bool {
         with_shape!(self, sh => sh.stays_out(p, f, x))
@@ -202,6 +215,37 @@ impl Solid {
     #[inline]
     pub fn facing_chain(&self, x: P2, out: &mut Vec<P2>, max: usize) -> bool {
         with_shape!(self, sh => sh.facing_chain(x, out, max))
+    }
+
+    /// Testing only: has this solid an edge index ([`super::edge_grid`])?
+    #[doc(hidden)]
+    pub fn has_edge_index(&self) -> bool {
+        self.grid.is_some()
+    }
+    /// Testing only: [`Solid::first_entry`] by the scan over every edge (no index), the
+    /// reference of the indexed query (`tests/edge_index.rs`).
+    #[doc(hidden)]
+    pub fn first_entry_reference(&self, p: P2, q: P2) -> Option<Entry> {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).first_entry(p, q, None),
+            _ => self.first_entry(p, q, None),
+        }
+    }
+    /// Testing only: [`Solid::rays_at`] with no index.
+    #[doc(hidden)]
+    pub fn rays_at_reference(&self, si: usize, x: P2, hint: Option<Feature>, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>) {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).rays_at(si, x, hint, rays, wedges),
+            _ => self.rays_at(si, x, hint, rays, wedges),
+        }
+    }
+    /// Testing only: [`Solid::feature_at`] with no index.
+    #[doc(hidden)]
+    pub fn feature_at_reference(&self, x: P2) -> Feature {
+        match self.kind {
+            SolidKind::Polygon => Polygon(&self.verts, None).feature_at(x),
+            _ => self.feature_at(x),
+        }
     }
 }
 
