@@ -23,7 +23,6 @@ fn one(scene: &Scene, sensor: SensorKind, range: Option<Excluded>, seed: u64) ->
 /// tests/common/bounds.rs). Prints the worst ratios.
 fn evidence(family: &str, params: Map<String, Value>, range: Option<Excluded>, sizes: &[f64], seeds: u64) {
     let mut worst = [0.0f64; 3];
-    let mut endgame_failures: Vec<String> = Vec::new();
     let (mut gone_round, mut runs, mut ratio_sum) = (0u64, 0u64, 0.0f64);
     for seed in 0..seeds {
         let half = sizes[seed as usize % sizes.len()];
@@ -32,13 +31,6 @@ fn evidence(family: &str, params: Map<String, Value>, range: Option<Excluded>, s
         for sensor in [SensorKind::Vision, SensorKind::Tactile] {
             let name = format!("{family} {params:?} n={half} seed={seed} {sensor:?} range={range:?}");
             let (reached, reason, walked, trace, st) = one(&scene, sensor, range, seed);
-            if !reached && range.is_some() && reason.contains("the endgame found no point with property P") {
-                // Open defect (issue 11, docs/status.md session 5): room-angled's endgame near rounded
-                // frame points can miss the point with property P. Counted and capped below, never
-                // silently passed: every other failure, and more than ENDGAME_CAP of these, fail the test.
-                endgame_failures.push(name.clone());
-                continue;
-            }
             assert!(reached, "{name}: {reason}");
             if let Some(p) = common::penetration(&scene, &trace, 1e-9) {
                 panic!("{name}: {p}");
@@ -54,8 +46,6 @@ fn evidence(family: &str, params: Map<String, Value>, range: Option<Excluded>, s
             ratio_sum += walked / d;
         }
     }
-    eprintln!("{family} {params:?} range {range:?}: {} endgame failures: {endgame_failures:?}", endgame_failures.len());
-    assert!(endgame_failures.len() <= ENDGAME_CAP, "{} endgame failures (cap {ENDGAME_CAP}): {endgame_failures:?}", endgame_failures.len());
     eprintln!(
         "{family} {params:?} range {range:?}: {runs} runs; worst walked/bound {:.2e}, worst R/d {:.2}, mean R/d {:.2}; \
          obstacles gone round {gone_round}, largest share of the walk going round them {:.3}",
@@ -67,11 +57,6 @@ fn evidence(family: &str, params: Map<String, Value>, range: Option<Excluded>, s
 }
 
 const SEEDS: u64 = 200;
-/// At most this many of a family's 2·SEEDS room-angled runs may end in the endgame failure (an open
-/// defect of the excluded-range frame, issue 11): measured 10 of 400 on main after the session-5 merge
-/// (seeds 47, 65, 83, 107, 137, both sensors; sec6's note counted 4 before its last changes). Any other
-/// failure fails at once.
-const ENDGAME_CAP: usize = 12;
 const SIZES: [f64; 3] = [10.0, 16.0, 22.0];
 
 #[test]

@@ -1349,25 +1349,67 @@ impl<'a, 'w> Sim<'a, 'w> {
             return Ok((gx.clone(), gx));
         }
         self.back_to(k)?;
-        self.restore(inside, outside, hint);
+        self.restore(inside, outside, hint)?;
         let gy = self.greedy(true, t)?;
         if gy.end == End::T {
             return Ok((gy.clone(), gy));
         }
         self.back_to(k)?;
-        self.restore(inside, outside, hint);
+        self.restore(inside, outside, hint)?;
         Ok((gx, gy))
     }
 
     /// After walking back to a point: the side flags it had there (the walk back re-enters
     /// the same obstacle, or arrives at the point itself).
-    fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) {
-        self.outside = if self.inside == inside {
-            outside
-        } else {
-            false
-        };
+    ///
+    /// The walk back may have ended with the real robot joined to the simulated one on the
+    /// boundary of the obstacle that held it (`settle`); the state before the test is restored
+    /// in full then (the real robot on that obstacle's boundary is what `inside` means), so that
+    /// the second greedy path starts from the same side of the same segment as the first. Without
+    /// it, the ⟨+y,+x⟩ test from a point inside an obstacle started outside it (a straight motion
+    /// from the boundary, touching it again from the outer side), and the endgame's test of a
+    /// segment's inner side tested its outer side.
+    fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) -> HaltOr<()> {
+        match inside {
+            Some(k) if self.inside.is_none() || self.inside == Some(k) => {
+                self.hold_in(k)?;
+                self.outside = outside;
+            }
+            None if self.inside.is_some() && self.real() == self.p => {
+                self.inside = None;
+                self.outside = false;
+            }
+            _ => {
+                self.outside = if self.inside == inside { outside } else { false };
+            }
+        }
         self.hint = hint;
+        Ok(())
+    }
+
+    /// The simulated robot is held by shape k (it stands in k's closed image) and the real robot
+    /// waits on k's boundary: when the real robot stands a rounding off it (it was joined to a
+    /// simulated point computed in the frame, not stopped by a contact), it steps into contact
+    /// towards k's centre (a motion of at most that rounding), so that going round k can start.
+    fn hold_in(&mut self, k: usize) -> HaltOr<()> {
+        self.inside = Some(k);
+        if self.robot.in_contact() {
+            return Ok(());
+        }
+        let rp = &self.shapes[k].real_poly;
+        let c = rp.iter().fold(p2(0.0, 0.0), |a, &v| a.add(v)).scale(1.0 / rp.len() as f64);
+        let from = self.robot.position();
+        match self.robot.move_to(c) {
+            Stop::Contact(_) => {}
+            Stop::Target => return Err(Halt::Reached),
+            Stop::Budget => return Err(Halt::Budget),
+            other => return fail(format!("room-angled: stepping onto an obstacle's boundary from ({}, {}): {other:?}", from.x, from.y)),
+        }
+        let moved = self.robot.position().dist(from);
+        if moved > 1e-9 * (1.0 + from.mag()) * self.frame.stretch() {
+            return fail(format!("room-angled: the real robot was {moved} away from the obstacle that holds the simulated one (internal)"));
+        }
+        Ok(())
     }
 
     /// Brute-force ⟨+x⟩ path along the row y = p.y to abscissa `gx` (the simulated path is the
@@ -1854,13 +1896,19 @@ impl Alg {
                     for (x, si) in xs {
                         let h = sw(p2(x.max(pl.x), c), swap);
                         sim.set(h);
-                        if h != sim.real() {
-                            sim.outside = false;
-                        }
                         for nw in [true, false] {
                             // West (south) side first: in the swapped frame the north-west side
                             // is the east one.
                             let nw = if swap { !nw } else { nw };
+                            // The state at h on that side, set afresh for each test (the previous
+                            // test may have joined the real robot to h, `settle`): the simulated
+                            // robot in k (the real one on its boundary), on its outer side iff
+                            // that side of the segment is outside k.
+                            sim.hold_in(k)?;
+                            sim.outside = sim.shapes[k].segs[si].edge.map_or(false, |e| {
+                                let interior_nw = sim.shapes[k].poly[e] == sim.shapes[k].segs[si].lo;
+                                nw != interior_nw
+                            });
                             sim.hint = Some(Hint {
                                 shape: k,
                                 seg: si,
