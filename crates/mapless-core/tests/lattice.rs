@@ -382,12 +382,5 @@ fn lattice_room_excluded_and_randomized() {
             }
         }
     }
-    // Open (docs/status.md, session 5): under tactile, squeeze, a greedy path in the oblique
-    // frame stalls at a point where two learned outlines touch (114 of 16,000 runs, all but one
-    // tactile; most at touching columns). Kept as a ceiling so that a regression shows, with
-    // every failure listed; vision must not fail more than once.
-    let (tactile, other): (Vec<&String>, Vec<&String>) = t.failures.iter().partition(|f| f.contains("Tactile"));
-    assert!(tactile.len() <= 120 && other.len() <= 1, "{} tactile, {} other failures: {:?}", tactile.len(), other.len(), other);
-    t.failures.clear();
     t.finish("lattice room scenes, room-angled excluded / room-randomized", t0);
 }

@@ -643,6 +643,22 @@ impl Shape {
         })
     }
 
+    /// Does an edge of the outline (room coordinates) through x (within `tol`: at a vertex, both
+    /// edges there, since a contact a rounding before a vertex reports its edge) run in the unit
+    /// direction `d` counter-clockwise (parallel within 1e-9 rad, the same way)?
+    fn runs_along_real(&self, x: P2, d: P2, tol: f64) -> bool {
+        let n = self.real_poly.len();
+        (0..n).any(|k| {
+            let (a, b) = (self.real_poly[k], self.real_poly[(k + 1) % n]);
+            let e = b.sub(a);
+            let len = e.norm();
+            len > 0.0
+                && crate::geom::dist_point_segment(a, b, x) <= tol
+                && e.dot(d) > 0.0
+                && e.cross(d).abs() <= 1e-9 * len
+        })
+    }
+
     /// Distance from x to the boundary.
     fn boundary_dist(&self, x: P2) -> f64 {
         let n = self.poly.len();
@@ -904,13 +920,16 @@ impl<'a, 'w> Sim<'a, 'w> {
         // Tactile: a contact on a learned outline, or a new obstacle to learn.
         let x = self.frame.to_sim(t.point);
         let tol = 1e-9 * (1.0 + t.point.mag()) * self.frame.stretch();
-        let tangent = self.frame.dir(t.tangent);
+        let tol_real = 1e-9 * (1.0 + t.point.mag());
         // Where two obstacles touch the point is on both: the touched one is the one whose
-        // boundary runs the touch's way there (counter-clockwise, the obstacle on the left).
+        // boundary runs the touch's way there (counter-clockwise, the obstacle on the left),
+        // decided in room coordinates (a linear frame does not keep angles: two perpendicular
+        // edges can have images less than π/2 apart, so a sign of a dot product in the frame
+        // took a neighbour's corner for a learned outline's, and a greedy path stalled there).
         if let Some(k) = self
             .shapes
             .iter()
-            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along(x, tangent, tol))
+            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along_real(t.point, t.tangent, tol_real))
         {
             return Ok(k);
         }
@@ -1165,6 +1184,8 @@ impl<'a, 'w> Sim<'a, 'w> {
         let mut progress = Progress::default();
         let end = loop {
             self.tick()?;
+            if std::env::var_os("ML_DBG").is_some() { eprintln!("DBG greedy swap={swap} p={:?} real={:?} inside={:?} outside={} hint={:?}", self.p, self.real(), self.inside, self.outside, self.hint); }
+            if progress.same >= 4 && std::env::var_os("ML_DBG").is_some() { for (i, sh) in self.shapes.iter().enumerate() { eprintln!("DBG shape {i} id={:?} wall={} real={:?} poly={:?} segs={:?}", sh.id, sh.wall, sh.real_poly, sh.poly, sh.segs.iter().map(|s| (s.lo, s.hi, s.edge)).collect::<Vec<_>>()); } }
             progress.check(self.p, "a greedy path")?;
             let pl = sw(self.p, swap);
             let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
