@@ -643,12 +643,17 @@ impl Shape {
         })
     }
 
-    /// Does an edge of the outline (room coordinates) through x (within `tol`: at a vertex, both
-    /// edges there, since a contact a rounding before a vertex reports its edge) run in the unit
-    /// direction `d` counter-clockwise (parallel within 1e-9 rad, the same way)?
-    fn runs_along_real(&self, x: P2, d: P2, tol: f64) -> bool {
+    /// Does the outline (room coordinates) at x (within `tol`) run in the unit direction `d`
+    /// counter-clockwise (parallel within 1e-9 rad, the same way)? At a corner contact
+    /// (`corner`, the touch's convention), the edge leaving the vertex there; otherwise any edge
+    /// through x (a contact a rounding before a vertex reports the edge it is on).
+    fn runs_along_real(&self, x: P2, d: P2, corner: bool, tol: f64) -> bool {
         let n = self.real_poly.len();
+        let vertex = (0..n).find(|&k| self.real_poly[k].dist(x) <= tol);
         (0..n).any(|k| {
+            if corner && vertex.map_or(false, |v| v != k) {
+                return false;
+            }
             let (a, b) = (self.real_poly[k], self.real_poly[(k + 1) % n]);
             let e = b.sub(a);
             let len = e.norm();
@@ -929,7 +934,7 @@ impl<'a, 'w> Sim<'a, 'w> {
         if let Some(k) = self
             .shapes
             .iter()
-            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along_real(t.point, t.tangent, tol_real))
+            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along_real(t.point, t.tangent, t.at_corner, tol_real))
         {
             return Ok(k);
         }
