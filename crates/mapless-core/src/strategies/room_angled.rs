@@ -445,6 +445,13 @@ impl Frame {
         r
     }
 
+    /// From now on the frame point `s` is the room point `r` and back (a rounding of the linear
+    /// map: `r` is `s`'s image put exactly on an outline).
+    pub fn pin(&self, s: P2, r: P2) {
+        self.fwd.borrow_mut().insert(pkey(s), r);
+        self.rev.borrow_mut().insert(pkey(r), s);
+    }
+
     /// A direction (or a difference of points) into the frame.
     pub fn dir(&self, d: P2) -> P2 {
         if self.identity {
@@ -1081,7 +1088,26 @@ impl<'a, 'w> Sim<'a, 'w> {
                 q.x, q.y, self.p.x, self.p.y
             ));
         }
-        let st = self.robot.move_to(self.frame.to_real(q));
+        let r0 = self.frame.to_real(q);
+        let mut r = r0;
+        if !self.frame.identity {
+            // A point computed in the frame and mapped back is a rounding off the line it lies
+            // on; on a known outline's axis-parallel edge or vertex it is put on it exactly (as
+            // a follow's stop is, `snap_to_outline`), and the frame remembers the pair: between
+            // two touching obstacles (squeeze) the motion along their common line stays on it
+            // instead of cutting a rounding into one of them, which the world blocks.
+            for sh in self.shapes.iter().filter(|s| !s.wall) {
+                let v = snap_to_outline(&sh.real_poly, r);
+                if v != r {
+                    r = v;
+                    break;
+                }
+            }
+            if r != r0 {
+                self.frame.pin(q, r);
+            }
+        }
+        let st = self.robot.move_to(r);
         match st {
             Stop::Arrived => Ok(None),
             Stop::Target => Err(Halt::Reached),
@@ -1189,8 +1215,6 @@ impl<'a, 'w> Sim<'a, 'w> {
         let mut progress = Progress::default();
         let end = loop {
             self.tick()?;
-            if std::env::var_os("ML_DBG").is_some() { eprintln!("DBG greedy swap={swap} p={:?} real={:?} inside={:?} outside={} hint={:?}", self.p, self.real(), self.inside, self.outside, self.hint); }
-            if progress.same >= 4 && std::env::var_os("ML_DBG").is_some() { for (i, sh) in self.shapes.iter().enumerate() { eprintln!("DBG shape {i} id={:?} wall={} real={:?} poly={:?} segs={:?}", sh.id, sh.wall, sh.real_poly, sh.poly, sh.segs.iter().map(|s| (s.lo, s.hi, s.edge)).collect::<Vec<_>>()); } }
             progress.check(self.p, "a greedy path")?;
             let pl = sw(self.p, swap);
             let (ax, by) = (pl.x >= lim.x, pl.y >= lim.y);
