@@ -98,6 +98,18 @@ fn rings6_adversary_greedy_is_sound() {
     }
 }
 
+/// room-randomized (Theorem 6.4; its rng seeded by the run config, so a deterministic strategy
+/// here) among the rings: its rectangles touch at vertices, where it stalled before session 6
+/// (a learned outline taken for a neighbour's in the oblique frame). Sound like the others; it
+/// probes with `free_toward`, which does not ask the adversary, so the replay is the check.
+#[test]
+fn rings6_adversary_room_randomized_is_sound() {
+    for n in [64.0, 128.0, 256.0] {
+        let (w, d, c) = check("room-randomized", n, json!({}));
+        eprintln!("room-randomized n = {n}: walked {w:.1}, d(S) {d:.1}, ratio {:.2}, {c} committed", w / d);
+    }
+}
+
 #[test]
 fn rings6_adversary_with_gaps_is_sound() {
     for strategy in ["bug2", "greedy"] {

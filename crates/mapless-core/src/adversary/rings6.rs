@@ -28,6 +28,32 @@
 //! **Vision** (the layered construction of the proof's second paragraph) is not implemented:
 //! the adversary refuses vision with an error rather than being unsound (a seeing robot would
 //! see the untouched rectangles that this adversary leaves out).
+//!
+//! *Why the construction as stated is not built* (session 6). The proof perforates every edge
+//! of each layer's inner polygon (radius r = ⌊n/3⌋ + 18i) and all edges but one of its outer
+//! polygon (radius r + 9), and "makes the first obstacle seen by the robot in each outer polygon
+//! a solid obstacle". A look from inside the annulus is bounded by the inner polygon: the line
+//! of sight tangent to it at the robot reaches the outer circle √((r+9)² − r²) = √(18r + 81)
+//! away on each side, a window of 2√(18r + 81) along the outer polygon, while its edges are
+//! 2(r+9)·sin(π/⌊√n⌋) long. At n = 1024: a window of 157.7 against edges of 68.6, so one look
+//! sees two to four outer rectangles at once and "the first obstacle seen" is not one
+//! obstacle. Whichever one rule picks, a robot that enters the annulus through an inner opening
+//! facing an outer vertex sees both rectangles at that vertex; one is left perforated, and the
+//! robot crosses it a few units from where it entered: O(1) extra per layer, not Ω(√n), so an
+//! adversary built as stated does not force the bound (session 4's objection, made exact).
+//! *The sound variant* (not built): make solid every outer rectangle of a layer seen in the
+//! first look that sees any of them (at most ⌈window/edge⌉ + 1 = 4 consecutive ones: the
+//! ratio is 2.19, 2.30, 2.33, 2.34 at n = 256, 1024, 4096, 16384 and tends to 3√6/π ≈ 2.34,
+//! both growing like √n), perforated elsewhere. The committed scene stays plain (a fixed set of solid and
+//! perforated rectangles, consistent with every look, since a perforated rectangle is only
+//! ever seen after the commitment), d(S) stays O(n) (a radius at one of the ⌊√n⌋ angles meets
+//! a solid rectangle in few layers, as in the tactile proof), and from the point of that look
+//! the nearest unseen rectangle lies outside the window, Ω(√n) away along the annulus. Building
+//! it needs a world hook before each look (`Adversary` is asked before straight motions only,
+//! and a look happens at the stop and at the start), the perforated rectangles as scene
+//! obstacles (each opening splits an edge's rectangle into unit pieces: O(n^{3/2}) obstacles),
+//! and the misalignment of the openings of consecutive polygons so that no line of sight
+//! crosses a layer. It is left for a session that can change the world's vision path.
 
 use super::AdversaryInfo;
 use crate::error::{Error, Result};
