@@ -29,10 +29,12 @@ EXCL = f"{D1!r}..{D2!r}"
 # others. angled-excluded (the paper's example range (π/5, π/4), α = π/20): room-randomized over
 # 20 seeds per n (its rng is the run's seed), against room-angled with the range known.
 COMPARISONS = [
-    (["room-randomized", f"room-angled:excluded={EXCL}"], "angled-excluded", "vision", "8..32", 20),
+    (["room-randomized", f"room-angled:excluded={EXCL}"], "angled-excluded", "vision", "8..64", 20),
 ]
 # (strategy, params, family, family params, sensor, n range, seeds). Ranges kept small: the
 # session-5 machine ran at a load of ≈ 16 on 2 cores (n = 8..32/64; extend when it is quiet).
+# Session 6: the head to head to n = 64, the rings to n = 1024 (room-randomized runs on them since
+# the tactile fix at touching vertices).
 GROWTH = [
     # room-angled on its hardest family of the ones it runs on: long bars (aspect 20), where
     # the binary search and its endgame run (tests/strategies_angled.rs).
@@ -40,7 +42,7 @@ GROWTH = [
     # Theorem 6.2's adversary (tactile: untouched rings removed). room-randomized with the run's
     # fixed seed is a deterministic strategy; room-angled refuses the rings (their rectangles
     # take every angle: outside [0, π/2] from the first ring on).
-    ("room-randomized", {}, "adversary:rings6", {}, "tactile", "64..256", 1),
+    ("room-randomized", {}, "adversary:rings6", {}, "tactile", "64..1024", 1),
 ]
 
 
