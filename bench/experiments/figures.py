@@ -75,7 +75,7 @@ EXPERIMENTS = [
     # §6.1, Theorems 6.3 and 6.4 (issue 11, session 5): room-randomized with the run's fixed seed
     # is deterministic, so Theorem 6.2's adversary applies to it; room-angled refuses the rings
     # (every angle). bench/experiments/sec6_growth.py runs these §6 rows on their own.
-    ("room-randomized", {}, "adversary:rings6", "tactile", "64..256", 1),
+    ("room-randomized", {}, "adversary:rings6", "tactile", "64..1024", 1),
     ("room-angled", {}, "angled-room", "vision", "8..64", 3),
 ]
 
