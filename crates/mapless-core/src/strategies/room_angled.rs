@@ -445,6 +445,13 @@ impl Frame {
         r
     }
 
+    /// From now on the frame point `s` is the room point `r` and back (a rounding of the linear
+    /// map: `r` is `s`'s image put exactly on an outline).
+    pub fn pin(&self, s: P2, r: P2) {
+        self.fwd.borrow_mut().insert(pkey(s), r);
+        self.rev.borrow_mut().insert(pkey(r), s);
+    }
+
     /// A direction (or a difference of points) into the frame.
     pub fn dir(&self, d: P2) -> P2 {
         if self.identity {
@@ -640,6 +647,27 @@ impl Shape {
         (0..n).any(|k| {
             let (a, b) = (self.poly[k], self.poly[(k + 1) % n]);
             crate::geom::dist_point_segment(a, b, x) <= tol && b.sub(a).dot(d) > 0.0
+        })
+    }
+
+    /// Does the outline (room coordinates) at x (within `tol`) run in the unit direction `d`
+    /// counter-clockwise (parallel within 1e-9 rad, the same way)? At a corner contact
+    /// (`corner`, the touch's convention), the edge leaving the vertex there; otherwise any edge
+    /// through x (a contact a rounding before a vertex reports the edge it is on).
+    fn runs_along_real(&self, x: P2, d: P2, corner: bool, tol: f64) -> bool {
+        let n = self.real_poly.len();
+        let vertex = (0..n).find(|&k| self.real_poly[k].dist(x) <= tol);
+        (0..n).any(|k| {
+            if corner && vertex.map_or(false, |v| v != k) {
+                return false;
+            }
+            let (a, b) = (self.real_poly[k], self.real_poly[(k + 1) % n]);
+            let e = b.sub(a);
+            let len = e.norm();
+            len > 0.0
+                && crate::geom::dist_point_segment(a, b, x) <= tol
+                && e.dot(d) > 0.0
+                && e.cross(d).abs() <= 1e-9 * len
         })
     }
 
@@ -904,13 +932,16 @@ impl<'a, 'w> Sim<'a, 'w> {
         // Tactile: a contact on a learned outline, or a new obstacle to learn.
         let x = self.frame.to_sim(t.point);
         let tol = 1e-9 * (1.0 + t.point.mag()) * self.frame.stretch();
-        let tangent = self.frame.dir(t.tangent);
+        let tol_real = 1e-9 * (1.0 + t.point.mag());
         // Where two obstacles touch the point is on both: the touched one is the one whose
-        // boundary runs the touch's way there (counter-clockwise, the obstacle on the left).
+        // boundary runs the touch's way there (counter-clockwise, the obstacle on the left),
+        // decided in room coordinates (a linear frame does not keep angles: two perpendicular
+        // edges can have images less than π/2 apart, so a sign of a dot product in the frame
+        // took a neighbour's corner for a learned outline's, and a greedy path stalled there).
         if let Some(k) = self
             .shapes
             .iter()
-            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along(x, tangent, tol))
+            .position(|s| !s.wall && s.boundary_dist(x) <= tol && s.runs_along_real(t.point, t.tangent, t.at_corner, tol_real))
         {
             return Ok(k);
         }
@@ -1057,7 +1088,26 @@ impl<'a, 'w> Sim<'a, 'w> {
                 q.x, q.y, self.p.x, self.p.y
             ));
         }
-        let st = self.robot.move_to(self.frame.to_real(q));
+        let r0 = self.frame.to_real(q);
+        let mut r = r0;
+        if !self.frame.identity {
+            // A point computed in the frame and mapped back is a rounding off the line it lies
+            // on; on a known outline's axis-parallel edge or vertex it is put on it exactly (as
+            // a follow's stop is, `snap_to_outline`), and the frame remembers the pair: between
+            // two touching obstacles (squeeze) the motion along their common line stays on it
+            // instead of cutting a rounding into one of them, which the world blocks.
+            for sh in self.shapes.iter().filter(|s| !s.wall) {
+                let v = snap_to_outline(&sh.real_poly, r);
+                if v != r {
+                    r = v;
+                    break;
+                }
+            }
+            if r != r0 {
+                self.frame.pin(q, r);
+            }
+        }
+        let st = self.robot.move_to(r);
         match st {
             Stop::Arrived => Ok(None),
             Stop::Target => Err(Halt::Reached),
@@ -1349,25 +1399,67 @@ impl<'a, 'w> Sim<'a, 'w> {
             return Ok((gx.clone(), gx));
         }
         self.back_to(k)?;
-        self.restore(inside, outside, hint);
+        self.restore(inside, outside, hint)?;
         let gy = self.greedy(true, t)?;
         if gy.end == End::T {
             return Ok((gy.clone(), gy));
         }
         self.back_to(k)?;
-        self.restore(inside, outside, hint);
+        self.restore(inside, outside, hint)?;
         Ok((gx, gy))
     }
 
     /// After walking back to a point: the side flags it had there (the walk back re-enters
     /// the same obstacle, or arrives at the point itself).
-    fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) {
-        self.outside = if self.inside == inside {
-            outside
-        } else {
-            false
-        };
+    ///
+    /// The walk back may have ended with the real robot joined to the simulated one on the
+    /// boundary of the obstacle that held it (`settle`); the state before the test is restored
+    /// in full then (the real robot on that obstacle's boundary is what `inside` means), so that
+    /// the second greedy path starts from the same side of the same segment as the first. Without
+    /// it, the ⟨+y,+x⟩ test from a point inside an obstacle started outside it (a straight motion
+    /// from the boundary, touching it again from the outer side), and the endgame's test of a
+    /// segment's inner side tested its outer side.
+    fn restore(&mut self, inside: Option<usize>, outside: bool, hint: Option<Hint>) -> HaltOr<()> {
+        match inside {
+            Some(k) if self.inside.is_none() || self.inside == Some(k) => {
+                self.hold_in(k)?;
+                self.outside = outside;
+            }
+            None if self.inside.is_some() && self.real() == self.p => {
+                self.inside = None;
+                self.outside = false;
+            }
+            _ => {
+                self.outside = if self.inside == inside { outside } else { false };
+            }
+        }
         self.hint = hint;
+        Ok(())
+    }
+
+    /// The simulated robot is held by shape k (it stands in k's closed image) and the real robot
+    /// waits on k's boundary: when the real robot stands a rounding off it (it was joined to a
+    /// simulated point computed in the frame, not stopped by a contact), it steps into contact
+    /// towards k's centre (a motion of at most that rounding), so that going round k can start.
+    fn hold_in(&mut self, k: usize) -> HaltOr<()> {
+        self.inside = Some(k);
+        if self.robot.in_contact() {
+            return Ok(());
+        }
+        let rp = &self.shapes[k].real_poly;
+        let c = rp.iter().fold(p2(0.0, 0.0), |a, &v| a.add(v)).scale(1.0 / rp.len() as f64);
+        let from = self.robot.position();
+        match self.robot.move_to(c) {
+            Stop::Contact(_) => {}
+            Stop::Target => return Err(Halt::Reached),
+            Stop::Budget => return Err(Halt::Budget),
+            other => return fail(format!("room-angled: stepping onto an obstacle's boundary from ({}, {}): {other:?}", from.x, from.y)),
+        }
+        let moved = self.robot.position().dist(from);
+        if moved > 1e-9 * (1.0 + from.mag()) * self.frame.stretch() {
+            return fail(format!("room-angled: the real robot was {moved} away from the obstacle that holds the simulated one (internal)"));
+        }
+        Ok(())
     }
 
     /// Brute-force ⟨+x⟩ path along the row y = p.y to abscissa `gx` (the simulated path is the
@@ -1854,13 +1946,19 @@ impl Alg {
                     for (x, si) in xs {
                         let h = sw(p2(x.max(pl.x), c), swap);
                         sim.set(h);
-                        if h != sim.real() {
-                            sim.outside = false;
-                        }
                         for nw in [true, false] {
                             // West (south) side first: in the swapped frame the north-west side
                             // is the east one.
                             let nw = if swap { !nw } else { nw };
+                            // The state at h on that side, set afresh for each test (the previous
+                            // test may have joined the real robot to h, `settle`): the simulated
+                            // robot in k (the real one on its boundary), on its outer side iff
+                            // that side of the segment is outside k.
+                            sim.hold_in(k)?;
+                            sim.outside = sim.shapes[k].segs[si].edge.map_or(false, |e| {
+                                let interior_nw = sim.shapes[k].poly[e] == sim.shapes[k].segs[si].lo;
+                                nw != interior_nw
+                            });
                             sim.hint = Some(Hint {
                                 shape: k,
                                 seg: si,
