@@ -10,7 +10,8 @@ scenes alike; the bound only scales what is reported.
 Three phases, generation by generation (every candidate of a generation is proposed before any
 is evaluated, so a generation runs in parallel):
 
-1. ``family``: the family's own scenes at seeds ``seed .. seed + k - 1`` (default parameters).
+1. ``family``: the family's own scenes at seeds ``seed .. seed + k - 1`` (default parameters),
+   and as many of each of ``also_families`` (default parameters).
 2. ``cma``: CMA-ES (the ``cma`` package, Hansen's pycma) over the family's continuous
    parameters (its declared ``float`` parameters with a range), each mapped to [0, 1]; the
    generator's seed is that of the best family scene. Skipped for a family with none.
@@ -19,6 +20,9 @@ is evaluated, so a generation runs in parallel):
    integer vector, resize a rectangle (one side by an integer), add an integer rectangle, remove
    an obstacle. Every obstacle a move touches is snapped to integer coordinates, so touching
    obstacles, starts on edges and other ties arise by construction (the exactness issue).
+   With ``moves = "structural"`` half of the children take one structural move instead
+   (:func:`propose_structural`: copy a wall, continue a row, extend a wall, align a wall's end
+   with the start's line, close a gap), the pieces the hand-built hard families are made of.
 
 Every candidate is validated (``_core.validate``) before it is run; an invalid one is stored in
 the trajectory with its reason and skipped (it does not count against ``evals``); so is a valid
@@ -51,7 +55,8 @@ import time
 from dataclasses import asdict, dataclass, field
 from typing import Any, Callable, Dict, Iterator, List, Optional, Tuple
 
-__all__ = ["WorstConfig", "WorstError", "WorstResult", "search", "propose_moves", "snap_obstacle", "theorem_bound"]
+__all__ = ["WorstConfig", "WorstError", "WorstResult", "search", "propose_moves", "propose_structural", "snap_obstacle",
+           "theorem_bound"]
 
 #: phases, in order
 PHASES = ("family", "cma", "local")
@@ -81,9 +86,19 @@ class WorstConfig:
     cma_share: float = 0.4
     #: the most obstacles a lattice move may leave (None: twice the family scene's, at least 16)
     max_obstacles: Optional[int] = None
+    #: the local moves: "lattice" (move / resize / add / remove) or "structural" (those and the
+    #: structural ones: copy, row, extend, align, close; see :func:`propose_structural`)
+    moves: str = "lattice"
+    #: more families whose scenes (default parameters, the same seeds and n) join phase 1
+    also_families: List[str] = field(default_factory=list)
 
     def identity(self) -> Dict[str, Any]:
         d = asdict(self)
+        # searches stored before these fields existed keep their hash
+        if d["moves"] == "lattice":
+            del d["moves"]
+        if not d["also_families"]:
+            del d["also_families"]
         return d
 
     def search_hash(self) -> str:
@@ -260,6 +275,113 @@ def propose_moves(rng: Any, scene: Dict[str, Any], n: float, max_obstacles: int)
     return s, "; ".join(done)
 
 
+#: the structural moves (:func:`propose_structural`)
+STRUCTURAL = ("copy", "row", "extend", "align", "close")
+
+
+def _rects(obs: List[Dict[str, Any]]) -> List[int]:
+    return [i for i, o in enumerate(obs) if o.get("kind") == "rect"]
+
+
+def _start_line(scene: Dict[str, Any]) -> float:
+    return float(scene["start"][1])
+
+
+def propose_structural(rng: Any, scene: Dict[str, Any], n: float, max_obstacles: int) -> Tuple[Dict[str, Any], str]:
+    """One structural move on ``scene`` (a copy), on the integer lattice: what hard scenes are
+    made of, which one-obstacle moves reach only by chance (issue 17: the hand-built families
+    are rows of aligned walls whose ends the robot's line meets, gaps closed):
+
+    - ``copy i``: a copy of rectangle i beside it (east, west, north or south), a gap of 1..n/8;
+    - ``row i j``: continue the progression of rectangles i, j (j one of i's three nearest):
+      k copies of j moved by q·(j − i), q = 1..k, k from 1 to n/8 (a staircase is a long row);
+    - ``extend i``: rectangle i twice as long on one side (its long axis);
+    - ``align i``: rectangle i moved along y so that the start's line meets it near one end
+      (1..√n from its end), as the staircase's walls do;
+    - ``close i``: rectangle i grown north or south until it touches the nearest rectangle that
+      overlaps it in x on that side (a gap closed).
+
+    A move that does not apply (no rectangle, nothing to close) falls back to a lattice move. The
+    result may overlap other obstacles: validation decides, as for every candidate."""
+    s = json.loads(json.dumps(scene))
+    obs = s.setdefault("obstacles", [])
+    rs = _rects(obs)
+    what = STRUCTURAL[int(rng.integers(len(STRUCTURAL)))]
+    full = len(obs) >= max_obstacles
+    if not rs or (full and what in ("copy", "row")):
+        return propose_moves(rng, scene, n, max_obstacles)
+    scale = max(1, int(n) // 8)
+    i = rs[int(rng.integers(len(rs)))]
+    o = snap_obstacle(obs[i])
+    (x0, y0), (x1, y1) = o["min"], o["max"]
+    w, h = x1 - x0, y1 - y0
+    if what == "copy":
+        g = int(rng.integers(1, scale + 1))
+        d = int(rng.integers(4))
+        dx, dy = [(w + g, 0), (-(w + g), 0), (0, h + g), (0, -(h + g))][d]
+        obs.append(snap_obstacle(_translate(o, dx, dy)))
+        return s, f"copy {i} by [{dx:g},{dy:g}]"
+    if what == "row":
+        if len(rs) < 2:
+            return propose_moves(rng, scene, n, max_obstacles)
+        # j: one of the three rectangles nearest to i (a row is made of neighbours)
+        near = sorted((r for r in rs if r != i), key=lambda r: (abs(obs[r]["min"][0] - x0) + abs(obs[r]["min"][1] - y0), r))[:3]
+        j = near[int(rng.integers(len(near)))]
+        oj = snap_obstacle(obs[j])
+        dx, dy = oj["min"][0] - x0, oj["min"][1] - y0
+        # k more of the row at once (1 .. n/8, small k likelier): a staircase is a long row
+        k = int(min(scale, max(1, round(2.0 ** rng.uniform(0, math.log2(scale + 1))))))
+        k = max(1, min(k, max_obstacles - len(obs)))
+        for q in range(1, k + 1):
+            obs.append(snap_obstacle(_translate(oj, q * dx, q * dy)))
+        return s, f"row {i} {j} by [{dx:g},{dy:g}] x{k}"
+    if what == "extend":
+        north = bool(rng.integers(2))
+        if h >= w:
+            if north:
+                o["max"][1] = y1 + h
+            else:
+                o["min"][1] = y0 - h
+        else:
+            if north:
+                o["max"][0] = x1 + w
+            else:
+                o["min"][0] = x0 - w
+        obs[i] = o
+        return s, f"extend {i} {'max' if north else 'min'}"
+    if what == "align":
+        y = _start_line(s)
+        k = int(rng.integers(1, max(2, int(math.isqrt(max(1, int(n))))) + 1))
+        k = min(k, max(1, int(h) - 1)) if h > 1 else 0
+        top = bool(rng.integers(2))
+        # the line y meets the rectangle k from its north end (top) or its south end
+        ny0 = (y + k - h) if top else (y - k)
+        o = snap_obstacle(_translate(o, 0, ny0 - y0))
+        obs[i] = o
+        return s, f"align {i} {'north' if top else 'south'} {k}"
+    # close
+    north = bool(rng.integers(2))
+    best = None
+    for r in rs:
+        if r == i:
+            continue
+        q = snap_obstacle(obs[r])
+        if q["max"][0] <= x0 or q["min"][0] >= x1:
+            continue  # no overlap in x
+        gap = q["min"][1] - y1 if north else y0 - q["max"][1]
+        if gap > 0 and (best is None or gap < best[0]):
+            best = (gap, r)
+    if best is None:
+        return propose_moves(rng, scene, n, max_obstacles)
+    if north:
+        o["max"][1] = y1 + best[0]
+    else:
+        o["min"][1] = y0 - best[0]
+    obs[i] = o
+    obs[best[1]] = snap_obstacle(obs[best[1]])  # the one it now touches, on the lattice too
+    return s, f"close {i} {'north' if north else 'south'} to {best[1]}"
+
+
 def _validate(scene: Dict[str, Any]) -> str:
     """"" if the core accepts the scene, else its one-line reason."""
     from . import _core
@@ -360,6 +482,8 @@ def search(cfg: WorstConfig, db: str, jobs: Optional[int] = None, dask: Optional
     log = log or (lambda s: None)
     if cfg.objective not in ("ratio", "bound"):
         raise WorstError(f"--objective must be ratio or bound, got {cfg.objective!r}")
+    if cfg.moves not in ("lattice", "structural"):
+        raise WorstError(f"--moves must be lattice or structural, got {cfg.moves!r}")
     if cfg.evals < 1:
         raise WorstError(f"--evals must be at least 1, got {cfg.evals}")
     try:
@@ -379,6 +503,15 @@ def search(cfg: WorstConfig, db: str, jobs: Optional[int] = None, dask: Optional
     if cfg.objective == "bound" and bound is None:
         raise WorstError(f"{cfg.strategy} states no theorem bound: use --objective ratio")
     cont = continuous_params(fam, cfg.family_params)
+    also = []
+    for a in cfg.also_families:
+        try:
+            f2 = fams.get(a)
+        except fams.FamilyError as e:
+            raise WorstError(e.line) from None
+        if f2.adversary:
+            raise WorstError(f"{a} builds its scene during the run: only scene families seed a search")
+        also.append(f2)
 
     store = Store(db)
     t0 = time.time()
@@ -401,6 +534,7 @@ def search(cfg: WorstConfig, db: str, jobs: Optional[int] = None, dask: Optional
                 store.reopen_worst(search_id)
             traj = _Trajectory(store, search_id)
             state = _Search(cfg, fam, fp, cont, bound, store, traj, executor, exp_id, search_id, log, stop_after)
+            state.also = also
             stopped = state.run(np)
             store.end_worst(search_id, stopped)
             store.end_experiment(exp_id)
@@ -431,6 +565,7 @@ class _Search:
         self.generation = 0
         self.max_proposed = 8 * cfg.evals + 64
         self.max_obstacles = cfg.max_obstacles
+        self.also: List[Any] = []
 
     # the evaluations, best first (ties: the earlier)
     def best(self, k: int) -> List[Eval]:
@@ -538,6 +673,13 @@ class _Search:
         for i in range(k):
             s, why = self._scene(self.fp, cfg.seed + i)
             cands.append(self._candidate("family", f"seed={cfg.seed + i}", None, None, s, why))
+        for other in self.also:
+            for i in range(k):
+                try:
+                    s, why = other.generate(cfg.n, cfg.seed + i, {}), ""
+                except Exception as e:
+                    s, why = None, " ".join(str(e).split())[:500] or type(e).__name__
+                cands.append(self._candidate("family", f"{other.name} seed={cfg.seed + i}", None, None, s, why))
         fam_evals = self._evaluate(cands)
         why = self._stop()
         if why:
@@ -547,7 +689,8 @@ class _Search:
             base = max([len(e.scene.get("obstacles", [])) for e in valid] or [8])
             self.max_obstacles = max(16, 2 * base)
         best_fam = self.best(1)
-        gen_seed = cfg.seed + (fam_evals.index(best_fam[0]) if best_fam and best_fam[0] in fam_evals else 0)
+        own = fam_evals[:k]
+        gen_seed = cfg.seed + (own.index(best_fam[0]) if best_fam and best_fam[0] in own else 0)
         # 2. CMA-ES over the continuous parameters
         if self.cont:
             why = self._cma(gen_seed)
@@ -565,7 +708,10 @@ class _Search:
                 cands = []
                 for _ in range(min(cfg.popsize, max(1, self._left()))):
                     p = elite[int(rng.integers(len(elite)))]
-                    s, move = propose_moves(rng, p.scene, cfg.n, self.max_obstacles)
+                    if cfg.moves == "structural" and rng.integers(2):
+                        s, move = propose_structural(rng, p.scene, cfg.n, self.max_obstacles)
+                    else:
+                        s, move = propose_moves(rng, p.scene, cfg.n, self.max_obstacles)
                     cands.append(self._candidate("local", move, p.idx, None, s))
                 self._evaluate(cands)
             why = self._stop()

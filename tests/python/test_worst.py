@@ -16,7 +16,7 @@ import pytest
 
 from mapless import _core
 from mapless.bench.store import Store
-from mapless.worst import WorstConfig, WorstError, propose_moves, search, snap_obstacle
+from mapless.worst import WorstConfig, WorstError, propose_moves, propose_structural, search, snap_obstacle
 
 
 def trajectory(db: str):
@@ -55,6 +55,69 @@ def test_snap_and_moves_stay_on_the_lattice():
         assert s["start"] == scene["start"] and s["target"] == scene["target"]
     assert kinds == {"move", "resize", "add", "remove"}
 
+
+
+def test_structural_moves_stay_on_the_lattice_and_do_what_they_say():
+    """The structural moves (copy, row, extend, align, close) keep every touched obstacle on the
+    integer lattice and the start and target fixed; each kind appears; `align` puts the start's
+    line through the rectangle k from one end; `close` makes two rectangles touch; a copy is
+    the same rectangle moved by its size plus a gap."""
+    import numpy as np
+
+    rng = np.random.Generator(np.random.PCG64(2))
+    scene = _core.generate("rects-wall", 32.0, 0, "{}")
+    before = [json.dumps(o, sort_keys=True) for o in scene["obstacles"]]
+    y = scene["start"][1]
+    kinds = set()
+    for _ in range(300):
+        s, move = propose_structural(rng, scene, 32.0, 10 ** 6)
+        kind = move.split()[0]
+        kinds.add(kind)
+        new = [o for o in s["obstacles"] if json.dumps(o, sort_keys=True) not in before]
+        for o in new:
+            assert all(float(v).is_integer() for p in (o["min"], o["max"]) for v in p), (move, o)
+        assert s["start"] == scene["start"] and s["target"] == scene["target"]
+        words = move.split()
+        if kind == "align":
+            o = s["obstacles"][int(words[1])]
+            k = int(words[3])
+            assert o["min"][1] < y < o["max"][1] or k == 0, (move, o)
+            assert (o["max"][1] - y == k) if words[2] == "north" else (y - o["min"][1] == k), (move, o)
+        elif kind == "close":
+            o, q = s["obstacles"][int(words[1])], s["obstacles"][int(words[-1])]
+            assert (o["max"][1] == q["min"][1]) if words[2] == "north" else (o["min"][1] == q["max"][1]), (move, o, q)
+        elif kind == "copy":
+            c, o = s["obstacles"][-1], snap_obstacle(scene["obstacles"][int(words[1])])
+            w, h = o["max"][0] - o["min"][0], o["max"][1] - o["min"][1]
+            dx, dy = c["min"][0] - o["min"][0], c["min"][1] - o["min"][1]
+            assert (abs(dx) > w and dy == 0) or (dx == 0 and abs(dy) > h), (move, o, c)
+            assert c["max"][0] - c["min"][0] == w and c["max"][1] - c["min"][1] == h
+        elif kind == "row":
+            assert len(s["obstacles"]) == len(scene["obstacles"]) + int(words[-1][1:])
+    assert set(STRUCT) <= kinds, kinds
+    # a bad --moves is one line
+    with pytest.raises(WorstError, match="--moves"):
+        search(small(moves="spiral"), ":memory:")
+
+
+def test_structural_search_seeded_from_two_families(tmp_path):
+    """A structural search starts from its family's scenes and those of --also-family, then
+    proposes structural moves (stored with their names); the old searches' hash is unchanged."""
+    assert small().search_hash() == WorstConfig(**{**small().__dict__}).search_hash()
+    assert "moves" not in small().identity() and "also_families" not in small().identity()
+    db = str(tmp_path / "s.sqlite")
+    r = search(small(evals=24, family_scenes=2, moves="structural", also_families=["lopsided"]), db, jobs=1)
+    rows = trajectory(db)
+    fam = [m for (_, _, ph, m, *_rest) in rows if ph == "family"]
+    assert fam == ["seed=3", "seed=4", "lopsided seed=3", "lopsided seed=4"]
+    local = [m.split()[0] for (_, _, ph, m, *_rest) in rows if ph == "local"]
+    assert set(local) & set(STRUCT), local
+    assert r.evaluated == 24
+    with pytest.raises(WorstError, match="nope"):
+        search(small(also_families=["nope"]), str(tmp_path / "t.sqlite"))
+
+
+STRUCT = ("copy", "row", "extend", "align", "close")
 
 def test_search_is_reproducible_and_stores_its_trajectory(tmp_path):
     a, b = str(tmp_path / "a.sqlite"), str(tmp_path / "b.sqlite")

@@ -32,6 +32,10 @@ def _args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true", help="go on with this search if the store holds it (after a kill)")
     p.add_argument("--max-distance", type=float, default=None, metavar="D", help="each run's distance budget")
     p.add_argument("--popsize", type=int, default=6, metavar="L", help="candidates per generation (default 6)")
+    p.add_argument("--moves", choices=["lattice", "structural"], default="lattice",
+                   help="local moves: lattice (move/resize/add/remove; default) or structural (those and copy/row/extend/align/close)")
+    p.add_argument("--also-family", action="append", default=[], metavar="FAMILY",
+                   help="another family whose scenes join the start (repeatable)")
     p.add_argument("--quiet", "-q", action="store_true", help="no line per generation")
 
 
@@ -60,7 +64,7 @@ def cmd_worst(args: argparse.Namespace) -> int:
     budget = {"max_distance": args.max_distance} if args.max_distance is not None else None
     cfg = WorstConfig(strategy=args.strategy, family=args.family, n=float(args.n), evals=args.evals, params=params,
                       sensor=args.sensor, family_params=fparams, seed=args.seed, objective=args.objective,
-                      budget=budget, popsize=args.popsize, mu=max(1, args.popsize // 2))
+                      budget=budget, popsize=args.popsize, mu=max(1, args.popsize // 2), moves=args.moves, also_families=list(args.also_family))
     log = (lambda s: None) if args.quiet else (lambda s: print(s, file=sys.stderr))
     try:
         res = search(cfg, args.db, jobs=args.jobs, dask=args.dask, resume=args.resume, out_dir=args.out,

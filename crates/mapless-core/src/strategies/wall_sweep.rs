@@ -152,8 +152,16 @@ fn cap_x(s: &State, goal: &SweepGoal) -> f64 {
 /// Run the sweep (local frame: walk east) until the world's target, `goal.x_goal`, or the
 /// Theorem 2.4 switch point. `far` is how far east to aim when no cap applies.
 pub fn sweep(nav: &mut FramedRobot, n: f64, yc: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
+    sweep_window(nav, n, yc, n, goal, far, st)
+}
+
+/// [`sweep`] with the first window `w0` (the paper's W = n is `w0 = n`; τ = W/√n as always).
+/// `hybrid-wall` resumes the sweep of its start's line from where greedy stopped with w0 the
+/// smallest n·2^k whose window holds the robot (its proof in hybrid_wall.rs).
+pub fn sweep_window(nav: &mut FramedRobot, n: f64, yc: f64, w0: f64, goal: SweepGoal, far: f64, st: &mut SweepStats) -> HaltOr<()> {
     let n = n.max(1e-9);
-    let mut s = State { n, sqrt_n: n.sqrt(), yc, w: n, tau: n / n.sqrt(), south: true, counter: 0 };
+    let w0 = w0.max(n);
+    let mut s = State { n, sqrt_n: n.sqrt(), yc, w: w0, tau: w0 / n.sqrt(), south: true, counter: 0 };
     st.n = n;
     st.last_doubling = "initial";
     let k0 = nav.trace_len();
