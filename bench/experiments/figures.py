@@ -59,12 +59,20 @@ EXPERIMENTS = [
     # 8-connected grid (tactile; cell 1, n up to 256: the grid's runs grow with its area).
     ("dstar-lite", {"version": "any-angle"}, "rects-point", "vision", "16..1024", 5),
     ("dstar-lite", {"version": "grid"}, "rects-point", "tactile", "16..256", 3),
-    # hybrid-wall (issue 17): greedy while walked <= 2n, then the sweep; against greedy's and
-    # wall-sweep's rows above on the same families.
+    # the rest of the default experiment's baseline cells (session 6)
+    ("dstar-lite", {"version": "any-angle"}, "rects-wall", "vision", "16..1024", 5),
+    ("tangent-bug", {}, "rects-point", "vision", "16..1024", 5),
+    ("bug1", {}, "lopsided", "tactile", "16..1024", 3),
+    ("bug1", {}, "rects-room", "tactile", "16..1024", 5),
+    # hybrid-wall (issue 17): greedy while walked <= 2n, then the start's sweep resumed
+    # (handover=resume, session 6); against greedy's and wall-sweep's rows on the same families.
     ("hybrid-wall", {}, "rects-wall", "tactile", "16..1024", 5),
     ("hybrid-wall", {}, "staircase", "tactile", "16..1024", 3),
     ("hybrid-wall", {}, "lopsided", "tactile", "16..1024", 3),
-    ("hybrid-wall", {}, "adversary:py-wall", "tactile", "16..2048", 1),
+    ("hybrid-wall", {}, "adversary:py-wall", "tactile", "16..65536", 1),
+    # greedy on the hard static families, beside the hybrid's rows (session 6)
+    ("greedy", {}, "staircase", "tactile", "16..1024", 3),
+    ("greedy", {}, "lopsided", "tactile", "16..1024", 3),
     # §6.1, Theorem 6.2: the rings adversary (rotated rectangles in the room, every untouched
     # rectangle removed): Omega(sqrt n) for every deterministic strategy that runs among rotated
     # rectangles (room-find and point-to-point stop at the first oblique edge: §2-§5 assume

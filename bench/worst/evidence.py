@@ -34,7 +34,7 @@ CELLS = [
     ("wall-sweep", "staircase", "tactile", [32, 64, 128, 256]),
     ("greedy", "room-comb", "tactile", [32, 64, 128, 256]),
     ("bug2", "room-comb", "tactile", [32, 64, 128, 256]),
-    ("room-find", "room-comb", "tactile", [32, 64, 128, 256, 512, 1024, 2048, 4096]),
+    ("room-find", "room-comb", "tactile", [32, 64, 128, 256, 512, 1024, 2048, 4096, 8192]),
     ("point-to-point", "rects-point", "tactile", [32, 64, 128]),
     ("wall-sweep", "rects-wall", "tactile", [32, 64, 128]),
     ("greedy", "rects-wall", "tactile", [32, 64, 128]),
@@ -42,8 +42,13 @@ CELLS = [
     ("room-find", "rects-room", "tactile", [32, 64, 128]),
     # session 6: from the random family with the structural moves (copy, row, extend, align,
     # close) and a larger budget (--structural-evals), seeded from the family's own scenes
-    ("greedy", "rects-wall", "tactile", [32, 64, 128, 256], {"moves": "structural"}),
-    ("bug2", "rects-wall", "tactile", [32, 64, 128, 256], {"moves": "structural"}),
+    ("greedy", "rects-wall", "tactile", [32, 64, 128], {"moves": "structural"}),
+    ("bug2", "rects-wall", "tactile", [32, 64, 128], {"moves": "structural"}),
+    # the same from sparse random scenes (room for rows to be built) and no CMA-ES phase
+    ("greedy", "rects-wall", "tactile", [32, 64, 128, 256, 512],
+     {"moves": "structural", "tag": "structural-sparse", "family_params": {"density": 0.05}, "cma_share": 0.0}),
+    ("bug2", "rects-wall", "tactile", [32, 64, 128, 256, 512],
+     {"moves": "structural", "tag": "structural-sparse", "family_params": {"density": 0.05}, "cma_share": 0.0}),
 ]
 RANDOM = {"rects-wall", "rects-point", "rects-room"}
 
@@ -68,16 +73,18 @@ def main() -> int:
         opts = opt[0] if opt else {}
         moves = opts.get("moves", "lattice")
         evals = a.structural_evals if moves == "structural" else a.evals
-        cell = f"{strat}:{fam}" + ("" if moves == "lattice" else f":{moves}")
+        cell = f"{strat}:{fam}" + ("" if moves == "lattice" else f":{opts.get('tag', moves)}")
         if want and cell not in want:
             continue
         pts = []
         for n in ns:
             budget = {"max_motions": 20000} if fam in RANDOM else None
             cfg = WorstConfig(strategy=strat, family=fam, n=float(n), evals=evals, sensor=sensor, seed=0,
-                              budget=budget, moves=moves)
+                              budget=budget, moves=moves, family_params=opts.get("family_params", {}),
+                              cma_share=opts.get("cma_share", 0.4))
             t0 = time.time()
-            r = search(cfg, a.db, jobs=1, resume=True, out_dir=os.path.join(HERE, "scenes"), keep=1)
+            sub = os.path.join(HERE, "scenes", *([] if moves == "lattice" else [opts.get("tag", moves)]))
+            r = search(cfg, a.db, jobs=1, resume=True, out_dir=sub, keep=1)
             from mapless.bench.store import Store
 
             with Store(a.db) as st:
@@ -99,7 +106,8 @@ def main() -> int:
         f_best = fit_points([p["n"] for p in pts], [p["best"] for p in pts])
         f_fam = fit_points([p["n"] for p in pts], [p["family_best"] for p in pts])
         f_rb = fit_points([p["n"] for p in pts], [p["best_over_bound"] for p in pts])
-        results[cell] = {"strategy": strat, "family": fam, "sensor": sensor, "evals": evals, "moves": moves, "points": pts,
+        results[cell] = {"strategy": strat, "family": fam, "sensor": sensor, "evals": evals, "moves": opts.get("tag", moves),
+                         "family_params": opts.get("family_params", {}), "points": pts,
                          "fit_best": f_best, "fit_family": f_fam, "fit_over_bound": f_rb}
         with open(res_path + ".tmp", "w") as f:
             json.dump(results, f, indent=1)
