@@ -29,7 +29,7 @@ def main() -> int:
             for k, v in (w.get("params") or {}).items():
                 cmd += ["-p", f"{k}={v}"]
             subprocess.run(cmd, check=False, capture_output=True)
-            png = os.path.join(ROOT, "docs", "figures", name + ".png")
+            png = os.path.join(ROOT, "docs", "figures", name.replace("/", "-") + ".png")
             subprocess.run(exe + ["plot", scene, run, "-o", png], check=True)
             r = json.load(open(run))
         print(f"{name}: ratio {r.get('ratio')}, {len(json.load(open(scene))['obstacles'])} obstacles -> "
