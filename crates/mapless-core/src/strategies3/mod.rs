@@ -8,6 +8,8 @@
 
 pub mod greedy;
 pub mod spiral;
+pub mod point_to_point;
+pub mod bug2;
 
 use crate::error::{Error, Result};
 use crate::params::{resolve_params, specs_value, ParamSpec, Params};
@@ -25,7 +27,12 @@ pub trait Strategy3 {
 
 /// Every 3-D strategy, in a stable order.
 pub fn registry() -> Vec<StrategyInfo3> {
-    vec![spiral::info(), greedy::info()]
+    vec![
+        spiral::info(),
+        greedy::info(),
+        point_to_point::info(),
+        bug2::info(),
+    ]
 }
 
 pub struct StrategyInfo3 {

@@ -72,6 +72,14 @@ pub struct Spiral {
     dirs8: bool,
 }
 
+impl Spiral {
+    /// The spiral with the doubling walk's 8 directions (`true`) or the 4 axis ones (for
+    /// another strategy's stage: Theorem 7.4's second stage runs it on cuboids).
+    pub fn new(dirs8: bool) -> Spiral {
+        Spiral { dirs8 }
+    }
+}
+
 /// The spiral r = d·φ/2π about `c`, rotated by `theta0`.
 #[derive(Clone, Copy, Debug)]
 struct Curve {

@@ -22,6 +22,8 @@
 //! *conservative-sound*: it can only reveal less than the paper's continuous vision (an obstacle
 //! seen only through a gap that shows no probe point is revealed later), never more.
 
+pub mod slice;
+
 use crate::geom::P2;
 use crate::geom3::{p3, Param, P3};
 use crate::motion::Budget;
