@@ -44,7 +44,25 @@ fn cases() -> Vec<(&'static str, Value)> {
 /// Baselines with no guarantee (greedy can be caught in a concave corner): whether they reach is
 /// counted, not asserted; their traces are checked all the same.
 fn no_guarantee(strategy: &str) -> bool {
-    strategy == "greedy"
+    strategy == "greedy" || strategy == "bug2"
+}
+
+/// Point-target strategies (the plane slice needs t in its plane).
+fn point_only(strategy: &str) -> bool {
+    strategy == "point-to-point" || strategy == "bug2"
+}
+
+/// A run through an oblique plane slice (world3/slice.rs: rounded when the plane is not
+/// axis-aligned) is checked with the relative eps 1e-9; an axis-aligned one exactly.
+fn slice_eps(r: &mapless_core::run3::RunResult3) -> f64 {
+    let rec = &r.strategy_record;
+    let oblique = rec.get("p2p3").and_then(|v| v.get("plane_exact")).and_then(|v| v.as_bool()) == Some(false)
+        || rec.get("plane").and_then(|v| v.get("exact")).and_then(|v| v.as_bool()) == Some(false);
+    if oblique {
+        1e-9
+    } else {
+        0.0
+    }
 }
 
 /// Combinations with a known open defect (printed, not asserted).
@@ -81,8 +99,11 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
             let eps = if fam == "cylinders-wall" { 1e-9 } else { 0.0 };
             for st in &strategies {
                 // The wall strategies on wall scenes; point-to-point strategies on point scenes.
-                let wall_only = st.name == "spiral" || st.name == "greedy";
+                let wall_only = st.name == "spiral";
                 if wall_only && !is_wall(&scene) {
+                    continue;
+                }
+                if point_only(st.name) && is_wall(&scene) {
                     continue;
                 }
                 for &sensor in st.sensors {
@@ -98,6 +119,7 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                     e.0 += 1;
                     let ctx = format!("{} {:?} on {} {}", st.name, sensor, scene.name, Value::Object(params.clone()));
                     let trace: Vec<[f64; 3]> = r.trace.iter().map(|p| [p.x, p.y, p.z]).collect();
+                    let eps = eps.max(slice_eps(&r));
                     if !r.reached {
                         let why = format!("{ctx}: did not reach ({})", r.reason);
                         if let Err(w) = validate_partial(&scene, &trace, eps) {
