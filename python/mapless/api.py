@@ -138,7 +138,8 @@ def adversaries3() -> List[str]:
 
 
 def strategies3() -> List[Dict[str, Any]]:
-    """The 3-D strategies (§7: ``spiral``), each with its citation, sensors and parameters."""
+    """The 3-D strategies (§7: ``spiral``, ``greedy``, ``point-to-point``, ``bug2``), each with its
+    citation, sensors, parameters and ``"dim": 3``."""
     return list(_core.strategies3())
 
 

@@ -36,7 +36,8 @@ def test_run_spiral_on_a_3d_scene(sensor):
 
 
 def test_registries_3d():
-    assert [s["name"] for s in _core.strategies3()] == ["spiral", "greedy"]
+    names = [s["name"] for s in _core.strategies3()]
+    assert names[:2] == ["spiral", "greedy"] and {"point-to-point", "bug2"} <= set(names)
     assert mapless.api.adversaries3() == ["cuboid3"]
     assert _core.adversary_sensors("cuboid3") == ["tactile"]
 
@@ -44,7 +45,8 @@ def test_registries_3d():
 def test_a_2d_strategy_on_a_3d_scene_is_one_line(tmp_path):
     p = tmp_path / "s3.json"
     p.write_text(json.dumps(scene3()))
-    r = run_cli("run", str(p), "--strategy", "bug2")
+    # wall-sweep is 2-D only (bug2 and greedy have 3-D versions since session 6).
+    r = run_cli("run", str(p), "--strategy", "wall-sweep")
     assert r.code == 2 and r.err.count("\n") == 1 and "3-D" in r.err, r.err
 
 
@@ -86,3 +88,39 @@ def test_a_3d_run_carries_the_optimum_bracket():
             assert 10.0 <= r["optimum_lower"] <= r["optimum_upper"]
             assert r["walked"] >= r["optimum_lower"]
             assert r["ratio_upper"] >= r["ratio_lower"] >= 1.0
+
+
+def scene3_point(t=(9, 4, 3)):
+    return {
+        "format": "mapless/scene@1", "name": "three-d-point", "dim": 3, "start": [0, 0, 0],
+        "target": {"kind": "point", "at": list(t)},
+        "obstacles": [
+            {"kind": "box", "min": [2, -2, -2], "max": [3, 6, 6]},
+            {"kind": "box", "min": [5, 1, -3], "max": [7, 8, 2]},
+        ],
+    }
+
+
+@pytest.mark.parametrize("strategy", ["point-to-point", "bug2"])
+def test_cli_runs_3d_point_strategies(tmp_path, strategy):
+    """`mapless run SCENE3 --strategy point-to-point` (Theorem 7.4), and the 3-D baselines."""
+    p = tmp_path / "p3.json"
+    p.write_text(json.dumps(scene3_point()))
+    out = tmp_path / "run.json"
+    r = run_cli("run", str(p), "--strategy", strategy, "--sensor", "tactile", "-o", str(out))
+    assert r.code == 0, r.err
+    run = json.loads(out.read_text())
+    assert run["dim"] == 3 and run["strategy"] == strategy and run["reached"], run["reason"]
+    assert run["trace"][-1] == [9.0, 4.0, 3.0]
+
+
+def test_strategies_lists_3d_marked_and_json_stays_2d():
+    r = run_cli("strategies")
+    assert r.code == 0, r.err
+    assert "point-to-point [3-D]: §7.2" in r.out and "spiral [3-D]:" in r.out
+    assert "point-to-point: greedy to s'" in r.out  # the 2-D one, unchanged
+    two = {s["name"] for s in json.loads(run_cli("strategies", "--json").out)}
+    assert "spiral" not in two and "point-to-point" in two
+    three = json.loads(run_cli("strategies", "--json", "--dim", "3").out)
+    assert {s["name"] for s in three} >= {"spiral", "greedy", "point-to-point", "bug2"}
+    assert all(s["dim"] == 3 for s in three)

@@ -38,6 +38,7 @@ fn cases() -> Vec<(&'static str, Value)> {
         ("cylinders-wall", json!({"sections": "convex"})),
         ("cuboids-point", json!({})),
         ("cuboid-lattice", json!({"target": "corner"})),
+        ("cuboid-lattice", json!({"target": "point"})),
     ]
 }
 
@@ -119,7 +120,7 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                     e.0 += 1;
                     let ctx = format!("{} {:?} on {} {}", st.name, sensor, scene.name, Value::Object(params.clone()));
                     let trace: Vec<[f64; 3]> = r.trace.iter().map(|p| [p.x, p.y, p.z]).collect();
-                    let eps = eps.max(slice_eps(&r));
+                    let eps = f64::max(eps, slice_eps(&r));
                     if !r.reached {
                         let why = format!("{ctx}: did not reach ({})", r.reason);
                         if let Err(w) = validate_partial(&scene, &trace, eps) {

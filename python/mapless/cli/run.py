@@ -127,18 +127,24 @@ def _fmt_param(p: Dict[str, Any]) -> str:
 
 def _strategies_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print the declarations as JSON")
+    p.add_argument("--dim", choices=["2", "3", "all"], default=None,
+                   help="which strategies: 2-D, 3-D (§7) or all (default: text lists both, the 3-D ones marked "
+                        "[3-D]; --json lists the 2-D ones, as before, so 2-D loops over it are unchanged)")
 
 
 @command("strategies", "list the strategies, their citations, sensors and parameters", _strategies_args)
 def cmd_strategies(args: argparse.Namespace) -> int:
-    from ..api import strategies
+    from ..api import strategies, strategies3
 
-    infos = strategies()
+    dim = args.dim or ("2" if args.json else "all")
+    infos = [] if dim == "3" else strategies()
+    infos3 = strategies3() if dim in ("3", "all") else []
     if args.json:
-        print(json.dumps(infos, indent=2))
+        print(json.dumps(infos + infos3, indent=2))
         return EXIT_OK
-    for s in infos:
-        print(f"{s['name']}: {s['summary']}")
+    rows = [(s, "") for s in infos] + [(s, " [3-D]") for s in infos3]
+    for s, mark in rows:
+        print(f"{s['name']}{mark}: {s['summary']}")
         print(f"    citation: {s['citation']}")
         print(f"    sensors:  {', '.join(s['sensors'])}")
         if s["params"]:
