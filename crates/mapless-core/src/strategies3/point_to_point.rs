@@ -35,8 +35,10 @@
 //!   ([`Robot3::doubling_walk`]); in the slice the 2-D room algorithm's tactile variant (§5) uses
 //!   the 2-D doubling walk along the rectangles' sides, which are the cuboids' faces in the plane.
 //!
-//! Recorded (`strategy_record`): each stage's length, n_x, n_w, whether the plane was exact,
-//! whether stage 3 retraced.
+//! Recorded (`strategy_record.p2p3`): each stage's length (`stage1`, `stage2`, `stage3`, of which
+//! `room`), the spiral's contacts (`contacts2`), n_x, n_w, the remaining `axis`, whether the plane
+//! was exact (`plane_exact`) and whether stage 3 retraced (`retraced`). Stages not reached are
+//! missing (the target was met earlier).
 
 use super::greedy::{greedy_caps, octant_frame, CapEnd};
 use super::spiral::Spiral;
@@ -188,14 +190,19 @@ impl PointToPoint3 {
         rec.insert("axis".into(), json!(a));
         // 2. The spiral from s'' to the plane of t's remaining coordinate.
         let w1 = robot.walked();
+        let c1 = robot.contacts();
         if s2.get(a) != t.get(a) {
-            let g = Frame3::new([a, (a + 1) % 3, (a + 2) % 3], [1.0, 1.0, 1.0]);
+            // The spiral's frame: local x the remaining axis, with the octant's mirrors (so the
+            // whole strategy is equivariant under them, exactly).
+            let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+            let g = Frame3::new([a, b, c], [f.sign[a], f.sign[b], f.sign[c]]);
             let out = {
-                let mut v = robot.view(g, Some((0, t.get(a))));
+                let mut v = robot.view(g, Some((0, f.sign[a] * t.get(a))));
                 let mut sp = Spiral::new(false);
                 sp.navigate(&mut v, rng)
             };
             rec.insert("stage2".into(), json!(robot.walked() - w1));
+            rec.insert("contacts2".into(), json!(robot.contacts() - c1));
             if robot.at_target() {
                 record(robot, &rec);
                 return Outcome::Reached;
@@ -206,6 +213,7 @@ impl PointToPoint3 {
             }
         } else {
             rec.insert("stage2".into(), json!(0.0));
+            rec.insert("contacts2".into(), json!(0));
         }
         let tp = robot.position();
         let k_tp = robot.trace_len() - 1;
