@@ -192,3 +192,27 @@ fn walks_within_theorem_7_4_bound() {
     }
     println!("largest fraction of each bound used: stage 1 {:.3}, stage 2 {:.4}, stage 3 {:.4}, total {:.4}", worst[0], worst[1], worst[2], worst[3]);
 }
+
+/// A square annulus of four cuboids round the x-axis over x ∈ [20, 30] (t in its hole) and a
+/// large cuboid across the axis at x = 5 (larger than τ: the spiral leaves the axis): the spiral
+/// meets t's plane at t' outside the annulus, off the axis, so stage 3 runs in an oblique plane;
+/// the greedy ⟨+w,−x⟩ path from t' is blocked by the annulus, slides −x to its end and reaches
+/// t's w there; the room algorithm then walks into the hole to t.
+fn annulus(extra: &str) -> String {
+    let ring = r#"{"kind":"box","min":[20,2,-8],"max":[30,8,8]},{"kind":"box","min":[20,-8,-8],"max":[30,-2,8]},{"kind":"box","min":[20,-2,2],"max":[30,2,8]},{"kind":"box","min":[20,-2,-8],"max":[30,2,-2]}"#;
+    format!("{ring},{extra}")
+}
+
+#[test]
+fn stage3_room_through_an_oblique_slice() {
+    let obs = annulus(r#"{"kind":"box","min":[5,-12,-11],"max":[6,13,14]}"#);
+    let s = scene(&obs, [0.0, 0.0, 0.0], [27.0, 0.0, 0.0]);
+    for sensor in BOTH {
+        let r = run_ok(&s, "point-to-point", sensor);
+        let rec = r.strategy_record.get("p2p3").unwrap_or_else(|| panic!("{:?}", r.strategy_record));
+        println!("{sensor:?}: walked {:.3}, {rec}", r.walked);
+        assert!(rec["stage3"].as_f64().unwrap() > 0.0, "stage 3 ran: {rec}");
+        assert!(rec["room"].as_f64().unwrap() > 0.0, "the room algorithm ran: {rec}");
+        assert_eq!(rec["plane_exact"], json!(false), "{rec}");
+    }
+}

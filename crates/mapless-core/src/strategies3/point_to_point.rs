@@ -244,6 +244,8 @@ impl PointToPoint3 {
             Ok(Third::Done) => {}
             Err(h) => {
                 rec.insert("stage3".into(), json!(robot.walked() - w2));
+                rec.insert("room".into(), json!(room_walked));
+                rec.insert("retraced".into(), json!(false));
                 record(robot, &rec);
                 return if robot.at_target() { Outcome::Reached } else { halt_outcome(h) };
             }
@@ -267,6 +269,9 @@ impl PointToPoint3 {
                     }
                 }
                 let res = robot.in_slice(&pl, |r2| third_b(r2, tp_2, version, &mut room_walked));
+                rec.insert("stage3".into(), json!(robot.walked() - w2));
+                rec.insert("room".into(), json!(room_walked));
+                rec.insert("retraced".into(), json!(true));
                 match res {
                     Err(e) => {
                         record(robot, &rec);
