@@ -51,7 +51,11 @@ fn at_the_face_edge_another_cuboid_blocks_plus_y() {
 
 #[test]
 fn a_target_that_is_not_a_wall_in_x_is_refused() {
-    let s = scene("", r#"{"kind":"point","at":[3,3,3]}"#);
+    // A plane y = 3 is refused; a point target is the greedy to a point (session 6).
+    let s = scene("", r#"{"kind":"wall","point":[0,3,0],"normal":[0,1,0]}"#);
     let r = run3(&s, &RunConfig::new("greedy", SensorKind::Tactile)).unwrap();
     assert!(!r.reached && r.reason.contains("wall x = c"), "{}", r.reason);
+    let s = scene("", r#"{"kind":"point","at":[3,3,3]}"#);
+    let r = run3(&s, &RunConfig::new("greedy", SensorKind::Tactile)).unwrap();
+    assert!(r.reached && r.walked == 9.0, "{} {}", r.reason, r.walked);
 }

@@ -18,14 +18,7 @@ fn scene(obstacles: &str, start: [f64; 3], t: [f64; 3]) -> Scene {
     Scene::from_json(&s).unwrap()
 }
 fn eps_of(r: &RunResult3) -> f64 {
-    let rec = &r.strategy_record;
-    let oblique = rec.get("p2p3").and_then(|v| v.get("plane_exact")).and_then(|v| v.as_bool()) == Some(false)
-        || rec.get("plane").and_then(|v| v.get("exact")).and_then(|v| v.as_bool()) == Some(false);
-    if oblique {
-        1e-9
-    } else {
-        0.0
-    }
+    common::validator3::slice_eps(&r.strategy_record)
 }
 /// Run, require reaching and a clean trace of the reported length.
 fn run_ok(s: &Scene, strategy: &str, sensor: SensorKind) -> RunResult3 {

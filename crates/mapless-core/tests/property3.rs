@@ -3,7 +3,11 @@
 //! applies, both sensors. Each run must reach, leave a trace the independent validator
 //! (tests/common/validator3.rs, no code shared with world3) finds clean — exactly (eps 0) on boxes
 //! and the lattice — with the reported length, and walk at least the straight-line distance to
-//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged).
+//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged). Runs through
+//! an oblique plane slice (point-to-point's third stage, bug2's plane: world3/slice.rs) are checked
+//! with the relative eps 1e-9, axis-aligned ones exactly (`validator3::slice_eps`). The point
+//! targets (cuboids-point, cuboid-lattice point/corner) run point-to-point, bug2 and greedy;
+//! point-to-point must reach, the baselines' reach is counted.
 //!
 //! Known open (reported to w3 in W3-API.md, 07:05): `spiral` under **tactile** runs out of budget on
 //! many `cylinders-wall` scenes (convex sections too); those runs are counted and printed, not
@@ -51,19 +55,6 @@ fn no_guarantee(strategy: &str) -> bool {
 /// Point-target strategies (the plane slice needs t in its plane).
 fn point_only(strategy: &str) -> bool {
     strategy == "point-to-point" || strategy == "bug2"
-}
-
-/// A run through an oblique plane slice (world3/slice.rs: rounded when the plane is not
-/// axis-aligned) is checked with the relative eps 1e-9; an axis-aligned one exactly.
-fn slice_eps(r: &mapless_core::run3::RunResult3) -> f64 {
-    let rec = &r.strategy_record;
-    let oblique = rec.get("p2p3").and_then(|v| v.get("plane_exact")).and_then(|v| v.as_bool()) == Some(false)
-        || rec.get("plane").and_then(|v| v.get("exact")).and_then(|v| v.as_bool()) == Some(false);
-    if oblique {
-        1e-9
-    } else {
-        0.0
-    }
 }
 
 /// Combinations with a known open defect (printed, not asserted).
@@ -120,7 +111,7 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                     e.0 += 1;
                     let ctx = format!("{} {:?} on {} {}", st.name, sensor, scene.name, Value::Object(params.clone()));
                     let trace: Vec<[f64; 3]> = r.trace.iter().map(|p| [p.x, p.y, p.z]).collect();
-                    let eps = f64::max(eps, slice_eps(&r));
+                    let eps = f64::max(eps, common::validator3::slice_eps(&r.strategy_record));
                     if !r.reached {
                         let why = format!("{ctx}: did not reach ({})", r.reason);
                         if let Err(w) = validate_partial(&scene, &trace, eps) {

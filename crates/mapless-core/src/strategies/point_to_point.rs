@@ -131,7 +131,8 @@ fn run_p2p(robot: &mut Robot, version: Version, st: &mut P2pStats) -> HaltOr<()>
     Ok(())
 }
 
-fn dedup(v: Vec<P2>) -> Vec<P2> {
+/// The path without repeated consecutive points (at least two points: a lone point twice).
+pub fn dedup(v: Vec<P2>) -> Vec<P2> {
     let mut out: Vec<P2> = vec![];
     for p in v {
         if out.last() != Some(&p) {

@@ -50,6 +50,7 @@ use crate::robot::Robot;
 use crate::robot3::{Frame3, Robot3};
 use crate::sensor::SensorKind;
 use crate::strategies::kit::{fail, greedy, Compass, Frame, FramedRobot, GreedyEnd, Halt, HaltOr, Limits, PathPos};
+use crate::strategies::point_to_point::dedup;
 use crate::strategies::room_find::{Room, Version};
 use crate::strategy::Outcome;
 use crate::world3::slice::SlicePlane;
@@ -87,19 +88,6 @@ fn halt_outcome(h: Halt) -> Outcome {
 /// The 2-D frame of the slice in which t is north of t' and s'' is west of t.
 fn slice_frame(t: P2, tp: P2, s2: P2) -> Frame {
     Frame::new(s2.x > t.x, tp.y > t.y, false)
-}
-
-fn dedup(v: Vec<P2>) -> Vec<P2> {
-    let mut out: Vec<P2> = vec![];
-    for p in v {
-        if out.last() != Some(&p) {
-            out.push(p);
-        }
-    }
-    if out.len() == 1 {
-        out.push(out[0]);
-    }
-    out
 }
 
 /// Stage 3, first part, on the slice's 2-D robot (standing at t').

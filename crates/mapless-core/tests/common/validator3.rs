@@ -390,3 +390,17 @@ fn segment_meets_open_prism(a: &V3, b: &V3, x: &[f64; 2], section: &[V2], eps: f
         strictly_inside(&poly, p) && depth_2d(&poly, p) > eps
     })
 }
+
+/// The eps a 3-D run's trace is validated with when it went through the plane slice
+/// (`world3/slice.rs`): 1e-9 (relative) when the plane was oblique — the slice maps 2-D points
+/// back rounded — and 0 (exact) otherwise. Read from the run's `strategy_record` (point-to-point's
+/// `p2p3.plane_exact`, bug2's `plane.exact`).
+pub fn slice_eps(record: &serde_json::Map<String, serde_json::Value>) -> f64 {
+    let oblique = record.get("p2p3").and_then(|v| v.get("plane_exact")).and_then(|v| v.as_bool()) == Some(false)
+        || record.get("plane").and_then(|v| v.get("exact")).and_then(|v| v.as_bool()) == Some(false);
+    if oblique {
+        1e-9
+    } else {
+        0.0
+    }
+}
