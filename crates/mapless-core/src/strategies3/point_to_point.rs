@@ -203,6 +203,14 @@ impl PointToPoint3 {
             rec.insert("stage2".into(), json!(0.0));
             rec.insert("contacts2".into(), json!(0));
         }
+        self.stage3(robot, t, a, s2, k_s2, rec)
+    }
+
+    /// Stage 3 (module doc), the robot at t' on t's plane of axis `a`; s'' = trace point `k_s2`.
+    fn stage3(&self, robot: &mut Robot3, t: P3, a: usize, s2: P3, k_s2: usize, mut rec: serde_json::Map<String, serde_json::Value>) -> Outcome {
+        let record = |robot: &mut Robot3, rec: &serde_json::Map<String, serde_json::Value>| {
+            robot.record("p2p3", serde_json::Value::Object(rec.clone()));
+        };
         let tp = robot.position();
         let k_tp = robot.trace_len() - 1;
         if tp.get(a) != t.get(a) {
@@ -288,5 +296,52 @@ impl PointToPoint3 {
 impl Strategy3 for PointToPoint3 {
     fn navigate(&mut self, robot: &mut Robot3, rng: &mut ChaCha8Rng) -> Outcome {
         self.run(robot, rng)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! Stage 3's second case, by itself (the families never produced it): the robot is put at
+    //! t' by hand along a free 3-D path from s'', then stage 3 runs.
+    use super::*;
+    use crate::geom3::p3;
+    use crate::motion::Budget;
+    use crate::scene::Scene;
+    use crate::world3::World3;
+
+    #[test]
+    fn stage3_retraces_to_s2_when_the_greedy_path_meets_x_of_s2_first() {
+        // Plane z = 0, x the remaining axis, w = y. s'' = (0, 0, 0), t = (10, 0, 0),
+        // t' = (10, −6, 0). A cuboid over x ∈ [−2, 12], y ∈ [−4, −2] blocks +w from t': the greedy
+        // ⟨+w,−x⟩ slides −x under it to x = 0 = x(s'') first. Back at t', the robot retraces
+        // (0,0,0) → (0,0,3) → (0,−6,3) → (10,−6,3) → t' to s'', then greedy ⟨+x,−w⟩: blocked at
+        // x = 4 by the cuboid on the axis, down its face to y = −1, on to x = 10; the room to t.
+        let text = r#"{"format":"mapless/scene@1","name":"retrace","dim":3,"start":[0,0,0],
+            "target":{"kind":"point","at":[10,0,0]},
+            "obstacles":[{"kind":"box","min":[-2,-4,-1],"max":[12,-2,1]},{"kind":"box","min":[4,-1,-1],"max":[6,3,1]}]}"#;
+        let scene = Scene::from_json(text).unwrap();
+        for sensor in [SensorKind::Tactile, SensorKind::Vision] {
+            let mut w = World3::new(&scene, sensor, Budget { max_distance: 1e4, max_motions: 10_000 }).unwrap();
+            let mut r = Robot3::new(&mut w);
+            for q in [p3(0.0, 0.0, 3.0), p3(0.0, -6.0, 3.0), p3(10.0, -6.0, 3.0), p3(10.0, -6.0, 0.0)] {
+                assert_eq!(r.move_to(q), crate::world3::Stop3::Arrived);
+            }
+            let before = r.walked();
+            let p = PointToPoint3 { version: Version::Recursive };
+            let out = p.stage3(&mut r, p3(10.0, 0.0, 0.0), 0, p3(0.0, 0.0, 0.0), 0, Default::default());
+            assert_eq!(out, Outcome::Reached, "{sensor:?}");
+            drop(r);
+            let rec = w.record().get("p2p3").unwrap().clone();
+            assert_eq!(rec["retraced"], json!(true), "{rec}");
+            assert_eq!(rec["plane_exact"], json!(true), "{rec}");
+            // The retrace passes s'' again, and the trace stays out of the cuboids.
+            let tr = w.trace();
+            let k = tr.iter().rposition(|&q| q == p3(0.0, 0.0, 0.0)).unwrap();
+            assert!(k > 0, "back at s''");
+            assert!(tr[k..].iter().all(|q| q.z == 0.0), "after s'' the robot stays in the plane z = 0");
+            // Walked: at least the greedy under the slab (x 10 → 0 at y = −4), back, the 3-D
+            // path back (25), then ≥ 10 to t.
+            assert!(w.walked() - before >= 2.0 * 10.0 + 25.0 + 10.0, "{}", w.walked() - before);
+        }
     }
 }
