@@ -3,7 +3,11 @@
 //! applies, both sensors. Each run must reach, leave a trace the independent validator
 //! (tests/common/validator3.rs, no code shared with world3) finds clean — exactly (eps 0) on boxes
 //! and the lattice — with the reported length, and walk at least the straight-line distance to
-//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged).
+//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged). Runs through
+//! an oblique plane slice (point-to-point's third stage, bug2's plane: world3/slice.rs) are checked
+//! with the relative eps 1e-9, axis-aligned ones exactly (`validator3::slice_eps`). The point
+//! targets (cuboids-point, cuboid-lattice point/corner) run point-to-point, bug2 and greedy;
+//! point-to-point must reach, the baselines' reach is counted.
 //!
 //! Known open (reported to w3 in W3-API.md, 07:05): `spiral` under **tactile** runs out of budget on
 //! many `cylinders-wall` scenes (convex sections too); those runs are counted and printed, not
@@ -38,13 +42,19 @@ fn cases() -> Vec<(&'static str, Value)> {
         ("cylinders-wall", json!({"sections": "convex"})),
         ("cuboids-point", json!({})),
         ("cuboid-lattice", json!({"target": "corner"})),
+        ("cuboid-lattice", json!({"target": "point"})),
     ]
 }
 
 /// Baselines with no guarantee (greedy can be caught in a concave corner): whether they reach is
 /// counted, not asserted; their traces are checked all the same.
 fn no_guarantee(strategy: &str) -> bool {
-    strategy == "greedy"
+    strategy == "greedy" || strategy == "bug2"
+}
+
+/// Point-target strategies (the plane slice needs t in its plane).
+fn point_only(strategy: &str) -> bool {
+    strategy == "point-to-point" || strategy == "bug2"
 }
 
 /// Combinations with a known open defect (printed, not asserted).
@@ -81,8 +91,11 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
             let eps = if fam == "cylinders-wall" { 1e-9 } else { 0.0 };
             for st in &strategies {
                 // The wall strategies on wall scenes; point-to-point strategies on point scenes.
-                let wall_only = st.name == "spiral" || st.name == "greedy";
+                let wall_only = st.name == "spiral";
                 if wall_only && !is_wall(&scene) {
+                    continue;
+                }
+                if point_only(st.name) && is_wall(&scene) {
                     continue;
                 }
                 for &sensor in st.sensors {
@@ -98,6 +111,7 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                     e.0 += 1;
                     let ctx = format!("{} {:?} on {} {}", st.name, sensor, scene.name, Value::Object(params.clone()));
                     let trace: Vec<[f64; 3]> = r.trace.iter().map(|p| [p.x, p.y, p.z]).collect();
+                    let eps = f64::max(eps, common::validator3::slice_eps(&r.strategy_record));
                     if !r.reached {
                         let why = format!("{ctx}: did not reach ({})", r.reason);
                         if let Err(w) = validate_partial(&scene, &trace, eps) {
