@@ -5,9 +5,12 @@
 //! and the lattice — with the reported length, and walk at least the straight-line distance to
 //! the target (the trivial lower bound; o3's optimum_lower replaces it once merged).
 //!
-//! Known open (reported to w3 in W3-API.md, 07:05): `spiral` under **tactile** runs out of budget on
-//! many `cylinders-wall` scenes (convex sections too); those runs are counted and printed, not
-//! asserted ([`known_open`]); every other combination is asserted.
+//! Every spiral run on `cylinders-wall` is asserted to reach under both sensors (convex and L
+//! sections). Session 5 counted 23 of 56 convex scenes as "known open" under tactile: that count was
+//! taken on branch p3, whose world predates w3's commit 1c4eeef ("a slide off a prism's end keeps the
+//! side face it crossed": the rounded exit over an oblique section edge had lost its contact). With
+//! it every run reaches (session 6, w3b, `examples/scan3.rs`: 0 of 400 seeds fail at n 8–34 for
+//! convex, mixed and default sections under both sensors, 0 of 60 at n 55–144).
 //!
 //! CI-sized: small n (8–34), a fixed seed list. The long run: bench/property3_long.sh.
 //! `cargo test -p mapless-core --release --test property3 -- --nocapture` prints the counts.
@@ -36,6 +39,7 @@ fn cases() -> Vec<(&'static str, Value)> {
         ("cuboid-curtains", json!({})),
         ("cuboid-curtains", json!({"offset": 0.0})),
         ("cylinders-wall", json!({"sections": "convex"})),
+        ("cylinders-wall", json!({"sections": "mixed"})),
         ("cuboids-point", json!({})),
         ("cuboid-lattice", json!({"target": "corner"})),
     ]
@@ -45,11 +49,6 @@ fn cases() -> Vec<(&'static str, Value)> {
 /// counted, not asserted; their traces are checked all the same.
 fn no_guarantee(strategy: &str) -> bool {
     strategy == "greedy"
-}
-
-/// Combinations with a known open defect (printed, not asserted).
-fn known_open(strategy: &str, sensor: SensorKind, family: &str) -> bool {
-    strategy == "spiral" && sensor == SensorKind::Tactile && family == "cylinders-wall"
 }
 
 fn lower_bound(s: &Scene) -> f64 {
@@ -66,7 +65,6 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
     let mut scenes = 0u64;
     let mut runs: BTreeMap<String, (u64, f64)> = BTreeMap::new();
     let mut failures = vec![];
-    let mut open = vec![];
     let mut unreached: BTreeMap<String, u64> = BTreeMap::new();
     let known: Vec<&str> = mapless_core::gen::families().iter().map(|f| f.name).collect();
     for (fam, params) in cases() {
@@ -105,8 +103,6 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                         }
                         if no_guarantee(st.name) {
                             *unreached.entry(format!("{} {:?}", st.name, sensor)).or_insert(0u64) += 1;
-                        } else if known_open(st.name, sensor, fam) {
-                            open.push(why)
                         } else {
                             failures.push(why)
                         }
@@ -133,7 +129,6 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
     for (k, (c, worst)) in &runs {
         println!("  {k}: {c} runs, worst walked/n {worst:.2}");
     }
-    println!("known open (not asserted): {} runs did not reach", open.len());
     println!("no guarantee, did not reach (counted): {unreached:?}");
     for f in failures.iter().take(20) {
         println!("FAIL {f}");
