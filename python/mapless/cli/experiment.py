@@ -16,7 +16,7 @@ from ..experiments.executors import ExecutorError
 def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("kind", choices=["growth"], help="the experiment")
     p.add_argument("--strategy", required=True)
-    p.add_argument("--family", required=True, help="a scene family, or adversary:NAME (py-wall, rings6)")
+    p.add_argument("--family", required=True, help="a scene family (2-D or 3-D), or adversary:NAME (py-wall, rings6, maze7, cuboid3)")
     p.add_argument("--n", required=True, help="values of n: 16..65536 (doublings) or 16,64,256")
     p.add_argument("--per-octave", type=int, default=1, help="points per doubling of n for a range")
     p.add_argument("--seeds", type=int, default=5, help="scenes per n (adversaries: one run per n)")
@@ -36,6 +36,9 @@ def _experiment_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--bound", action="append", choices=["9.1", "2V", "50.4V"], default=None,
                    help="with --by vertices: a line to draw, (|V|-10)/6, 2|V| or 50.4|V| (repeatable; default 9.1 "
                         "and the bound of each §9 strategy run)")
+    p.add_argument("--measure", choices=["ratio", "ratio-upper", "per-n"], default="ratio",
+                   help="what to fit: ratio = walked/d(S) (walked/upper of a 3-D bracket), ratio-upper = walked/lower "
+                        "(3-D), per-n = walked/n (against the straight-line bound; 3-D prisms have no optimum)")
     p.add_argument("-o", "--out", help="the plot (.png or .svg)")
     p.add_argument("--json", dest="json_out", help="write the fit as JSON")
 
@@ -50,9 +53,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         raise CliError("--n", str(e)) from None
     if len(set(ns)) < 2:
         raise CliError("--n", f"an exponent needs at least two values of n, got {args.n}")
-    from ..api import strategies
-
-    known = [s["name"] for s in strategies()]
+    known = list(_infos(args.family))
     if not _known(args.strategy, known, "--strategy"):
         raise CliError("--strategy", f"unknown strategy {args.strategy!r} (known: {', '.join(known)})")
     params = parse_params(args.param)
@@ -64,6 +65,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     for k, v in budget.items():
         if not v > 0:
             raise CliError("--" + k.replace("_", "-"), f"expected a positive number, got {v:g}")
+    if args.measure != "ratio" and (args.versus or args.by == "vertices"):
+        raise CliError("--measure", "ratio-upper and per-n are fitted by a single-strategy growth (no --versus, --by n)")
     if args.by == "vertices":
         return _by_vertices(args, known, params, fparams, budget)
     if args.bound:
@@ -73,7 +76,8 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     _check_params([experiment.Entry(args.strategy, params)], args.sensor, args.family, ns, fparams)
     try:
         fit = experiment.growth(args.strategy, args.family, ns, seeds=args.seeds, sensor=args.sensor,
-                                params=params, family_params=fparams, level=args.level, budget=budget or None)
+                                params=params, family_params=fparams, level=args.level, budget=budget or None,
+                                measure=args.measure)
     except MaplessError as e:
         raise CliError(args.family, str(e)) from None
     except ExecutorError as e:  # a worker process died (runs that fail are kept in fit.failures)
@@ -191,6 +195,20 @@ def _known(name: str, registered, opt: str) -> bool:
         raise CliError(opt, str(e)) from None
 
 
+def _infos(family: str):
+    """The registered strategies that run on the family's scenes, by name: the 3-D registry
+    (``_core.strategies3()``: spiral, greedy, …) for a 3-D family or adversary, else the 2-D one.
+    An unknown family gives the 2-D list (``_check_family`` then names the error)."""
+    from ..api import strategies, strategies3
+    from ..experiments import families
+
+    try:
+        three = families.get(family).dim == 3
+    except (families.FamilyError, MaplessError):
+        three = False
+    return {s["name"]: s for s in (strategies3() if three else strategies())}
+
+
 def _check_family(family: str, ns, fparams) -> None:
     """A bad family or family parameter fails here, before any run: its declared parameters,
     then the smallest scene."""
@@ -221,10 +239,9 @@ def _check_params(entries, sensor: str, family: str, ns, fparams) -> None:
     family at all: a strategy that refuses the smallest scene without moving (e.g. wall-sweep on
     a point target) is bad input, not a run that failed."""
     from .. import _core, pystrategy
-    from ..api import strategies
     from ..experiments import ParamError, check_params
 
-    infos = {s["name"]: s for s in strategies()}
+    infos = _infos(family)
     small = None if family.startswith("adversary:") else json.dumps(_core.generate(family, float(min(ns)), 0, json.dumps(fparams)))
     for k, e in enumerate(entries):
         opt = "--param" if k == 0 else "--versus"

@@ -43,8 +43,9 @@ class Family:
     """``params``: the declared parameters (``_core.families()``'s dicts)."""
 
     def __init__(self, name: str, summary: str, params: List[Dict[str, Any]], source: str = "core",
-                 sensors: Optional[List[str]] = None, problem: Optional[str] = None) -> None:
+                 sensors: Optional[List[str]] = None, problem: Optional[str] = None, dim: Optional[int] = None) -> None:
         self.name = name
+        self._dim = dim
         self.summary = summary
         self.params = params
         self.source = source
@@ -65,6 +66,13 @@ class Family:
             self._problem = problem_of(self.generate(16, 0, {}))
         return self._problem
 
+    @property
+    def dim(self) -> int:
+        """2 or 3: the dimension of its scenes (a generator's from its smallest scene)."""
+        if self._dim is None:
+            self._dim = 2 if self.adversary else int(self.generate(8, 0, {}).get("dim", 2))
+        return self._dim
+
     def check_params(self, given: Dict[str, Any]) -> Dict[str, Any]:
         """``given`` checked against the declarations, defaults filled in (FamilyError if bad)."""
         try:
@@ -81,7 +89,7 @@ class Family:
 
 
 #: The paper's problem each adversary poses (for the report's theorem curve).
-_ADVERSARY_PROBLEM = {"py-wall": "wall", "rings6": "room"}
+_ADVERSARY_PROBLEM = {"py-wall": "wall", "rings6": "room", "cuboid3": "wall"}
 
 _CACHE: Optional[Dict[str, Family]] = None
 
@@ -98,6 +106,10 @@ def families() -> Dict[str, Family]:
             key = f"adversary:{a['name']}"
             out[key] = Family(key, a.get("summary", ""), list(a.get("params") or []), source="adversary",
                               sensors=list(a["sensors"]), problem=_ADVERSARY_PROBLEM.get(a["name"], ""))
+        for name in _core.adversaries3():  # §7's 3-D adversaries (names only; the core refuses a sensor it cannot serve)
+            key = f"adversary:{name}"
+            out.setdefault(key, Family(key, "3-D online adversary (§7)", [], source="adversary",
+                                       problem=_ADVERSARY_PROBLEM.get(name, ""), dim=3))
         _CACHE = out
     return _CACHE
 

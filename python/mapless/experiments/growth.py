@@ -73,11 +73,14 @@ class Fit:
     params: Dict[str, Any] = field(default_factory=dict)
     #: the strategy's registered name (``strategy`` may be a label with parameters)
     name: str = ""
+    #: what was fitted (:data:`MEASURES`): ``ratio`` = walked/d(S) (walked/upper for a certified
+    #: bracket), ``ratio-upper`` = walked/lower, ``per-n`` = walked/n (the straight-line bound)
+    measure: str = "ratio"
 
     def summary(self) -> str:
         lo, hi = self.ci
         s = (
-            f"{self.strategy} on {self.family} ({self.sensor}): ratio ~ n^{self.exponent:.3f} "
+            f"{self.strategy} on {self.family} ({self.sensor}): {MEASURE_LABEL[self.measure]} ~ n^{self.exponent:.3f} "
             f"[{lo:.3f}, {hi:.3f}] at {self.level:.0%}, R²={self.r2:.3f}, n={self.ns[0]:g}..{self.ns[-1]:g}"
         )
         if self.theorem:
@@ -102,6 +105,7 @@ class Fit:
             "windows": self.windows(),
             "failures": self.failures,
             "params": self.params,
+            "measure": self.measure,
         })
 
     def windows(self, parts: int = 3) -> List[Dict[str, Any]]:
@@ -128,6 +132,14 @@ class Fit:
     def __repr__(self) -> str:
         return f"<Fit {self.strategy}/{self.family} exponent={self.exponent:.3f}>"
 
+
+#: What a growth fit can measure per run, and how its summary and plot name it. A 3-D run's d(S) is
+#: a certified bracket lower <= d(S) <= upper (``optimum_kind: "bounds"``): ``ratio`` is then
+#: walked/upper (the ratio's lower end) and ``ratio-upper`` walked/lower (its upper end); where no
+#: optimum is computed (3-D prisms), ``per-n`` = walked/n is the ratio against the straight-line
+#: lower bound d(S) >= n.
+MEASURES = ("ratio", "ratio-upper", "per-n")
+MEASURE_LABEL = {"ratio": "ratio", "ratio-upper": "walked/lower", "per-n": "walked/n"}
 
 #: Most values of n an experiment takes, and most points per doubling (docs/limits.md).
 MAX_NS = 10_000
@@ -168,10 +180,10 @@ def parse_ns(spec: str, per_octave: int = 1) -> List[float]:
 
 
 def _task(strategy: str, params: Dict[str, Any], sensor: str, family: str, family_params: Dict[str, Any],
-          n: float, seed: int, budget: Optional[Dict[str, Any]]) -> Dict[str, Any]:
+          n: float, seed: int, budget: Optional[Dict[str, Any]], optimum: bool = True) -> Dict[str, Any]:
     """A growth run as a runner task (see :mod:`.worker`): no blobs, nothing stores it."""
     return make_task(strategy, params, sensor, family=family, family_params=family_params, n=n, seed=seed,
-                     budget=budget or None, blobs=False)
+                     budget=budget or None, blobs=False, optimum=optimum)
 
 
 def growth(
@@ -185,12 +197,16 @@ def growth(
     level: float = 0.95,
     runner: Optional[Runner] = None,
     budget: Optional[Dict[str, Any]] = None,
+    measure: str = "ratio",
 ) -> Fit:
     """Fit the exponent of ratio = R(S)/d(S) against n on log-log axes.
 
     ``ns`` may be a list or a spec like ``"16..65536"``. For an adversary family (deterministic
-    for a deterministic strategy) one run per n is made whatever ``seeds`` says.
+    for a deterministic strategy) one run per n is made whatever ``seeds`` says. ``measure`` (one
+    of :data:`MEASURES`) picks what is fitted: the ratio, walked/lower of a bracket, or walked/n.
     """
+    if measure not in MEASURES:
+        raise MaplessError(f"measure must be one of {', '.join(MEASURES)}, got {measure!r}", kind="config")
     if isinstance(ns, str):
         ns = parse_ns(ns)
     ns = [float(n) for n in ns]
@@ -208,12 +224,13 @@ def growth(
                 except RuntimeError as e:  # did not reach: left out of the fit, reported
                     failures.append(str(e))
                     continue
-                ratio, _ = ratio_spl(walked, d, True)
+                ratio = walked / n if measure == "per-n" else ratio_spl(walked, d, True)[0]
                 if ratio is not None:
                     rs.append(ratio)
             ratios.append(rs)
     else:
-        tasks = [_task(strategy, params, sensor, family, family_params, n, seed, budget) for n in ns for seed in range(k)]
+        tasks = [_task(strategy, params, sensor, family, family_params, n, seed, budget, measure != "per-n")
+                 for n in ns for seed in range(k)]
         rows = run_tasks(tasks, jobs=1)  # in order, one at a time: an error stops here
         for n in ns:
             rs = []
@@ -223,12 +240,22 @@ def growth(
                 if not row["reached"]:
                     failures.append(f"{strategy} did not reach the target on {family} n={n} seed={row['seed']}: "
                                     f"{row['reason']}")
-                elif row["ratio"] is not None:
-                    rs.append(row["ratio"])
+                else:
+                    v = _measured(row, n, measure)
+                    if v is not None:
+                        rs.append(v)
             ratios.append(rs)
     fit = _fit_of(strategy, family, sensor, ns, ratios, params, level)
     fit.failures = failures
+    fit.measure = measure
     return fit
+
+
+def _measured(row: Dict[str, Any], n: float, measure: str) -> Optional[float]:
+    """The value ``measure`` fits for a run's row (None: not available, e.g. no optimum)."""
+    if measure == "per-n":
+        return float(row["walked"]) / n if row.get("walked") is not None else None
+    return row["ratio_upper"] if measure == "ratio-upper" else row["ratio"]
 
 
 def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
@@ -259,7 +286,8 @@ def plot(fit: Fit, path: Optional[str] = None, ax: Any = None):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("n = |s − t|")
-    ax.set_ylabel("ratio R(S)/d(S)")
+    ax.set_ylabel({"ratio": "ratio R(S)/d(S)", "ratio-upper": "R(S)/lower bound of d(S)",
+                   "per-n": "R(S)/n (d(S) >= n)"}[fit.measure])
     ax.set_title(f"{fit.strategy} on {fit.family} ({fit.sensor})")
     ax.legend(fontsize=8)
     if own and path is not None:

@@ -29,15 +29,18 @@ def run_key(task: Dict[str, Any]) -> str:
 def make_task(strategy: str, params: Dict[str, Any], sensor: str, *, family: Optional[str] = None,
               family_params: Optional[Dict[str, Any]] = None, scene: Optional[str] = None,
               scene_id: Optional[str] = None, scene_json: Optional[str] = None, n: Any, seed: int,
-              budget: Optional[Dict[str, Any]] = None, blobs: bool = True) -> Dict[str, Any]:
+              budget: Optional[Dict[str, Any]] = None, blobs: bool = True, optimum: bool = True) -> Dict[str, Any]:
     """One run: ``strategy`` with ``params`` and ``sensor`` on a family's scene (``family``,
     ``family_params``, ``n``, ``seed``) or a scene file's (``scene``, ``scene_id``, ``scene_json``).
-    ``blobs``: the row carries the compressed scene and run (for a store)."""
+    ``blobs``: the row carries the compressed scene and run (for a store). ``optimum=False``: d(S) is
+    not computed (the row's optimum and ratio stay None; growth's ``per-n`` measure needs none)."""
     t = {"family": family, "family_params": family_params, "scene": scene, "scene_id": scene_id,
          "scene_json": scene_json, "n": n, "seed": seed, "strategy": strategy, "params": params, "sensor": sensor,
          "budget": budget}
     if not blobs:
         t["blobs"] = False
+    if not optimum:
+        t["optimum"] = False
     t["key"] = run_key(t)
     return t
 

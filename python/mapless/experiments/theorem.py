@@ -22,4 +22,6 @@ def theorem_curve(strategy: str, params: Optional[Dict[str, Any]], ns: Sequence[
 
     if is_ref(strategy):  # a strategy written in Python states no theorem
         return None
+    if strategy == "spiral":  # 3-D (§7.1, Theorems 7.2 and 7.3): the core's curves are the 2-D registry's
+        return "n^(2/3)", [float(n) ** (2.0 / 3.0) for n in ns]
     return _core.theorem_curve(strategy, params, [float(n) for n in ns])

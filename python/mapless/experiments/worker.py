@@ -19,6 +19,7 @@ import time
 import zlib
 from collections import OrderedDict
 from typing import Any, Dict, List, Optional, Tuple
+from ..errors import UnsupportedError
 
 __all__ = ["execute", "execute_many", "git_commit", "scene_for", "ratio_spl"]
 
@@ -161,7 +162,14 @@ def _optimum(scene: Dict[str, Any], handle: Any, key: str) -> Tuple[Dict[str, An
         else:
             opt = ix.query_wall(s, tuple(target["point"]), tuple(target["normal"]))
     else:
-        opt = _core.optimum(handle)
+        try:
+            opt = _core.optimum(handle)
+        except UnsupportedError as e:
+            if scene.get("dim", 2) != 3:
+                raise
+            # 3-D prisms: the optimum bracket handles boxes only; the run keeps no ratio (growth's
+            # measure "per-n" fits walked/n against the straight-line bound instead).
+            opt = {"optimum": None, "optimum_kind": None, "optimum_status": f"not computed: {e}"}
     opt.pop("path", None)
     out = (opt, time.process_time() - t0)
     _lru_put(_OPT_CACHE, key, out, _OPT_CACHE_SIZE)
@@ -224,7 +232,9 @@ def execute(task: Dict[str, Any]) -> Dict[str, Any]:
         from .vertices import vertex_count
 
         row["vertices"] = vertex_count(final if final is not None else scene)  # |V| (§9), of that scene
-        if final is not None and final is not scene:
+        if task.get("optimum", True) is False:  # the caller fits walked/n: no d(S)
+            opt, osec = {"optimum": None, "optimum_kind": None}, 0.0
+        elif final is not None and final is not scene:
             final, _, fhash, fhandle = _parsed(final)
             opt, osec = _optimum(final, fhandle, fhash)
         else:
