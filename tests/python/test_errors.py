@@ -91,3 +91,21 @@ def test_three_d_scene_cannot_run_in_the_2d_world(cli, tmp_path):
     r = cli("run", p, "--strategy", "bug2")
     assert r.code == 2 and "Traceback" not in r.err
     assert len(r.err_lines) == 1 and r.err_lines[0].startswith(f"mapless: error: {p}: the 2-D world cannot run a 3-D scene")
+
+
+def test_a_sealed_3d_scene_is_refused_in_one_line(cli, tmp_path):
+    # The 3-D world implements touching = squeeze only (world3's module doc): a sealed 3-D scene is
+    # refused rather than run under squeeze (which could walk a seam the sealed optimum forbids).
+    d = {
+        "format": "mapless/scene@1", "dim": 3, "start": [0, 0, 0], "touching": "sealed",
+        "target": {"kind": "wall", "point": [10, 0, 0], "normal": [1, 0, 0]},
+        "obstacles": [{"kind": "box", "min": [2, -2, -1], "max": [3, 0, 1]},
+                      {"kind": "box", "min": [2, 0, -1], "max": [3, 2, 1]}],
+    }
+    with pytest.raises(UnsupportedError):
+        mapless.run(d, "spiral")
+    p = tmp_path / "sealed3.json"
+    p.write_text(json.dumps(d))
+    r = cli("run", p, "--strategy", "spiral")
+    assert r.code == 2 and "Traceback" not in r.err
+    assert len(r.err_lines) == 1 and "squeeze" in r.err_lines[0] and "sealed" in r.err_lines[0], r.err

@@ -130,3 +130,35 @@ def test_windows_use_the_theorem_of_the_strategy_parameters(tmp_path):
     assert r.returncode == 0, r.stderr
     d = json.loads(js.read_text())
     assert d["theorem"] == "sqrt(n)" and d["windows"] and all(abs(w["theorem_exponent"] - 0.5) < 1e-9 for w in d["windows"])
+
+
+def test_growth_on_cuboid3_takes_the_3d_registry_and_the_bracket(tmp_path):
+    # §7, Theorem 7.1: the 3-D registry's greedy on adversary:cuboid3 (tactile), walked/upper and
+    # walked/lower of the certified bracket; both grow (Ω(n^{2/3}) for every deterministic strategy).
+    fits = {}
+    for measure in ("ratio", "ratio-upper", "per-n"):
+        js = tmp_path / f"{measure}.json"
+        r = cli("experiment", "growth", "--strategy", "greedy", "--family", "adversary:cuboid3", "--n", "8..64",
+                "--measure", measure, "--json", str(js))
+        assert r.returncode == 0, r.stderr
+        fits[measure] = json.loads(js.read_text())
+        assert fits[measure]["measure"] == measure and len(fits[measure]["ns"]) == 4
+    lo = [r[0] for r in fits["ratio"]["ratios"]]
+    hi = [r[0] for r in fits["ratio-upper"]["ratios"]]
+    per_n = [r[0] for r in fits["per-n"]["ratios"]]
+    assert all(a <= b for a, b in zip(lo, hi)), (lo, hi)
+    assert all(b <= p * 1.0000001 for b, p in zip(hi, per_n)), "lower >= n: walked/lower <= walked/n"
+    assert 0.3 < fits["ratio"]["exponent"] < 1.0, fits["ratio"]["exponent"]
+
+
+def test_growth_on_prisms_fits_walked_per_n_and_the_3d_spiral_has_its_theorem():
+    r = cli("experiment", "growth", "--strategy", "spiral", "--family", "cylinders-wall", "--n", "8,16", "--seeds", "2",
+            "--measure", "per-n")
+    assert r.returncode == 0, r.stderr
+    assert "walked/n ~ n^" in r.stdout and "theorem n^(2/3)" in r.stdout
+    # A 2-D strategy is not in the 3-D registry: named, exit 2.
+    r = cli("experiment", "growth", "--strategy", "wall-sweep", "--family", "cuboids-wall", "--n", "8,16")
+    assert r.returncode == 2 and r.stderr.startswith("mapless: error: --strategy: unknown strategy 'wall-sweep'")
+    r = cli("experiment", "growth", "--strategy", "spiral", "--family", "cuboids-wall", "--n", "8,16",
+            "--measure", "per-n", "--versus", "greedy")
+    assert r.returncode == 2 and "--measure" in r.stderr

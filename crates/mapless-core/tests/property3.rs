@@ -8,7 +8,9 @@
 //! Every spiral run on `cylinders-wall` is asserted to reach under both sensors (convex and L
 //! sections). Session 5 counted 23 of 56 convex scenes as "known open" under tactile: that count was
 //! taken on branch p3, whose world predates w3's commit 1c4eeef ("a slide off a prism's end keeps the
-//! side face it crossed": the rounded exit over an oblique section edge had lost its contact). With
+//! side face it crossed": the rounded exit over an oblique section edge had lost its contact, and
+//! the spiral then re-touched the prism thousands of times until the budget ran out). Checked in
+//! session 6 by switching that one block off: exactly 23 of the 56 convex scenes fail again. With
 //! it every run reaches (session 6, w3b, `examples/scan3.rs`: 0 of 400 seeds fail at n 8–34 for
 //! convex, mixed and default sections under both sensors, 0 of 60 at n 55–144).
 //!

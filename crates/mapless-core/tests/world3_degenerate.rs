@@ -121,6 +121,19 @@ fn touching_cuboids_squeeze_between() {
 }
 
 #[test]
+fn touching_cuboids_sealed_is_refused_in_one_line() {
+    // The same touching pair under "sealed": the 3-D world refuses it (squeeze only) instead of
+    // letting the robot walk the seam the sealed optimum forbids.
+    let obs = r#"{"kind":"box","min":[2,-2,-1],"max":[3,0,1]},{"kind":"box","min":[2,0,-1],"max":[3,2,1]}"#;
+    let mut s = scene(obs, [0.0, 0.0, 0.0], &wall(10.0));
+    s.touching = mapless_core::scene::Touching::Sealed;
+    let e = World3::new(&s, SensorKind::Tactile, Budget { max_distance: 1e6, max_motions: 100 }).err().expect("refused");
+    let msg = e.to_string();
+    assert!(msg.contains("touching") && msg.contains("sealed") && !msg.contains('\n'), "{msg}");
+    assert!(matches!(e, mapless_core::Error::Unsupported(_)), "{e:?}");
+}
+
+#[test]
 fn start_on_a_face() {
     let s = scene(BOX, [2.0, 0.0, 0.0], &wall(10.0));
     let mut w = world(&s, SensorKind::Tactile);

@@ -16,10 +16,32 @@
 //! is met from the west only, where the robot comes from (choice: a robot that walks round the
 //! back of a cuboid and reaches x_s + i from the east has already passed slab i−1's face).
 //!
-//! **Vision.** Not implemented: under vision the robot sees the empty slabs ahead, and placing
-//! a cuboid there later would contradict what it saw (the technique of [26] used in §6.1 needs
-//! a different, pre-built layered scene). The adversary refuses vision with an error rather
-//! than being unsound, as `adversary:py-wall` and `adversary:rings6` do in 2-D.
+//! **Vision: blocked (argued; session 6).** Theorem 7.1's proof: "Using the technique of [26]
+//! used in Section 6.1, this proof can be extended to robots with visual capabilities"; §6.1 says
+//! only "a slightly different construction together with a technique given in [26]". Neither the
+//! paper nor its text here gives the construction; what it must be, and why it is not built:
+//! 1. *Occluders are necessary.* Under vision the committed scene must agree with every line of
+//!    sight from every earlier point of the trace. The tactile scene is empty ahead of the robot,
+//!    so from s the robot has seen all of x > 0 free: any cuboid committed later contradicts it.
+//!    The adversary can decide only inside space no earlier point saw, so the scene needs
+//!    pre-placed opaque obstacles that confine sight (the "technique of [26]").
+//! 2. *What they cost in 3-D.* Each unit slab must be hidden from the robot until it reaches it, so
+//!    between consecutive slabs there must be a layer that blocks every line of sight yet lets the
+//!    robot pass, across the whole cross-section: three plates suffice (two perforated plates A, B
+//!    with hole lattices H_A, H_B, and a middle plate M covering every midpoint (H_A + H_B)/2 — a
+//!    line's yz at the middle plane is the mean of its yz at A and at B, so it meets M's interior;
+//!    the robot threads A → round M → B with an O(1) detour). A finite layer is seen round (its
+//!    rim), so the scene needs `bounds`, of half-width ≥ n/2 for the proof's pigeonhole line
+//!    (cross-section area ≥ n² so that some line cuts ≤ n^{1/3} of the n cuboids of area n^{4/3}).
+//!    With hole period ≤ the cuboid side n^{2/3} that is Θ(n^{2/3}) holes and ≈ 100·n^{2/3} boxes
+//!    per layer (M's squares at every pair's midpoint), ≈ 100·n^{5/3} boxes in the scene:
+//!    ≈ 10^5 at n = 64.
+//! 3. *Why that is not run here.* The world's look is O(stops × unknown obstacles × probes) and
+//!    the 3-D optimum's certified bracket takes ≈ 8 min on this adversary's 125-cuboid scene at
+//!    n = 125 (bench/experiments/sec7_growth.py): at 10^4–10^5 boxes neither the run nor d(S) is
+//!    computable at an n where a fitted exponent means anything, and the strategies would be
+//!    measured threading light traps, not meeting Theorem 7.1's cuboids. So vision is refused
+//!    with an error rather than being unsound, as `adversary:py-wall` and `adversary:rings6` do.
 
 use super::AdversaryInfo3;
 use crate::error::{Error, Result};
@@ -58,7 +80,8 @@ impl Cuboid3 {
         if sensor == SensorKind::Vision {
             return Err(Error::Unsupported(
                 "the cuboid3 adversary is sound only for a tactile robot: under vision the robot sees the empty slabs \
-                 ahead, and committing a cuboid there later would contradict what it saw"
+                 ahead, and committing a cuboid there later would contradict what it saw (the occluding layers of \
+                 [26]'s technique are not built: see adversary3/cuboid3.rs)"
                     .into(),
             ));
         }

@@ -21,6 +21,13 @@
 //! line of sight: the segment to it enters no obstacle's interior (the exact box test). This is
 //! *conservative-sound*: it can only reveal less than the paper's continuous vision (an obstacle
 //! seen only through a gap that shows no probe point is revealed later), never more.
+//!
+//! Touching: `squeeze` only (§1.1: the robot walks along a face two solids share). A scene with
+//! `"touching": "sealed"` is refused with one line (`Error::Unsupported`) rather than run under
+//! squeeze, which could walk a seam the sealed optimum (optimum3) forbids. Why not built: issue 12
+//! asks for touching cuboids under the paper's model only, no 3-D family or adversary writes a
+//! sealed scene (sealed is the 2-D grid-map convention of MovingAI/GPPC), and the 3-D rule needs
+//! its own definition (which shared faces, edges and corners block which motions) and tests.
 
 use crate::geom::P2;
 use crate::geom3::{p3, Param, P3};
@@ -141,6 +148,13 @@ impl World3 {
     pub fn new(scene: &Scene, sensor: SensorKind, budget: Budget) -> crate::Result<World3> {
         if scene.dim != 3 {
             return Err(crate::Error::Unsupported("the 3-D world runs 3-D scenes only".into()));
+        }
+        if scene.touching == crate::scene::Touching::Sealed {
+            // Refused, not squeezed: a squeezing robot could pass a seam the sealed optimum forbids
+            // (walked < d(S)). Neither issue 12 nor the 3-D families need sealed: see the module doc.
+            return Err(crate::Error::Unsupported(
+                "touching: the 3-D world implements \"squeeze\" only (§1.1's model); this scene says \"sealed\"".into(),
+            ));
         }
         let target = match &scene.target {
             Target::Point(t) => Target3::Point(P3::from_slice(t)),
