@@ -8,7 +8,7 @@ Each experiment is `mapless.experiment.growth` (the engine of `mapless experimen
 fit per measure:
 - `ratio` = walked / upper and `ratio-upper` = walked / lower, where d(S) is o3's certified
   bracket lower <= d(S) <= upper (boxes: cuboid3's committed scenes, cuboids-wall); the optimum's
-  cost bounds n there (spiral's committed cuboid3 scene at n = 64 takes ≈ 1 min, n = 125 ≈ 8 min: n ≤ 128);
+  cost bounds n there (spiral's committed cuboid3 scene at n = 64 takes ≈ 1 min, n = 125 ≈ 8 min: n ≤ 64 here);
 - `per-n` = walked / n, against the straight-line bound d(S) >= n: to larger n on cuboid3, and on
   cylinders-wall (prisms: the 3-D optimum handles boxes only).
 Theorem 7.1 says every deterministic strategy's ratio on cuboid3 is Ω(n^{2/3}); each exponent is
@@ -32,9 +32,9 @@ from figures import slug  # noqa: E402
 
 # (family, sensor, measure, n range, per octave, seeds); "*" = every 3-D wall strategy of the registry.
 ADVERSARY = [
-    ("adversary:cuboid3", "tactile", "ratio", "8..128", 2, 1),
-    ("adversary:cuboid3", "tactile", "ratio-upper", "8..128", 2, 1),
-    ("adversary:cuboid3", "tactile", "per-n", "8..2048", 4, 1),
+    ("adversary:cuboid3", "tactile", "ratio", "8..64", 2, 1),
+    ("adversary:cuboid3", "tactile", "ratio-upper", "8..64", 2, 1),
+    ("adversary:cuboid3", "tactile", "per-n", "8..1024", 2, 1),
 ]
 SPIRAL = [
     ("cuboids-wall", "tactile", "ratio", "8..128", 1, 5),
