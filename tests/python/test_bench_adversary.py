@@ -84,3 +84,52 @@ def test_a_spec_budget_applies_to_adversary_runs(tmp_path):
     with Store(db, readonly=True) as st:
         rows = list(st.rows(["strategy", "reached", "reason", "motions"]))
     assert len(rows) == 2 and all(not r["reached"] and "budget" in r["reason"] and r["motions"] <= 5 for r in rows), rows
+
+
+SPEC3 = """
+name = "three"
+sensors = ["tactile", "vision"]
+seeds = 1
+[[strategies]]
+name = "spiral"
+[[strategies]]
+name = "greedy"
+[[strategies]]
+name = "wall-sweep"
+[[families]]
+name = "adversary:cuboid3"
+n = [8, 16]
+[[families]]
+name = "cuboids-wall"
+n = [8]
+[[families]]
+name = "rects-wall"
+n = [8]
+"""
+
+
+def test_a_spec_mixes_2d_and_3d_pairing_each_strategy_with_its_dimension(tmp_path):
+    # §7: the 3-D registry's spiral runs on 3-D families and adversary:cuboid3 (tactile only: vision
+    # is skipped with a warning), never on 2-D ones; wall-sweep (2-D only) never on 3-D ones; greedy
+    # (in both registries) on both. Each 3-D row carries d(S)'s certified bracket (exact where s sees
+    # the plane, e.g. cuboids-wall n = 8 seed 0).
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        spec = parse_spec(SPEC3, path=str(tmp_path / "three.toml"))
+    msgs = [str(x.message) for x in w]
+    assert any("adversary:cuboid3 does not take the vision sensor" in m for m in msgs), msgs
+    assert any("strategy spiral does not run on 2-D scenes" in m for m in msgs), msgs
+    assert any("strategy wall-sweep does not run on 3-D scenes" in m for m in msgs), msgs
+    got = sorted((t["family"], t["strategy"], t["sensor"]) for t in spec.tasks if t["n"] == 8)
+    want = sorted([("adversary:cuboid3", s, "tactile") for s in ("spiral", "greedy")]
+                  + [("cuboids-wall", s, x) for s in ("spiral", "greedy") for x in ("tactile", "vision")]
+                  + [("rects-wall", s, x) for s in ("greedy", "wall-sweep") for x in ("tactile", "vision")])
+    assert got == want
+    db = str(tmp_path / "t.sqlite")
+    run_bench(spec, db, jobs=1, progress=False, out=open(os.devnull, "w"))
+    with Store(db, readonly=True) as st:
+        rows = list(st.rows(["family", "strategy", "reached", "optimum_kind", "optimum_lower", "optimum_upper", "walked"]))
+    three = [r for r in rows if r["family"] != "rects-wall"]
+    assert three and all(r["reached"] and r["optimum_kind"] in ("bounds", "exact") for r in three), three
+    assert any(r["optimum_kind"] == "bounds" for r in three), three
+    assert all(r["optimum_lower"] <= r["optimum_upper"] <= r["walked"] * (1 + 1e-9) for r in three), three

@@ -280,6 +280,15 @@ def _optional(d: Dict[str, Any], at: str) -> bool:
     return v
 
 
+def _scene_dim(sjson: str) -> int:
+    """A scene file's "dim" (2 when absent or unreadable: the scene check names a bad file)."""
+    try:
+        d = json.loads(sjson).get("dim", 2)
+        return d if d in (2, 3) else 2
+    except (ValueError, AttributeError):
+        return 2
+
+
 # -- the spec -----------------------------------------------------------------------------------
 def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[Dict[str, Any]]] = None,
                check_families: bool = True) -> Spec:
@@ -289,10 +298,17 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     marked ``optional = true`` that is not available is skipped with a warning (in
     ``Spec.skipped`` and through :mod:`warnings`).
     """
+    dims: Dict[str, set] = {}  # the dimensions each registered name runs in (empty: not checked)
     if strategies is None:
-        from ..api import strategies as _strategies
+        from ..api import strategies as _strategies, strategies3 as _strategies3
 
-        strategies = _strategies()
+        # §7's 3-D registry beside the 2-D one: a name only there (spiral) is added; a name in both
+        # (greedy) keeps its 2-D declaration and runs in both (a run dispatches on the scene's dim).
+        two, three = list(_strategies()), list(_strategies3())
+        for x, d in [(x, 2) for x in two] + [(x, 3) for x in three]:
+            dims.setdefault(x["name"], set()).add(d)
+        names2 = {x["name"] for x in two}
+        strategies = two + [x for x in three if x["name"] not in names2]
     registry = {s["name"]: s for s in strategies}
     known_families = fam.families()
     d = _toml_loads(text)
@@ -446,11 +462,17 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
     refused = set()
 
     def add(base_task: Dict[str, Any], budgets: List[Optional[Dict[str, Any]]], family: Optional[str],
-            declared: Optional[List[str]] = None) -> None:
+            declared: Optional[List[str]] = None, dim: int = 2) -> None:
         fam_sensors = known_families[family].sensors if family is not None else None
         for budget in budgets:
             for sname, grid, sens, only in strats:
                 if family is not None and only is not None and family not in only:
+                    continue
+                if sname in dims and dim not in dims[sname]:
+                    if (sname, dim) not in refused:  # a 2-D strategy on a 3-D scene or the reverse
+                        refused.add((sname, dim))
+                        warn(f"strategy {sname} does not run on {dim}-D scenes ({family or base_task.get('scene')}): "
+                             f"those runs are skipped")
                     continue
                 if family is None and only is not None:
                     continue  # restricted to families: no scene files
@@ -469,11 +491,11 @@ def parse_spec(text: str, path: Optional[str] = None, strategies: Optional[List[
 
     for fname, combo, n, seed, budgets, _at, fsens in fam_entries:
         add({"family": fname, "family_params": combo, "scene": None, "scene_id": None, "scene_json": None,
-             "n": n, "seed": seed}, budgets, fname, fsens)
+             "n": n, "seed": seed}, budgets, fname, fsens, known_families[fname].dim if dims else 2)
     for rel, sjson, n, seed, budgets in scene_entries:
         sid = "sha256:" + hashlib.sha256(sjson.encode()).hexdigest()[:16]
         add({"family": None, "family_params": None, "scene": rel, "scene_id": sid, "scene_json": sjson,
-             "n": n, "seed": seed}, budgets, None)
+             "n": n, "seed": seed}, budgets, None, None, _scene_dim(sjson) if dims else 2)
     if not tasks:
         raise SpecError("strategies", "no runs: every strategy was skipped or restricted away")
     seen = set()

@@ -70,7 +70,10 @@ class Family:
     def dim(self) -> int:
         """2 or 3: the dimension of its scenes (a generator's from its smallest scene)."""
         if self._dim is None:
-            self._dim = 2 if self.adversary else int(self.generate(8, 0, {}).get("dim", 2))
+            try:
+                self._dim = 2 if self.adversary else int(self.generate(16, 0, {}).get("dim", 2))
+            except Exception:  # a family that needs parameters to generate: the 2-D default
+                self._dim = 2
         return self._dim
 
     def check_params(self, given: Dict[str, Any]) -> Dict[str, Any]:
@@ -106,12 +109,25 @@ def families() -> Dict[str, Family]:
             key = f"adversary:{a['name']}"
             out[key] = Family(key, a.get("summary", ""), list(a.get("params") or []), source="adversary",
                               sensors=list(a["sensors"]), problem=_ADVERSARY_PROBLEM.get(a["name"], ""))
-        for name in _core.adversaries3():  # §7's 3-D adversaries (names only; the core refuses a sensor it cannot serve)
+        for name in _core.adversaries3():  # §7's 3-D adversaries (the binding lists names only)
             key = f"adversary:{name}"
             out.setdefault(key, Family(key, "3-D online adversary (§7)", [], source="adversary",
-                                       problem=_ADVERSARY_PROBLEM.get(name, ""), dim=3))
+                                       sensors=_sensors3(name), problem=_ADVERSARY_PROBLEM.get(name, ""), dim=3))
         _CACHE = out
     return _CACHE
+
+
+def _sensors3(name: str) -> List[str]:
+    """The sensors a 3-D adversary serves: the core refuses the others at once (cuboid3 refuses
+    vision, see adversary3/cuboid3.rs), so each is tried on a tiny run (n = 2, spiral)."""
+    out = []
+    for sensor in ("vision", "tactile"):
+        try:
+            _core.run_adversary(name, 2.0, "spiral", sensor, "{}", 0, False, None, None)
+            out.append(sensor)
+        except Exception:
+            pass
+    return out
 
 
 def get(name: str) -> Family:
