@@ -84,10 +84,11 @@ def test_three_d_scene_cannot_run_in_the_2d_world(cli, tmp_path):
         "target": {"kind": "point", "at": [10, 0, 0]},
         "obstacles": [{"kind": "box", "min": [4, -1, -1], "max": [6, 1, 1]}],
     }
+    # wall-sweep is 2-D only (bug2, greedy and point-to-point have 3-D versions since session 6).
     with pytest.raises(UnsupportedError):
-        mapless.run(d, "bug2")
+        mapless.run(d, "wall-sweep")
     p = tmp_path / "box.json"
     p.write_text(json.dumps(d))
-    r = cli("run", p, "--strategy", "bug2")
+    r = cli("run", p, "--strategy", "wall-sweep")
     assert r.code == 2 and "Traceback" not in r.err
     assert len(r.err_lines) == 1 and r.err_lines[0].startswith(f"mapless: error: {p}: the 2-D world cannot run a 3-D scene")
