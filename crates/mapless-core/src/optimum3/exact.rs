@@ -205,6 +205,17 @@ pub struct Indexed {
     env: AABB<P3>,
 }
 
+impl Indexed {
+    pub(crate) fn new(idx: usize, b: &Box3) -> Indexed {
+        Indexed { idx, env: b.envelope() }
+    }
+}
+
+/// The items of `tree` whose envelope the segment p→q may meet (a superset: float, widened).
+pub(crate) fn along<'a>(tree: &'a RTree<Indexed>, p: &'a P3, q: &'a P3) -> impl Iterator<Item = &'a Indexed> + 'a {
+    tree.locate_with_selection_function(AlongSegment { p, q })
+}
+
 impl RTreeObject for Indexed {
     type Envelope = AABB<P3>;
     fn envelope(&self) -> AABB<P3> {

@@ -80,14 +80,17 @@
 mod exact;
 mod problem;
 mod search;
+mod prism;
 mod shorten;
 
 pub use exact::{segment_meets, Box3, P3};
+pub use prism::Prism3;
 
 use crate::error::{Error, Result};
 use crate::optimum::OptimumKind;
 use crate::scene::{Obstacle, Scene, Shape, Target};
 use exact::{dist, polyline_length, BoxSet};
+use prism::PrismSet;
 use problem::{Goal3, Problem};
 use search::{Cell, UNode};
 use serde_json::{json, Map, Value};
@@ -191,25 +194,29 @@ pub fn optimum3(scene: &Scene) -> Result<Optimum3> {
     optimum3_with(scene, &Options3::default())
 }
 
-fn boxes_of(obstacles: &[Obstacle]) -> Result<Vec<Box3>> {
-    obstacles
-        .iter()
-        .enumerate()
-        .map(|(i, o)| match &o.shape {
-            Shape::Box { min, max } => Ok(Box3::new(*min, *max)),
-            _ => Err(Error::Unsupported(format!(
-                "obstacles[{i}]: the 3-D optimum handles box obstacles only, not {}",
-                o.kind()
-            ))),
-        })
-        .collect()
+/// The boxes and the prisms of the scene (a 2-D shape is refused).
+fn solids_of(obstacles: &[Obstacle]) -> Result<(Vec<Box3>, Vec<Prism3>)> {
+    let (mut boxes, mut prisms) = (vec![], vec![]);
+    for (i, o) in obstacles.iter().enumerate() {
+        match &o.shape {
+            Shape::Box { min, max } => boxes.push(Box3::new(*min, *max)),
+            Shape::Prism { x, section, .. } => prisms.push(Prism3::new(x[0], x[1], section.iter().map(|v| [v.x, v.y]).collect())),
+            _ => {
+                return Err(Error::Unsupported(format!(
+                    "obstacles[{i}]: the 3-D optimum handles box and prism obstacles, not {}",
+                    o.kind()
+                )))
+            }
+        }
+    }
+    Ok((boxes, prisms))
 }
 
 fn arr3(v: &[f64]) -> P3 {
     [v[0], v[1], v[2]]
 }
 
-fn problem_of(scene: &Scene, boxes: Vec<Box3>) -> Problem {
+fn problem_of(scene: &Scene, boxes: Vec<Box3>, prisms: Vec<Prism3>) -> Problem {
     let bounds = scene.bounds.as_ref().map(|(a, b)| Box3::new(arr3(a), arr3(b)));
     let goal = match &scene.target {
         Target::Point(t) => Goal3::Point(arr3(t)),
@@ -254,7 +261,15 @@ fn problem_of(scene: &Scene, boxes: Vec<Box3>) -> Problem {
     } else {
         None
     };
-    Problem { boxes: BoxSet::new(boxes), lower_boxes: BoxSet::new(lower), contacts, bounds, start: arr3(&scene.start), goal }
+    Problem {
+        boxes: BoxSet::new(boxes),
+        lower_boxes: BoxSet::new(lower),
+        contacts,
+        prisms: PrismSet::new(prisms),
+        bounds,
+        start: arr3(&scene.start),
+        goal,
+    }
 }
 
 fn exact(len: f64, path: Vec<P3>, method: &'static str) -> Optimum3 {
@@ -265,8 +280,13 @@ pub fn optimum3_with(scene: &Scene, opts: &Options3) -> Result<Optimum3> {
     if scene.dim != 3 {
         return Err(Error::Unsupported("optimum3 is for 3-D scenes".into()));
     }
-    let boxes = boxes_of(&scene.obstacles)?;
-    let prob = problem_of(scene, boxes);
+    let (boxes, prisms) = solids_of(&scene.obstacles)?;
+    if !prisms.is_empty() && scene.touching == crate::scene::Touching::Sealed {
+        return Err(Error::Unsupported(
+            "the 3-D optimum handles prisms in squeeze scenes only (touching: sealed with prisms is not implemented)".into(),
+        ));
+    }
+    let prob = problem_of(scene, boxes, prisms);
     let s = prob.start;
     if let Some((end, _)) = prob.goal_leg(&s) {
         let path = if end == s { vec![s] } else { vec![s, end] };
@@ -289,6 +309,10 @@ fn reduce_to_2d(scene: &Scene, prob: &Problem) -> Result<Option<Optimum3>> {
         if !prob.boxes.boxes.iter().all(|x| x.lo[k] <= b.lo[k] && x.hi[k] >= b.hi[k]) {
             continue;
         }
+        // prisms: only along x, spanning the bounds (their section is then the 2-D polygon)
+        if !prob.prisms.prisms.iter().all(|x| k == 0 && x.x0 <= b.lo[0] && x.x1 >= b.hi[0]) {
+            continue;
+        }
         if let Goal3::Plane { n, .. } = &prob.goal {
             if n[k] != 0.0 {
                 continue;
@@ -300,12 +324,16 @@ fn reduce_to_2d(scene: &Scene, prob: &Problem) -> Result<Option<Optimum3>> {
             Target::Point(t) => Target::Point(pick(t)),
             Target::Wall { point, normal } => Target::Wall { point: pick(point), normal: pick(normal) },
         };
-        let obstacles = prob
+        let mut obstacles: Vec<Obstacle> = prob
             .boxes
             .boxes
             .iter()
             .map(|x| Obstacle::new(Shape::Rect { min: crate::geom::p2(x.lo[i], x.lo[j]), max: crate::geom::p2(x.hi[i], x.hi[j]) }))
             .collect();
+        // (k = 0: i, j = y, z, the section's own coordinates, counter-clockwise)
+        obstacles.extend(prob.prisms.prisms.iter().map(|x| {
+            Obstacle::new(Shape::Polygon { vertices: x.sec.iter().map(|v| crate::geom::p2(v[0], v[1])).collect(), reversed: false })
+        }));
         let s2 = Scene {
             name: scene.name.clone(),
             dim: 2,
@@ -389,6 +417,7 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
     // pieces no longer than half the thinnest box (so a box shrunk by a piece's radius keeps
     // half its thickness), at least `cells_per_edge` and at most `max_cells_per_edge` per edge
     let thin = prob.boxes.boxes.iter().map(|b| (0..3).map(|k| b.hi[k] - b.lo[k]).fold(f64::INFINITY, f64::min)).fold(f64::INFINITY, f64::min);
+    let thin = prob.prisms.prisms.iter().map(|p| p.x1 - p.x0).fold(thin, f64::min);
     let pieces = |a: &P3, b: &P3| -> usize {
         let len = dist(a, b);
         let n = if thin.is_finite() && thin > 0.0 { (len / (thin * 0.5)).ceil() as usize } else { 1 };
@@ -402,6 +431,24 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
         for e in b.edges() {
             let goal = prob.on_goal(&e.0) && prob.on_goal(&e.1);
             Cell::split_segment(e.0, e.1, pieces(&e.0, &e.1), goal, e, &mut cells);
+        }
+    }
+    for pr in &prob.prisms.prisms {
+        for e in pr.edges() {
+            let goal = prob.on_goal(&e.0) && prob.on_goal(&e.1);
+            Cell::split_segment(e.0, e.1, pieces(&e.0, &e.1), goal, e, &mut cells);
+        }
+    }
+    // a plane x = c through a prism: its section at c (exact points) is a goal outline
+    if let Goal3::Plane { p, axis: Some(0), .. } = &prob.goal {
+        let c = p[0];
+        for pr in prob.prisms.prisms.iter().filter(|pr| pr.x0 < c && c < pr.x1) {
+            let k = pr.sec.len();
+            for i in 0..k {
+                let (u, v) = (pr.sec[i], pr.sec[(i + 1) % k]);
+                let (a, b) = ([c, u[0], u[1]], [c, v[0], v[1]]);
+                Cell::split_segment(a, b, pieces(&a, &b), true, (a, b), &mut cells);
+            }
         }
     }
     if let Goal3::Plane { p, axis: Some(a), .. } = &prob.goal {
@@ -439,6 +486,13 @@ fn unodes(prob: &Problem, cells: &[Cell]) -> Vec<UNode> {
             out.push(UNode { p: c, edges, on_goal: prob.on_goal(&c) });
         }
     }
+    for pr in &prob.prisms.prisms {
+        let edges = pr.edges();
+        for c in pr.corners() {
+            let at: Vec<(P3, P3)> = edges.iter().filter(|e| e.0 == c || e.1 == c).copied().collect();
+            out.push(UNode { p: c, edges: at, on_goal: prob.on_goal(&c) });
+        }
+    }
     for c in cells.iter().skip(1) {
         if c.r > 0.0 {
             out.push(UNode { p: c.mid, edges: vec![c.edge], on_goal: c.goal });
@@ -472,7 +526,15 @@ fn bracket(prob: &Problem, opts: &Options3) -> Optimum3 {
         let t = match &prob.goal { Goal3::Point(t) => *t, _ => prob.start };
         eprintln!("optimum3: {} boxes, {} lower boxes, s-t blocked in the relaxation: {}", prob.boxes.boxes.len(), prob.lower_boxes.boxes.len(), prob.lower_boxes.blocked_tapered(&prob.start, &t, 0.0, 0.0));
     }
-    let axis_ok = !matches!(prob.goal, Goal3::Plane { axis: None, .. });
+    // (a plane y = c or z = c through a prism cuts its lateral faces at points that are not
+    // floats: the cross-sections (2) needs are not built, the lower bound is h(s) there)
+    let axis_ok = match &prob.goal {
+        Goal3::Plane { axis: None, .. } => false,
+        Goal3::Plane { p, axis: Some(a), .. } if *a > 0 => {
+            !prob.prisms.prisms.iter().any(|pr| pr.aabb.lo[*a] < p[*a] && p[*a] < pr.aabb.hi[*a])
+        }
+        _ => true,
+    };
     let mut lower = hs;
     let mut stats = Stats3 { method: "bracket", ..Default::default() };
     if axis_ok {

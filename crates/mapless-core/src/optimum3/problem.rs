@@ -2,6 +2,7 @@
 //! goal's potential (the distance to the target point, or to the target plane).
 
 use super::exact::{dist, BoxSet, Box3, P3};
+use super::prism::PrismSet;
 
 #[derive(Clone, Debug)]
 pub(crate) enum Goal3 {
@@ -21,6 +22,8 @@ pub(crate) struct Problem {
     /// touch. An upper path never touches them (stricter than the sealed rule, so every path
     /// accepted is valid under it).
     pub contacts: Option<BoxSet>,
+    /// The prisms (squeeze only: sealed scenes with prisms are refused).
+    pub prisms: PrismSet,
     pub bounds: Option<Box3>,
     pub start: P3,
     pub goal: Goal3,
@@ -74,13 +77,20 @@ impl Problem {
         if !(self.in_bounds(a) && self.in_bounds(b)) {
             return false;
         }
-        if self.boxes.blocked(a, b, 0.0, true) {
+        if self.boxes.blocked(a, b, 0.0, true) || self.prisms.blocked(a, b) {
             return false;
         }
         match &self.contacts {
             Some(c) => !c.blocked(a, b, 0.0, false),
             None => true,
         }
+    }
+
+    /// The lower bound's visibility rule: is some point (1−λ)a + λb strictly inside an obstacle
+    /// shrunk by (1−λ)ra + λrb? Never "blocked" wrongly (`BoxSet::blocked_tapered`,
+    /// `Prism3::blocked_tapered`).
+    pub fn lower_blocked(&self, a: &P3, b: &P3, ra: f64, rb: f64) -> bool {
+        self.lower_boxes.blocked_tapered(a, b, ra, rb) || self.prisms.blocked_tapered(a, b, ra, rb)
     }
 
     /// The last leg from x: to the target point, or perpendicular to the plane, if it is a

@@ -51,8 +51,13 @@ impl Cell {
         let mid = [(a[0] + b[0]) * 0.5, (a[1] + b[1]) * 0.5, (a[2] + b[2]) * 0.5];
         // r bounds |x − mid| for x on a–b: the larger end distance, rounded up with room for
         // the rounding of mid and of the distance itself.
-        let r = (dist(&a, &mid).max(dist(&b, &mid)) * (1.0 + 1e-12)).next_up();
-        let axis = (0..3).find(|&k| a[k] != b[k]);
+        // (An oblique piece, on a prism's end outline, has rounded interior division points: the
+        // margin 1e-15·max|coordinate| covers their distance from the true edge.)
+        let big = a.iter().chain(b.iter()).fold(0.0f64, |m, x| m.max(x.abs()));
+        let r = (dist(&a, &mid).max(dist(&b, &mid)) * (1.0 + 1e-12) + 1e-15 * big).next_up();
+        let moving: Vec<usize> = (0..3).filter(|&k| a[k] != b[k]).collect();
+        // the axis only for an axis-parallel piece (the "same line" rule and the slack need it)
+        let axis = if moving.len() == 1 { Some(moving[0]) } else { None };
         Cell { a, b, mid, r, goal, edge, axis }
     }
 
@@ -180,7 +185,7 @@ pub(crate) fn lower_search(prob: &Problem, cells: &[Cell], budget: f64, max_expa
             if gu > budget || gu >= g[su] {
                 return;
             }
-            if prob.lower_boxes.blocked_tapered(&cv.mid, &cu.mid, cv.r, cu.r) {
+            if prob.lower_blocked(&cv.mid, &cu.mid, cv.r, cu.r) {
                 return;
             }
             g[su] = gu;
@@ -267,7 +272,7 @@ fn perpendicular_clears(prob: &Problem, c: &Cell) -> bool {
     } else {
         e[k] = (m[k] + left).next_down().max(m[k]);
     }
-    !prob.lower_boxes.blocked_tapered(&m, &e, c.r, c.r)
+    !prob.lower_blocked(&m, &e, c.r, c.r)
 }
 
 /// A node of the upper search: a point, the edges it may slide along, and whether it lies on
@@ -391,18 +396,34 @@ fn upath_of(prob: &Problem, seq: &[UNode], end: P3) -> UPath {
 /// The nearest boxes' corners and edge midpoints, read lazily: an A* that scales to large
 /// scenes for the first upper path (from each node, the nodes of the `k` boxes nearest to it).
 pub(crate) fn upper_knn(prob: &Problem, k: usize, max_expanded: usize) -> Option<UPath> {
+    // obstacles: the boxes, then the prisms; obstacle o's nodes are ids offsets[o] + 1 ..
+    // offsets[o + 1] + 1 (a box: 8 corners and 12 edge midpoints; a prism of k vertices: 2k
+    // corners and 3k edge midpoints)
     let boxes = &prob.boxes.boxes;
-    let tree: RTree<BoxItem> = RTree::bulk_load(boxes.iter().enumerate().map(|(i, b)| BoxItem { i, b: *b }).collect());
+    let prisms = &prob.prisms.prisms;
+    let nb = boxes.len();
+    let mut offsets = vec![0usize];
+    for _ in boxes {
+        offsets.push(offsets.last().unwrap() + 20);
+    }
+    for p in prisms {
+        offsets.push(offsets.last().unwrap() + 5 * p.sec.len());
+    }
+    let env = |o: usize| if o < nb { boxes[o] } else { prisms[o - nb].aabb };
+    let tree: RTree<BoxItem> = RTree::bulk_load((0..nb + prisms.len()).map(|i| BoxItem { i, b: env(i) }).collect());
+    let mid = |e: &(P3, P3)| [(e.0[0] + e.1[0]) * 0.5, (e.0[1] + e.1[1]) * 0.5, (e.0[2] + e.1[2]) * 0.5];
     let node = |id: usize| -> UNode {
-        let b = &boxes[(id - 1) / 20];
-        let l = (id - 1) % 20;
-        if l < 8 {
-            let c = b.corners()[l];
-            let edges = b.edges().iter().filter(|e| e.0 == c || e.1 == c).copied().collect();
-            UNode { p: c, edges, on_goal: prob.on_goal(&c) }
+        let o = offsets.partition_point(|&x| x <= id - 1) - 1;
+        let l = id - 1 - offsets[o];
+        let (corners, edges): (Vec<P3>, Vec<(P3, P3)>) =
+            if o < nb { (boxes[o].corners().to_vec(), boxes[o].edges().to_vec()) } else { (prisms[o - nb].corners(), prisms[o - nb].edges()) };
+        if l < corners.len() {
+            let c = corners[l];
+            let at = edges.iter().filter(|e| e.0 == c || e.1 == c).copied().collect();
+            UNode { p: c, edges: at, on_goal: prob.on_goal(&c) }
         } else {
-            let e = b.edges()[l - 8];
-            let m = [(e.0[0] + e.1[0]) * 0.5, (e.0[1] + e.1[1]) * 0.5, (e.0[2] + e.1[2]) * 0.5];
+            let e = edges[l - corners.len()];
+            let m = mid(&e);
             UNode { p: m, edges: vec![e], on_goal: prob.on_goal(&m) }
         }
     };
@@ -440,8 +461,8 @@ pub(crate) fn upper_knn(prob: &Problem, k: usize, max_expanded: usize) -> Option
             }
         }
         for item in tree.nearest_neighbor_iter(&nv.p).take(k) {
-            for l in 0..20 {
-                let u = 1 + item.i * 20 + l;
+            for l in 0..offsets[item.i + 1] - offsets[item.i] {
+                let u = 1 + offsets[item.i] + l;
                 if closed.contains_key(&u) {
                     continue;
                 }
