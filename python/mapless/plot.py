@@ -266,6 +266,11 @@ def save_plot(
     ext = os.path.splitext(p)[1].lower()
     if ext not in FORMATS:
         raise ConfigError(f"cannot write {ext or 'a file without a suffix'}: expected {' or '.join(FORMATS)}")
+    if scene.dim == 3:
+        # §7's scenes: the 3-D axes and the yz projection (mapless.plot3)
+        from .plot3 import save_plot3
+
+        return save_plot3(scene, p, run=run, optimum_path=optimum_path, title=title)
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=fig_kw.pop("figsize", None) or _figsize(scene, run), **fig_kw)

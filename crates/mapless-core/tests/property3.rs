@@ -2,8 +2,10 @@
 //! lattice cuboids with ties forced, Theorem 7.1's curtains, prisms), every 3-D strategy that
 //! applies, both sensors. Each run must reach, leave a trace the independent validator
 //! (tests/common/validator3.rs, no code shared with world3) finds clean — exactly (eps 0) on boxes
-//! and the lattice — with the reported length, and walk at least the straight-line distance to
-//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged).
+//! and the lattice — with the reported length, and walk at least `optimum_lower`, the 3-D
+//! optimum's certified lower bound (`optimum3`; in CI on the n = 8 and n = 13 scenes, half of
+//! them, with a small search budget — a stopped search's bound is still a lower bound — and on
+//! every scene in the long run, `PROPERTY3_OPTIMUM=all`; the straight-line distance elsewhere).
 //!
 //! Known open (reported to w3 in W3-API.md, 07:05): `spiral` under **tactile** runs out of budget on
 //! many `cylinders-wall` scenes (convex sections too); those runs are counted and printed, not
@@ -52,8 +54,23 @@ fn known_open(strategy: &str, sensor: SensorKind, family: &str) -> bool {
     strategy == "spiral" && sensor == SensorKind::Tactile && family == "cylinders-wall"
 }
 
-fn lower_bound(s: &Scene) -> f64 {
-    s.n()
+/// The lower bound a run is held to: the bracket's `optimum_lower` (module doc: which scenes),
+/// at least the straight-line distance; and whether it came from the optimum.
+fn lower_bound(s: &Scene, n: f64) -> (f64, bool) {
+    let all = std::env::var("PROPERTY3_OPTIMUM").is_ok_and(|v| v == "all");
+    if !(all || n <= 13.0) {
+        return (s.n(), false);
+    }
+    let opts = mapless_core::optimum3::Options3 {
+        target_gap: 0.05,
+        max_rounds: 3,
+        max_lower_expanded: 20_000,
+        max_upper_expanded: 20_000,
+        ..Default::default()
+    };
+    let o = mapless_core::optimum3::optimum3_with(s, &opts).unwrap_or_else(|e| panic!("optimum3 on {}: {e}", s.name));
+    assert!(o.lower.is_finite(), "optimum3 on {}: no lower bound", s.name);
+    (o.lower.max(s.n()), true)
 }
 
 fn is_wall(s: &Scene) -> bool {
@@ -64,6 +81,7 @@ fn is_wall(s: &Scene) -> bool {
 fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
     let strategies = registry();
     let mut scenes = 0u64;
+    let mut with_optimum = 0u64;
     let mut runs: BTreeMap<String, (u64, f64)> = BTreeMap::new();
     let mut failures = vec![];
     let mut open = vec![];
@@ -78,6 +96,8 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
             let n = [8.0, 13.0, 21.0, 34.0][(seed % 4) as usize];
             let scene = generate(fam, n, seed, &params).unwrap();
             scenes += 1;
+            let (lb, from_optimum) = lower_bound(&scene, n);
+            with_optimum += from_optimum as u64;
             let eps = if fam == "cylinders-wall" { 1e-9 } else { 0.0 };
             for st in &strategies {
                 // The wall strategies on wall scenes; point-to-point strategies on point scenes.
@@ -120,16 +140,15 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                             }
                         }
                     }
-                    let lb = lower_bound(&scene);
                     if r.walked < lb * (1.0 - 1e-12) {
-                        failures.push(format!("{ctx}: walked {} < lower bound {lb}", r.walked));
+                        failures.push(format!("{ctx}: walked {} < lower bound {lb} (from the optimum: {from_optimum})", r.walked));
                     }
-                    e.1 = e.1.max(r.walked / lb);
+                    e.1 = e.1.max(r.walked / scene.n());
                 }
             }
         }
     }
-    println!("{scenes} scenes");
+    println!("{scenes} scenes, {with_optimum} held to optimum_lower");
     for (k, (c, worst)) in &runs {
         println!("  {k}: {c} runs, worst walked/n {worst:.2}");
     }
@@ -139,5 +158,6 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
         println!("FAIL {f}");
     }
     assert!(scenes >= 500 || per_case() < 56, "{scenes} scenes");
+    assert!(with_optimum * 2 >= scenes, "{with_optimum} of {scenes} scenes held to optimum_lower");
     assert!(failures.is_empty(), "{} failures, first: {}", failures.len(), failures[0]);
 }

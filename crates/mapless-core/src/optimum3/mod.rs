@@ -413,7 +413,12 @@ fn verified(prob: &Problem, pts: &[P3]) -> bool {
 
 /// The cells of the boxes' edges (and of the target plane's cross-sections), the start first,
 /// a target point second.
-fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
+///
+/// Only the obstacles that can hold a point of the region |s x| + h(x) ≤ `upper` (module doc: no
+/// other cell is ever needed) are cut: a box is skipped when its distance from s plus the least h
+/// over it exceeds the upper bound (both bounds from below, so only useless boxes are skipped).
+fn initial_cells(prob: &Problem, opts: &Options3, upper: f64) -> Vec<Cell> {
+    let useful = |b: &Box3| useful(prob, b, upper);
     // pieces no longer than half the thinnest box (so a box shrunk by a piece's radius keeps
     // half its thickness), at least `cells_per_edge` and at most `max_cells_per_edge` per edge
     let thin = prob.boxes.boxes.iter().map(|b| (0..3).map(|k| b.hi[k] - b.lo[k]).fold(f64::INFINITY, f64::min)).fold(f64::INFINITY, f64::min);
@@ -427,13 +432,13 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
     if let Goal3::Point(t) = &prob.goal {
         cells.push(Cell::point(*t, true));
     }
-    for b in &prob.boxes.boxes {
+    for b in prob.boxes.boxes.iter().filter(|b| useful(b)) {
         for e in b.edges() {
             let goal = prob.on_goal(&e.0) && prob.on_goal(&e.1);
             Cell::split_segment(e.0, e.1, pieces(&e.0, &e.1), goal, e, &mut cells);
         }
     }
-    for pr in &prob.prisms.prisms {
+    for pr in prob.prisms.prisms.iter().filter(|p| useful(&p.aabb)) {
         for e in pr.edges() {
             let goal = prob.on_goal(&e.0) && prob.on_goal(&e.1);
             Cell::split_segment(e.0, e.1, pieces(&e.0, &e.1), goal, e, &mut cells);
@@ -442,7 +447,7 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
     // a plane x = c through a prism: its section at c (exact points) is a goal outline
     if let Goal3::Plane { p, axis: Some(0), .. } = &prob.goal {
         let c = p[0];
-        for pr in prob.prisms.prisms.iter().filter(|pr| pr.x0 < c && c < pr.x1) {
+        for pr in prob.prisms.prisms.iter().filter(|pr| pr.x0 < c && c < pr.x1 && useful(&pr.aabb)) {
             let k = pr.sec.len();
             for i in 0..k {
                 let (u, v) = (pr.sec[i], pr.sec[(i + 1) % k]);
@@ -453,7 +458,7 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
     }
     if let Goal3::Plane { p, axis: Some(a), .. } = &prob.goal {
         let c = p[*a];
-        let mut rects: Vec<Box3> = prob.boxes.boxes.iter().filter(|b| b.lo[*a] < c && c < b.hi[*a]).copied().collect();
+        let mut rects: Vec<Box3> = prob.boxes.boxes.iter().filter(|b| b.lo[*a] < c && c < b.hi[*a] && useful(b)).copied().collect();
         if let Some(b) = &prob.bounds {
             if b.lo[*a] < c && c < b.hi[*a] {
                 rects.push(*b);
@@ -474,19 +479,33 @@ fn initial_cells(prob: &Problem, opts: &Options3) -> Vec<Cell> {
     cells
 }
 
+/// Can the box hold a point x with |s x| + h(x) ≤ upper? (Both terms bounded from below.)
+fn useful(prob: &Problem, b: &Box3, upper: f64) -> bool {
+        if !upper.is_finite() {
+            return true;
+        }
+        let ds = (0..3).map(|k| (b.lo[k] - prob.start[k]).max(prob.start[k] - b.hi[k]).max(0.0).powi(2)).sum::<f64>().sqrt();
+        let hmin = match &prob.goal {
+            Goal3::Point(t) => (0..3).map(|k| (b.lo[k] - t[k]).max(t[k] - b.hi[k]).max(0.0).powi(2)).sum::<f64>().sqrt(),
+            Goal3::Plane { p, axis: Some(a), .. } => (b.lo[*a] - p[*a]).max(p[*a] - b.hi[*a]).max(0.0),
+            Goal3::Plane { .. } => 0.0,
+        };
+        (ds + hmin) * (1.0 - 1e-9) <= upper
+    }
+
 fn in_region(prob: &Problem, c: &Cell, u: f64) -> bool {
     !u.is_finite() || dist(&prob.start, &c.mid) + prob.h(&c.mid) - 2.0 * c.r <= u * (1.0 + 1e-12)
 }
 
-fn unodes(prob: &Problem, cells: &[Cell]) -> Vec<UNode> {
+fn unodes(prob: &Problem, cells: &[Cell], upper: f64) -> Vec<UNode> {
     let mut out = vec![UNode { p: prob.start, edges: vec![], on_goal: false }];
-    for b in &prob.boxes.boxes {
+    for b in prob.boxes.boxes.iter().filter(|b| useful(prob, b, upper)) {
         for c in b.corners() {
             let edges = b.edges().iter().filter(|e| e.0 == c || e.1 == c).copied().collect();
             out.push(UNode { p: c, edges, on_goal: prob.on_goal(&c) });
         }
     }
-    for pr in &prob.prisms.prisms {
+    for pr in prob.prisms.prisms.iter().filter(|p| useful(prob, &p.aabb, upper)) {
         let edges = pr.edges();
         for c in pr.corners() {
             let at: Vec<(P3, P3)> = edges.iter().filter(|e| e.0 == c || e.1 == c).copied().collect();
@@ -538,7 +557,7 @@ fn bracket(prob: &Problem, opts: &Options3) -> Optimum3 {
     let mut lower = hs;
     let mut stats = Stats3 { method: "bracket", ..Default::default() };
     if axis_ok {
-        let mut cells: Vec<Cell> = initial_cells(prob, opts);
+        let mut cells: Vec<Cell> = initial_cells(prob, opts, upper);
         for round in 0..opts.max_rounds {
             stats.rounds = round + 1;
             let keep = |c: &Cell| in_region(prob, c, upper);
@@ -596,7 +615,7 @@ fn bracket(prob: &Problem, opts: &Options3) -> Optimum3 {
             }
             cells = next;
             // and search the upper path again among the finer points
-            let nodes = unodes(prob, &cells);
+            let nodes = unodes(prob, &cells, upper);
             let nodes: Vec<UNode> = nodes
                 .into_iter()
                 .enumerate()

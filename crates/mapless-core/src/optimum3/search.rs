@@ -89,20 +89,52 @@ fn point_tree(pts: impl Iterator<Item = (usize, P3)>) -> PointTree {
     RTree::bulk_load(pts.map(|(i, p)| GeomWithData::new(p, i)).collect())
 }
 
-/// The candidates u with |v u| + h(u) ≤ s: for a point target inside the ellipsoid with foci v
-/// and t, so inside the ball about their midpoint of radius s/2; for a plane inside the ball
-/// about v of radius s (h ≥ 0). A float box widened by a margin: it can only hold too much.
+/// The candidates u with |v u| + h(u) ≤ s. For a point target they lie in the ellipsoid with
+/// foci v and t and major axis s: its bounding box (semi-axes a = s/2 along t − v, b =
+/// √(a² − |vt|²/4) across; half-extent √(a²e_k² + b²(1 − e_k²)) on axis k, e the unit axis). For
+/// an axis plane x_a = c, with Δ the progress of u towards the plane from v: h(u) ≥ h(v) − Δ, so
+/// |vu| ≤ B + Δ with B = s − h(v); hence Δ ≥ −B/2, |vu| ≤ s, and the distance across the axis
+/// is at most √(B² + 2B·s). Other planes: the ball about v of radius s (h ≥ 0). A float box
+/// widened by a margin: it can only hold too much.
 fn candidate_box(prob: &Problem, v: &P3, s: f64) -> Option<AABB<P3>> {
     if !s.is_finite() {
         return None;
     }
-    let (c, rad) = match &prob.goal {
-        Goal3::Point(t) => ([(v[0] + t[0]) * 0.5, (v[1] + t[1]) * 0.5, (v[2] + t[2]) * 0.5], s * 0.5),
-        Goal3::Plane { .. } => (*v, s),
+    let (lo, hi) = match &prob.goal {
+        Goal3::Point(t) => {
+            let c = [(v[0] + t[0]) * 0.5, (v[1] + t[1]) * 0.5, (v[2] + t[2]) * 0.5];
+            let a = (s * 0.5).max(0.0);
+            let f = dist(v, t);
+            let b2 = (a * a - 0.25 * f * f).max(0.0);
+            let mut lo = [0.0; 3];
+            let mut hi = [0.0; 3];
+            for k in 0..3 {
+                let e = if f > 0.0 { (t[k] - v[k]) / f } else { 0.0 };
+                let h = (a * a * e * e + b2 * (1.0 - e * e)).max(0.0).sqrt().min(a);
+                lo[k] = c[k] - h;
+                hi[k] = c[k] + h;
+            }
+            (lo, hi)
+        }
+        Goal3::Plane { p, axis: Some(ax), .. } => {
+            let b = (s - prob.h(v)).max(0.0);
+            let w = (b * b + 2.0 * b * s).sqrt().min(s);
+            let mut lo = [v[0] - w, v[1] - w, v[2] - w];
+            let mut hi = [v[0] + w, v[1] + w, v[2] + w];
+            if p[*ax] >= v[*ax] {
+                lo[*ax] = v[*ax] - 0.5 * b;
+                hi[*ax] = v[*ax] + s;
+            } else {
+                lo[*ax] = v[*ax] - s;
+                hi[*ax] = v[*ax] + 0.5 * b;
+            }
+            (lo, hi)
+        }
+        Goal3::Plane { .. } => ([v[0] - s, v[1] - s, v[2] - s], [v[0] + s, v[1] + s, v[2] + s]),
     };
-    let pad = rad.abs() * 1e-9 + c.iter().fold(0.0f64, |m, x| m.max(x.abs())) * 1e-12 + 1e-300;
-    let rad = rad + pad;
-    Some(AABB::from_corners([c[0] - rad, c[1] - rad, c[2] - rad], [c[0] + rad, c[1] + rad, c[2] + rad]))
+    let big = lo.iter().chain(hi.iter()).fold(s.abs(), |m, x| m.max(x.abs()));
+    let pad = big * 1e-9 + 1e-300;
+    Some(AABB::from_corners([lo[0] - pad, lo[1] - pad, lo[2] - pad], [hi[0] + pad, hi[1] + pad, hi[2] + pad]))
 }
 
 /// What the lower search found: `bound` ≤ d(S) − h(start) (see the module doc), and the cells

@@ -1,0 +1,79 @@
+//! 3-D optimum benchmark (§7, issue 12): the certified bracket `optimum3` on N = 10^2 … 10^5
+//! random axis-parallel cuboids (the scenes of benches/world3.rs: one per cell of a jittered
+//! ∛N × ∛N × ∛N grid of cells 4 wide, sides 1 to 3), s = (−1, side/2 + 0.5, side/2 + 0.5) in front
+//! of the grid, target the plane x = side + 1 behind it (the wall problem) and, second, the
+//! point (side + 1, side/2, side/2).
+//!
+//! `cargo bench -p mapless-core --bench optimum3` prints a Markdown table: N, target, lower,
+//! upper, relative gap, refinement rounds, cells of the last lower search, seconds.
+//! `--max-exp=K` stops at 10^K.
+use mapless_core::optimum3::optimum3;
+use mapless_core::*;
+use std::time::Instant;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn grid_scene(n: usize, seed: u64, point: bool) -> Scene {
+    let k = (n as f64).cbrt().ceil() as usize;
+    let mut rng = Rng(seed);
+    let mut obs = Vec::with_capacity(n);
+    for i in 0..n {
+        let c = [(i % k) as f64 * 4.0, ((i / k) % k) as f64 * 4.0, (i / (k * k)) as f64 * 4.0];
+        let mut min = [0.0; 3];
+        let mut max = [0.0; 3];
+        for a in 0..3 {
+            let w = 1.0 + 2.0 * rng.f();
+            min[a] = c[a] + rng.f() * (4.0 - w);
+            max[a] = min[a] + w;
+        }
+        obs.push(Obstacle::new(Shape::Box { min, max }));
+    }
+    let side = k as f64 * 4.0;
+    let h = side / 2.0;
+    let target = if point {
+        serde_json::json!({"kind": "point", "at": [side + 1.0, h, h]})
+    } else {
+        serde_json::json!({"kind": "wall", "point": [side + 1.0, 0.0, 0.0], "normal": [1.0, 0.0, 0.0]})
+    };
+    let j = serde_json::json!({
+        "format": "mapless/scene@1", "dim": 3, "start": [-1.0, h + 0.5, h + 0.5], "target": target, "obstacles": []
+    });
+    let mut s = Scene::from_value(&j).unwrap();
+    s.obstacles = obs;
+    s
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let max_exp: u32 = args.iter().find_map(|a| a.strip_prefix("--max-exp=").and_then(|v| v.parse().ok())).unwrap_or(5);
+    println!("| N | target | lower | upper | gap | rounds | cells | seconds |");
+    println!("|---:|---|---:|---:|---:|---:|---:|---:|");
+    for e in 2..=max_exp {
+        let n = 10usize.pow(e);
+        for point in [false, true] {
+            let scene = grid_scene(n, 42, point);
+            let t0 = Instant::now();
+            let o = optimum3(&scene).unwrap();
+            let dt = t0.elapsed().as_secs_f64();
+            println!(
+                "| {n} | {} | {:.4} | {:.4} | {:.3}% | {} | {} | {:.2} |",
+                if point { "point" } else { "plane" },
+                o.lower,
+                o.upper,
+                100.0 * o.gap(),
+                o.stats.rounds,
+                o.stats.cells,
+                dt
+            );
+        }
+    }
+}
