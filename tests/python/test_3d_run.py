@@ -31,8 +31,11 @@ def test_run_spiral_on_a_3d_scene(sensor):
     assert r.trace[-1][0] == 27.0
     assert abs(r.trace_length() - r.walked) < 1e-9 * r.walked
     assert r.walked > 27.0
-    # The 3-D optimum is a bracket built separately (issue 12); until then it says so.
-    assert r.optimum is None and r.get("optimum_status") == "not computed" and r.get("dim") == 3
+    # The 3-D optimum's bracket, prisms included (session 6): lower ≤ walked, ratios bracketed.
+    d = r.to_dict()
+    assert d["dim"] == 3 and d["optimum_kind"] == "bounds"
+    assert 27.0 <= d["optimum_lower"] <= d["optimum_upper"] <= r.walked
+    assert d["ratio_upper"] >= d["ratio_lower"] >= 1.0
 
 
 def test_registries_3d():
@@ -86,3 +89,32 @@ def test_a_3d_run_carries_the_optimum_bracket():
             assert 10.0 <= r["optimum_lower"] <= r["optimum_upper"]
             assert r["walked"] >= r["optimum_lower"]
             assert r["ratio_upper"] >= r["ratio_lower"] >= 1.0
+
+
+def test_plot_a_3d_scene_and_run(tmp_path):
+    # `mapless plot` on a 3-D scene and run: the 3-D axes and the yz projection, one picture.
+    sc, run, png, svg = tmp_path / "s.json", tmp_path / "r.json", tmp_path / "p.png", tmp_path / "p.svg"
+    sc.write_text(json.dumps(scene3()))
+    r = run_cli("run", str(sc), "--strategy", "spiral", "--sensor", "tactile", "-o", str(run))
+    assert r.code == 0, r.err
+    p = run_cli("plot", str(sc), str(run), "-o", str(png), "--optimum")
+    assert p.code == 0, p.err
+    assert png.stat().st_size > 20_000 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    p = run_cli("plot", str(sc), "-o", str(svg))
+    assert p.code == 0, p.err
+    text = svg.read_text()
+    assert "projection on the yz-plane" in text and text.count("<path") > 20
+
+
+def test_plot_3d_bad_input_is_one_line(tmp_path):
+    sc, run2 = tmp_path / "s.json", tmp_path / "r2.json"
+    sc.write_text(json.dumps(scene3()))
+    # a 2-D run drawn over a 3-D scene
+    two = {"format": "mapless/scene@1", "dim": 2, "start": [0, 0], "target": {"kind": "point", "at": [5, 0]}, "obstacles": []}
+    (tmp_path / "two.json").write_text(json.dumps(two))
+    assert run_cli("run", str(tmp_path / "two.json"), "--strategy", "bug2", "-o", str(run2)).code == 0
+    p = run_cli("plot", str(sc), str(run2), "-o", str(tmp_path / "x.png"))
+    assert p.code == 2 and p.err.count("\n") == 1 and "Traceback" not in p.err, p.err
+    # a format the plot cannot write
+    p = run_cli("plot", str(sc), "-o", str(tmp_path / "x.jpg"))
+    assert p.code == 2 and p.err.count("\n") == 1 and ".jpg" in p.err, p.err

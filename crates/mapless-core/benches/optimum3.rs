@@ -1,7 +1,7 @@
 //! 3-D optimum benchmark (§7, issue 12): the certified bracket `optimum3` on N = 10^2 … 10^5
 //! random axis-parallel cuboids (the scenes of benches/world3.rs: one per cell of a jittered
-//! ∛N × ∛N × ∛N grid of cells 4 wide, sides 1 to 3), s = (−1, side/2 + 0.5, side/2 + 0.5) in front
-//! of the grid, target the plane x = side + 1 behind it (the wall problem) and, second, the
+//! ∛N × ∛N × ∛N grid of cells 4 wide, sides 1 to 3), s = (−1, y, z) in front of
+//! the first cuboid of the grid's middle row, at its yz centre, target the plane x = side + 1 behind it (the wall problem) and, second, the
 //! point (side + 1, side/2, side/2).
 //!
 //! `cargo bench -p mapless-core --bench optimum3` prints a Markdown table: N, target, lower,
@@ -39,13 +39,19 @@ fn grid_scene(n: usize, seed: u64, point: bool) -> Scene {
     }
     let side = k as f64 * 4.0;
     let h = side / 2.0;
+    // the start in front of the first cuboid of the middle row, at its yz centre (blocked)
+    let mid = (k / 2) * k + (k / 2) * k * k;
+    let (sy, sz) = match &obs[mid.min(n - 1)].shape {
+        Shape::Box { min, max } => ((min[1] + max[1]) / 2.0, (min[2] + max[2]) / 2.0),
+        _ => (h, h),
+    };
     let target = if point {
         serde_json::json!({"kind": "point", "at": [side + 1.0, h, h]})
     } else {
         serde_json::json!({"kind": "wall", "point": [side + 1.0, 0.0, 0.0], "normal": [1.0, 0.0, 0.0]})
     };
     let j = serde_json::json!({
-        "format": "mapless/scene@1", "dim": 3, "start": [-1.0, h + 0.5, h + 0.5], "target": target, "obstacles": []
+        "format": "mapless/scene@1", "dim": 3, "start": [-1.0, sy, sz], "target": target, "obstacles": []
     });
     let mut s = Scene::from_value(&j).unwrap();
     s.obstacles = obs;

@@ -179,7 +179,7 @@ fn run(
         let cfg = RunConfig { strategy: strategy.to_string(), sensor, params, seed, budget, range };
         let mut result = py.allow_threads(|| mapless_core::run3::run3(&scene, &cfg)).map_err(errors::err(py))?;
         if optimum {
-            // The bracket (optimum3); a scene it does not handle (prisms) stays "not computed".
+            // The bracket (optimum3); a scene it does not handle (sealed with prisms) stays "not computed".
             if let Ok(v) = py.allow_threads(|| mapless_core::optimum3::optimum_value(&scene)) {
                 result.attach_optimum(v);
             }

@@ -40,10 +40,9 @@
 //! is never said wrongly. (The triangles need not cover S: fewer triangles only block less, so the
 //! bound stays sound; it is tighter when they do.) A convex section is one piece. A non-convex
 //! one also gets a direct witness search, since a segment along a seam of the triangulation
-//! is inside no shrunk triangle: for each edge, the λ where the disc of radius ρ(λ) about X(λ)
-//! reaches that edge form an interval (distance to a segment minus a linear function is convex
-//! in λ; found by golden section and bisection), and a λ in a gap between these intervals is a
-//! candidate. A candidate counts only when verified at that single λ: x inside the slab by
+//! is inside no shrunk triangle: the candidates are the λ where the segment's yz crosses a
+//! seam's line and the middle of the slab's λ-range (a segment along a seam). A candidate
+//! counts only when verified at that single λ: x inside the slab by
 //! ρ + m, yz strictly inside S (exact point-in-polygon of the rounded point) at distance more
 //! than ρ + m from every edge (m a margin far above the rounding of X(λ) and the distances).
 //! The search may miss a witness (the bound is then weaker), never invent one.
@@ -62,6 +61,8 @@ pub struct Prism3 {
     /// Convex pieces of `sec` (vertex indices, counter-clockwise): `sec` itself when it is
     /// convex, else the triangles of an ear clipping.
     pub tris: Vec<Vec<usize>>,
+    /// The diagonals between the pieces (vertex index pairs).
+    pub seams: Vec<(usize, usize)>,
     pub aabb: Box3,
 }
 
@@ -100,7 +101,17 @@ impl Prism3 {
                 hi[k + 1] = hi[k + 1].max(v[k]);
             }
         }
-        Prism3 { x0, x1, sec, tris, aabb: Box3::new(lo, hi) }
+        let mut seams = vec![];
+        for t in &tris {
+            for e in 0..t.len() {
+                let (i, j) = (t[e], t[(e + 1) % t.len()]);
+                let side = j == (i + 1) % k || i == (j + 1) % k;
+                if !side && i < j {
+                    seams.push((i, j));
+                }
+            }
+        }
+        Prism3 { x0, x1, sec, tris, seams, aabb: Box3::new(lo, hi) }
     }
 
     fn at(&self, x: f64, i: usize) -> P3 {
@@ -288,8 +299,9 @@ impl Prism3 {
     }
 
     /// A point X(λ) (λ ∈ [0, 1]) of p→q whose x is inside the slab by ρ(λ) + m and whose yz is
-    /// strictly inside S at distance > ρ(λ) + m from every edge: found by candidates, each
-    /// verified by direct evaluation at that one λ (so a float search can only miss one).
+    /// strictly inside S at distance > ρ(λ) + m from every edge: found among candidates (the
+    /// crossings with the seams' lines, the slab range's middle), each verified by direct
+    /// evaluation at that one λ (so the search can only miss a witness, never invent one).
     fn witness(&self, p: &P3, q: &P3, ra: f64, rb: f64, m: f64) -> bool {
         let x = |l: f64| [p[0] + l * (q[0] - p[0]), p[1] + l * (q[1] - p[1]), p[2] + l * (q[2] - p[2])];
         let rho = |l: f64| ra + l * (rb - ra);
@@ -332,56 +344,19 @@ impl Prism3 {
         if l0 >= l1 {
             return false;
         }
-        // each edge's bad interval {λ : dist − ρ ≤ m} within [l0, l1]
-        let mut bad: Vec<(f64, f64)> = vec![];
-        for i in 0..k {
-            let g = |l: f64| {
-                let xl = x(l);
-                dseg([xl[1], xl[2]], i) - rho(l) - m
-            };
-            // golden section for the minimum of the convex g
-            let gr = (5f64.sqrt() - 1.0) / 2.0;
-            let (mut a, mut b) = (l0, l1);
-            for _ in 0..60 {
-                let c = b - gr * (b - a);
-                let d = a + gr * (b - a);
-                if g(c) < g(d) {
-                    b = d;
-                } else {
-                    a = c;
+        // candidates: where the segment's yz crosses a seam's line (a point on a seam is the
+        // case the pieces miss), and the middle of the slab's range (a segment along a seam)
+        let mut cands = vec![0.5 * (l0 + l1)];
+        for &(i, j) in &self.seams {
+            let (u, v) = (self.sec[i], self.sec[j]);
+            let f = |y: f64, z: f64| (v[0] - u[0]) * (z - u[1]) - (v[1] - u[1]) * (y - u[0]);
+            let (f0, f1) = (f(p[1], p[2]), f(q[1], q[2]));
+            if f0 != f1 {
+                let l = f0 / (f0 - f1);
+                if l > l0 && l < l1 {
+                    cands.push(l);
                 }
             }
-            let lm = 0.5 * (a + b);
-            if g(lm) > 0.0 && g(l0) > 0.0 && g(l1) > 0.0 {
-                continue;
-            }
-            let root = |mut inside: f64, mut outside: f64| {
-                for _ in 0..60 {
-                    let h = 0.5 * (inside + outside);
-                    if g(h) <= 0.0 {
-                        inside = h;
-                    } else {
-                        outside = h;
-                    }
-                }
-                outside
-            };
-            let lo = if g(l0) <= 0.0 { l0 } else { root(lm, l0) };
-            let hi = if g(l1) <= 0.0 { l1 } else { root(lm, l1) };
-            bad.push((lo, hi));
-        }
-        bad.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
-        // the gaps' midpoints as candidates
-        let mut cands = vec![];
-        let mut cur = l0;
-        for (a, b) in bad {
-            if a > cur {
-                cands.push(0.5 * (cur + a));
-            }
-            cur = cur.max(b);
-        }
-        if cur < l1 {
-            cands.push(0.5 * (cur + l1));
         }
         cands.into_iter().any(verify)
     }
