@@ -6,7 +6,7 @@
 //!
 //! `cargo bench -p mapless-core --bench optimum3` prints a Markdown table: N, target, lower,
 //! upper, relative gap, refinement rounds, cells of the last lower search, seconds.
-//! `--max-exp=K` stops at 10^K.
+//! `--max-exp=K` stops at 10^K, `--min-exp=K` starts there.
 use mapless_core::optimum3::optimum3;
 use mapless_core::*;
 use std::time::Instant;
@@ -61,9 +61,10 @@ fn grid_scene(n: usize, seed: u64, point: bool) -> Scene {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let max_exp: u32 = args.iter().find_map(|a| a.strip_prefix("--max-exp=").and_then(|v| v.parse().ok())).unwrap_or(5);
+    let min_exp: u32 = args.iter().find_map(|a| a.strip_prefix("--min-exp=").and_then(|v| v.parse().ok())).unwrap_or(2);
     println!("| N | target | lower | upper | gap | rounds | cells | seconds |");
     println!("|---:|---|---:|---:|---:|---:|---:|---:|");
-    for e in 2..=max_exp {
+    for e in min_exp..=max_exp {
         let n = 10usize.pow(e);
         for point in [false, true] {
             let scene = grid_scene(n, 42, point);
