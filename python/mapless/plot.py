@@ -250,6 +250,15 @@ def _figsize(scene: Scene, run: Optional[RunResult], width: float = 8.0) -> "tup
     return width, min(max(width * aspect, 3.0), 11.0) + 0.7
 
 
+def picture_path(path: PathLike) -> "tuple[str, str]":
+    """The path as a string and its suffix, which must be one the plots write (else ConfigError)."""
+    p = os.fspath(path)
+    ext = os.path.splitext(p)[1].lower()
+    if ext not in FORMATS:
+        raise ConfigError(f"cannot write {ext or 'a file without a suffix'}: expected {' or '.join(FORMATS)}")
+    return p, ext
+
+
 def save_plot(
     scene: Scene,
     path: PathLike,
@@ -262,10 +271,7 @@ def save_plot(
 
     Uses a bare matplotlib Figure, so it needs no display and changes no global backend.
     """
-    p = os.fspath(path)
-    ext = os.path.splitext(p)[1].lower()
-    if ext not in FORMATS:
-        raise ConfigError(f"cannot write {ext or 'a file without a suffix'}: expected {' or '.join(FORMATS)}")
+    p, ext = picture_path(path)
     if scene.dim == 3:
         # §7's scenes: the 3-D axes and the yz projection (mapless.plot3)
         from .plot3 import save_plot3

@@ -10,7 +10,6 @@ the x-axis shows as a spiral. matplotlib is imported only when a picture is draw
 
 from __future__ import annotations
 
-import os
 from typing import Any, List, Optional, Sequence
 
 from .errors import ConfigError
@@ -204,12 +203,9 @@ def save_plot3(
     title: Optional[str] = None,
 ) -> str:
     """Write the 3-D picture (.png or .svg, by the suffix); return the path."""
-    from .plot import FORMATS
+    from .plot import picture_path
 
-    p = os.fspath(path)
-    ext = os.path.splitext(p)[1].lower()
-    if ext not in FORMATS:
-        raise ConfigError(f"cannot write {ext or 'a file without a suffix'}: expected {' or '.join(FORMATS)}")
+    p, ext = picture_path(path)
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(13, 6))

@@ -11,33 +11,12 @@ use mapless_core::optimum3::optimum3;
 use mapless_core::*;
 use std::time::Instant;
 
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E3779B97F4A7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "common/grid3.rs"]
+mod grid3;
+use grid3::grid_cuboids;
 
 fn grid_scene(n: usize, seed: u64, point: bool) -> Scene {
-    let k = (n as f64).cbrt().ceil() as usize;
-    let mut rng = Rng(seed);
-    let mut obs = Vec::with_capacity(n);
-    for i in 0..n {
-        let c = [(i % k) as f64 * 4.0, ((i / k) % k) as f64 * 4.0, (i / (k * k)) as f64 * 4.0];
-        let mut min = [0.0; 3];
-        let mut max = [0.0; 3];
-        for a in 0..3 {
-            let w = 1.0 + 2.0 * rng.f();
-            min[a] = c[a] + rng.f() * (4.0 - w);
-            max[a] = min[a] + w;
-        }
-        obs.push(Obstacle::new(Shape::Box { min, max }));
-    }
-    let side = k as f64 * 4.0;
+    let (obs, side, k) = grid_cuboids(n, seed);
     let h = side / 2.0;
     // the start in front of the first cuboid of the middle row, at its yz centre (blocked)
     let mid = (k / 2) * k + (k / 2) * k * k;

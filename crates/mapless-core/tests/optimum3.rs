@@ -250,7 +250,7 @@ fn brute(s: &Scene, step: f64) -> Option<(f64, Vec<[f64; 3]>)> {
         _ => unreachable!(),
     };
     pts.push(t);
-    let mut edge = |a: [f64; 3], b: [f64; 3], pts: &mut Vec<[f64; 3]>| {
+    let edge = |a: [f64; 3], b: [f64; 3], pts: &mut Vec<[f64; 3]>| {
         let len = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
         let k = (len / step).ceil().max(1.0) as usize;
         for i in 0..=k {
@@ -358,7 +358,7 @@ fn the_bracket_against_brute_force_on_random_small_scenes() {
             boxes.push(b);
         }
         let inside = |p: &[f64; 3]| boxes.iter().any(|(a, b)| (0..3).all(|k| p[k] >= a[k] && p[k] <= b[k])) || prism_box.as_ref().is_some_and(|(a, b)| (0..3).all(|k| p[k] >= a[k] && p[k] <= b[k]));
-        let mut pick = |rng: &mut rand_chacha::ChaCha8Rng| loop {
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| loop {
             let p = [rng.gen_range(-2..=16) as f64 * 0.5, rng.gen_range(-2..=16) as f64 * 0.5, rng.gen_range(-2..=16) as f64 * 0.5];
             if !inside(&p) {
                 return p;
