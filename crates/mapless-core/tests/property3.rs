@@ -2,12 +2,14 @@
 //! lattice cuboids with ties forced, Theorem 7.1's curtains, prisms), every 3-D strategy that
 //! applies, both sensors. Each run must reach, leave a trace the independent validator
 //! (tests/common/validator3.rs, no code shared with world3) finds clean — exactly (eps 0) on boxes
-//! and the lattice — with the reported length, and walk at least the straight-line distance to
-//! the target (the trivial lower bound; o3's optimum_lower replaces it once merged). Runs through
-//! an oblique plane slice (point-to-point's third stage, bug2's plane: world3/slice.rs) are checked
-//! with the relative eps 1e-9, axis-aligned ones exactly (`validator3::slice_eps`). The point
-//! targets (cuboids-point, cuboid-lattice point/corner) run point-to-point, bug2 and greedy;
-//! point-to-point must reach, the baselines' reach is counted.
+//! and the lattice — with the reported length, and walk at least `optimum_lower`, the 3-D
+//! optimum's certified lower bound (`optimum3`; in CI on the n = 8 and n = 13 scenes, half of
+//! them, with a small search budget — a stopped search's bound is still a lower bound — and on
+//! every scene in the long run, `PROPERTY3_OPTIMUM=all`; the straight-line distance elsewhere).
+//! Runs through an oblique plane slice (point-to-point's third stage, bug2's plane:
+//! world3/slice.rs) are checked with the relative eps 1e-9, axis-aligned ones exactly
+//! (`validator3::slice_eps`). The point targets (cuboids-point, cuboid-lattice point/corner) run
+//! point-to-point, bug2 and greedy; point-to-point must reach, the baselines' reach is counted.
 //!
 //! Every spiral run on `cylinders-wall` is asserted to reach under both sensors (convex and L
 //! sections). Session 5 counted 23 of 56 convex scenes as "known open" under tactile: that count was
@@ -63,8 +65,23 @@ fn point_only(strategy: &str) -> bool {
     strategy == "point-to-point" || strategy == "bug2"
 }
 
-fn lower_bound(s: &Scene) -> f64 {
-    s.n()
+/// The lower bound a run is held to: the bracket's `optimum_lower` (module doc: which scenes),
+/// at least the straight-line distance; and whether it came from the optimum.
+fn lower_bound(s: &Scene, n: f64) -> (f64, bool) {
+    let all = std::env::var("PROPERTY3_OPTIMUM").is_ok_and(|v| v == "all");
+    if !(all || n <= 13.0) {
+        return (s.n(), false);
+    }
+    let opts = mapless_core::optimum3::Options3 {
+        target_gap: 0.05,
+        max_rounds: 3,
+        max_lower_expanded: 20_000,
+        max_upper_expanded: 20_000,
+        ..Default::default()
+    };
+    let o = mapless_core::optimum3::optimum3_with(s, &opts).unwrap_or_else(|e| panic!("optimum3 on {}: {e}", s.name));
+    assert!(o.lower.is_finite(), "optimum3 on {}: no lower bound", s.name);
+    (o.lower.max(s.n()), true)
 }
 
 fn is_wall(s: &Scene) -> bool {
@@ -75,6 +92,7 @@ fn is_wall(s: &Scene) -> bool {
 fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
     let strategies = registry();
     let mut scenes = 0u64;
+    let mut with_optimum = 0u64;
     let mut runs: BTreeMap<String, (u64, f64)> = BTreeMap::new();
     let mut failures = vec![];
     let mut unreached: BTreeMap<String, u64> = BTreeMap::new();
@@ -88,6 +106,8 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
             let n = [8.0, 13.0, 21.0, 34.0][(seed % 4) as usize];
             let scene = generate(fam, n, seed, &params).unwrap();
             scenes += 1;
+            let (lb, from_optimum) = lower_bound(&scene, n);
+            with_optimum += from_optimum as u64;
             let eps = if fam == "cylinders-wall" { 1e-9 } else { 0.0 };
             for st in &strategies {
                 // The wall strategies on wall scenes; point-to-point strategies on point scenes.
@@ -132,16 +152,15 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
                             }
                         }
                     }
-                    let lb = lower_bound(&scene);
                     if r.walked < lb * (1.0 - 1e-12) {
-                        failures.push(format!("{ctx}: walked {} < lower bound {lb}", r.walked));
+                        failures.push(format!("{ctx}: walked {} < lower bound {lb} (from the optimum: {from_optimum})", r.walked));
                     }
-                    e.1 = e.1.max(r.walked / lb);
+                    e.1 = e.1.max(r.walked / scene.n());
                 }
             }
         }
     }
-    println!("{scenes} scenes");
+    println!("{scenes} scenes, {with_optimum} held to optimum_lower");
     for (k, (c, worst)) in &runs {
         println!("  {k}: {c} runs, worst walked/n {worst:.2}");
     }
@@ -150,5 +169,6 @@ fn every_3d_strategy_reaches_cleanly_on_500_scenes() {
         println!("FAIL {f}");
     }
     assert!(scenes >= 500 || per_case() < 56, "{scenes} scenes");
+    assert!(with_optimum * 2 >= scenes, "{with_optimum} of {scenes} scenes held to optimum_lower");
     assert!(failures.is_empty(), "{} failures, first: {}", failures.len(), failures[0]);
 }
