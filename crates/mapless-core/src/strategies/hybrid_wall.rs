@@ -149,7 +149,7 @@ pub struct HybridStats {
     pub handed_over: bool,
     /// n at the start (the certified lower bound L).
     pub n: f64,
-    /// Walked back along the trace before the sweep (`handover = back`).
+    /// Walked back along the trace before the sweep (`handover = back`; `resume` into its first window).
     pub back: f64,
     /// The retrace reached the start (else the sweep ran from where it was stopped).
     pub at_start: bool,
