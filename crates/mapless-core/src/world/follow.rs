@@ -27,14 +27,18 @@ struct Follow<'u> {
     near: Vec<usize>,
 }
 
-/// The tolerance of `Until::Point` and `FullLoop` at p: the world's rounding allowance (axis-
-/// parallel pieces are exact: `point_param`, exact `X`/`Y` crossings).
-#[inline]
-fn tol(p: P2) -> f64 {
-    super::rounding_at(p)
-}
-
 impl World {
+    /// Where pt lies on the piece x→z along `ray`, if on it: on an axis-parallel piece
+    /// exactly (its points are exact coordinates), on an oblique one by feature
+    /// ([`World::point_on_piece`]).
+    fn point_at(&self, x: P2, z: P2, ray: Ray, pt: P2) -> Option<f64> {
+        if x.x == z.x || x.y == z.y {
+            let on = if x.x == z.x { pt.x == x.x && pt.y >= x.y.min(z.y) && pt.y <= x.y.max(z.y) } else { pt.y == x.y && pt.x >= x.x.min(z.x) && pt.x <= x.x.max(z.x) };
+            return on.then(|| if pt == z { 1.0 } else { crate::geom::project_param(x, z, pt).clamp(0.0, 1.0f64.next_down()) });
+        }
+        self.point_on_piece(x, z, ray.from, ray.to, pt)
+    }
+
     /// The solids that a follow motion goes round: the touched one (squeeze), or every solid
     /// (sealed: touching obstacles are one solid).
     pub(super) fn follow_rays(&self, x: P2, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>, near: &mut Vec<usize>) {
@@ -227,12 +231,14 @@ impl World {
                 Until::FullLoop => f.start,
                 _ => continue,
             };
-            if x.dist(pt) > tol(pt) {
+            // By feature: the same point, or a rounded twin of it at the same place on its
+            // edge's line (no distance allowance).
+            if !self.same_point(x, pt) {
                 continue;
             }
             let same_heading = |m: &(P2, P2)| same_dir(x, m.1, ray.to);
-            let any_mark = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt));
-            let same = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt) && same_heading(m));
+            let any_mark = self.marks.iter().any(|m| m.0 == pt);
+            let same = self.marks.iter().any(|m| m.0 == pt && same_heading(m));
             let arrived = f.pieces > 1 && !(matches!(u, Until::FullLoop) && f.dist == 0.0);
             if arrived && (!any_mark || same) {
                 self.settle_contact_at(x);
@@ -308,7 +314,7 @@ impl World {
     /// The first event on the piece x→z: the target (its parameter and point), and the
     /// continuous condition met first (smallest parameter; a return to a point wins within
     /// the tolerance). Returns (target, parameter of the condition, the condition).
-    fn first_event_on_piece(&self, f: &Follow, x: P2, z: P2) -> (Option<(f64, P2)>, f64, Option<(usize, Until)>) {
+    fn first_event_on_piece(&self, f: &Follow, x: P2, z: P2, ray: Ray) -> (Option<(f64, P2)>, f64, Option<(usize, Until)>) {
         let plen = x.dist(z);
         let mut stop_t = f64::INFINITY;
         let mut stop_what: Option<(usize, Until)> = None;
@@ -337,12 +343,13 @@ impl World {
                     }
                 }
                 // A point at the piece's end is judged at the top of the next piece.
-                Until::Point(pt) => point_param(x, z, pt, tol(pt))
-                    .filter(|_| self.same_side_of_wall(x, z, pt, f.side) && z.dist(pt) > tol(pt)),
+                Until::Point(pt) => self
+                    .point_at(x, z, ray, pt)
+                    .filter(|&t| self.same_side_of_wall(x, z, pt, f.side) && t < 1.0),
                 Until::FullLoop => {
                     if f.dist > 0.0 || f.pieces > 1 {
-                        point_param(x, z, f.start, tol(f.start))
-                            .filter(|_| self.same_side_of_wall(x, z, f.start, f.side) && z.dist(f.start) > tol(f.start))
+                        self.point_at(x, z, ray, f.start)
+                            .filter(|&t| self.same_side_of_wall(x, z, f.start, f.side) && t < 1.0)
                     } else {
                         None
                     }
@@ -364,12 +371,25 @@ impl World {
                 // On an axis-parallel piece an `X`/`Y` crossing is exact (a start exactly on
                 // the coordinate gives no crossing at all), so any t > 0 is away; the
                 // relative allowance is for rounded starts on oblique pieces only.
-                let exact_cross = matches!(u, Until::X(_) | Until::Y(_)) && (x.x == z.x || x.y == z.y);
-                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > super::rounding_at(x) };
-                // A return to a point wins over any other condition met within the
-                // tolerance of it (a hit point is also on the line it was hit from).
+                // A condition whose line the start lies on by feature (a rounded hit point on
+                // the m-line it was hit from) is met at the start, not away from it.
+                let away = f.pieces > 1 || (t > 0.0 && !self.met_at_by_feature(u, x));
+                // A return to a point wins over another condition met at that same point (a
+                // hit point is also on the line it was hit from): decided by feature.
                 let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
-                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= super::ROUNDING * x.mag().max(z.mag());
+                let ret_point = |w: &Until| match w {
+                    Until::Point(p) => Some(*p),
+                    Until::FullLoop => Some(f.start),
+                    _ => None,
+                };
+                let close = match stop_what {
+                    Some((_, w)) if stop_t.is_finite() => match (ret_point(u), ret_point(&w)) {
+                        (Some(p), None) => self.met_at_by_feature(&w, p),
+                        (None, Some(p)) => self.met_at_by_feature(u, p),
+                        _ => false,
+                    },
+                    _ => false,
+                };
                 let cur_return = stop_what.map_or(false, |(_, w)| matches!(w, Until::Point(_) | Until::FullLoop));
                 let better = if close && is_return != cur_return { is_return } else { t < stop_t };
                 if away && (t > 0.0 || (f.pieces > 1 && !is_return)) && better {
@@ -386,7 +406,7 @@ impl World {
     fn walk_piece(&mut self, f: &mut Follow, x: P2, z: P2, z_feature: Option<(usize, Feature)>, ray: Ray) -> Option<Stop> {
         let side = f.side;
         let plen = x.dist(z);
-        let (tgt_hit, stop_t, stop_what) = self.first_event_on_piece(f, x, z);
+        let (tgt_hit, stop_t, stop_what) = self.first_event_on_piece(f, x, z, ray);
         if let Some((tt, tx)) = tgt_hit {
             if tt <= stop_t {
                 let tx = if tt >= 1.0 { z } else { tx };
@@ -403,6 +423,11 @@ impl World {
             let y = self.stop_point(f, x, z, stop_t, u);
             if self.budget_cut(x, y, &mut f.dist, side) {
                 return Some(Stop::Budget);
+            }
+            if y != z && !matches!(u, Until::Point(_) | Until::FullLoop) {
+                // A rounded stop: on this piece's edge, and on the condition's line.
+                let edge = if ray.solid_left { (ray.from, ray.to) } else { (ray.to, ray.from) };
+                self.note_placed(y, ray.solid, edge, super::placed::line_of(&u));
             }
             self.walk_to(y);
             self.update_follow_contact(x, y, z, z_feature, side, ray.solid);
@@ -423,9 +448,10 @@ impl World {
         if t >= 1.0 {
             z
         } else if let Until::Point(pt) = u {
-            // Not pt itself when it is inside (a point computed a rounding off the edge): the
-            // interpolated stop, nudged off the interior like every other stop on a piece.
-            if pt.dist(x.lerp(z, t)) <= tol(pt) && self.point_on_boundary_ok(pt) { pt } else { self.nudge_on_piece(x, z, t, f.side) }
+            // Met by feature: the robot stops at the point itself when it lies on the boundary;
+            // otherwise (a point computed a rounding off the edge) the interpolated stop, nudged off
+            // the interior like every other stop on a piece.
+            if self.point_on_boundary_ok(pt) { pt } else { self.nudge_on_piece(x, z, t, f.side) }
         } else if let Until::FullLoop = u {
             f.start
         } else {
@@ -613,18 +639,4 @@ fn cross_param(a: f64, b: f64) -> Option<f64> {
     }
 }
 
-fn point_param(x: P2, z: P2, pt: P2, tol: f64) -> Option<f64> {
-    // An axis-parallel piece holds pt exactly or not at all (its points are exact coordinates;
-    // the allowance is for rounded points on oblique pieces; 1e-9·|pt| was a whole unit at
-    // |pt| = 1e9).
-    if x.x == z.x || x.y == z.y {
-        let on = if x.x == z.x { pt.x == x.x && pt.y >= x.y.min(z.y) && pt.y <= x.y.max(z.y) } else { pt.y == x.y && pt.x >= x.x.min(z.x) && pt.x <= x.x.max(z.x) };
-        return on.then(|| crate::geom::project_param(x, z, pt).clamp(0.0, 1.0));
-    }
-    if crate::geom::dist_point_segment(x, z, pt) <= tol {
-        Some(crate::geom::project_param(x, z, pt).clamp(0.0, 1.0))
-    } else {
-        None
-    }
-}
 

@@ -33,6 +33,7 @@ mod cones;
 pub mod columns;
 mod follow;
 mod look;
+mod placed;
 mod straight;
 
 pub use adversary::Adversary;
@@ -129,6 +130,8 @@ pub struct World {
     vertex_cache: Option<(usize, Vec<P2>)>,
     /// What the strategy recorded for the run file (its own data, e.g. rao-map's map).
     record: serde_json::Map<String, serde_json::Value>,
+    /// The rounded points the world placed, by feature ([`placed`]).
+    placed: std::collections::HashMap<(u64, u64), placed::Placed>,
 }
 
 impl World {
@@ -174,6 +177,7 @@ impl World {
             look_check: opts.look_check,
             vertex_cache: None,
             record: serde_json::Map::new(),
+            placed: std::collections::HashMap::new(),
         };
         w.reached = w.on_target(w.pos);
         // The start may be on a boundary.

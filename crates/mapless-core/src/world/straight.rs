@@ -3,7 +3,7 @@
 //! a rounded contact.
 
 use super::World;
-use crate::geom::{on_segment, p2, same_dir, P2};
+use crate::geom::{on_segment, orient_i, p2, same_dir, P2};
 use crate::motion::{wall_side, Stop};
 use crate::scene::{Target, Touching};
 use crate::space::local::{sealed_passes, sectors_of};
@@ -199,6 +199,15 @@ impl World {
                     Some(x) => x,
                     None => self.pull_back(p, q_eff, b),
                 };
+                // A contact on an edge that is not exactly on the edge's line and the motion's
+                // (interpolated; or snapped onto an axis-parallel edge, its other coordinate
+                // rounded): remember both lines.
+                if let Feature::Edge(k) = b.feature {
+                    let v = &self.set.get(b.solid).verts;
+                    let edge = (v[k % v.len()], v[(k + 1) % v.len()]);
+                    let line = self.motion_line(p, q);
+                    self.note_placed(x, b.solid, edge, Some(line));
+                }
                 self.walk_to(x);
                 self.contacts += 1;
                 self.contact_at.push(self.trace.len() - 1);
@@ -264,7 +273,25 @@ impl World {
             // Axis-parallel probes are decided exactly (contacts on axis-parallel edges are
             // exact); the relative allowance is for rounded starts on oblique boundaries.
             Some(b) if p.x == q.x || p.y == q.y => b.t > 0.0,
-            Some(b) => b.t * len > super::rounding_at(p),
+            // A rounded point the world placed on an edge of a polygon solid (interior on the
+            // left of the edge): by feature, the probe leaves from the edge itself, so it is
+            // blocked at once iff q lies strictly on the interior side of the edge's line
+            // (exact); any other block of the probe is a real one farther on (t > 0).
+            Some(b) => match self.placed_at(p) {
+                Some(pl) if pl.solid == b.solid && !self.set.get(b.solid).is_segment() && self.set.get(b.solid).kind != crate::space::SolidKind::Outside => {
+                    orient_i(pl.edge.0, pl.edge.1, q) <= 0 && b.t > 0.0
+                }
+                // p exactly on the boundary (an input-exact contact): a block at the start has
+                // t = 0 exactly (`first_entry`), so any t > 0 is a real block farther on.
+                _ if self.contact.is_some_and(|(ci, f)| match f {
+                    Feature::Edge(k) => {
+                        let v = &self.set.get(ci).verts;
+                        orient_i(v[k % v.len()], v[(k + 1) % v.len()], p) == 0
+                    }
+                    Feature::Vertex(k) => self.set.get(ci).verts.get(k) == Some(&p),
+                }) => b.t > 0.0,
+                _ => b.t * len > super::rounding_at(p),
+            },
         }
     }
 }

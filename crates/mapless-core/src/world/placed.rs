@@ -1,0 +1,138 @@
+//! Rounded points by feature (issue 9): a point the world computes on an oblique piece (a
+//! contact interpolated on an oblique edge, a follow motion stopped at a crossing on an oblique
+//! edge) is not exactly on the edge it lies on, nor on the line it was computed on. Instead
+//! of matching such points by a distance allowance (which would have to grow with |p|), the
+//! world remembers, for each rounded point it placed, the solid and edge it lies on and the
+//! line of the motion or condition that put it there. Later decisions — is this point on the
+//! piece being walked? did the robot come back to it? is a condition met at the start of a
+//! follow? — ask whether the point lies on a line *by feature* (exactly, or placed on a line
+//! whose two defining input points are exactly on it) and compare positions along that line
+//! by the exact sign of a dot product ([`dot_sign`]).
+
+use super::World;
+use crate::geom::{dot_sign, orient_i, p2, P2};
+use crate::motion::Until;
+use std::cmp::Ordering;
+
+/// Where a rounded point was placed: on `edge` (two input points of solid `solid`, oriented
+/// with the solid's interior on the left), and on
+/// `line` (the line of the motion or condition that computed it), when known.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Placed {
+    pub solid: usize,
+    pub edge: (P2, P2),
+    pub line: Option<(P2, P2)>,
+}
+
+/// The line of a follow condition, as two exact points (`X(v)`: x = v; `Y(v)`: y = v).
+pub(super) fn line_of(u: &Until) -> Option<(P2, P2)> {
+    match *u {
+        Until::X(v) => Some((p2(v, 0.0), p2(v, 1.0))),
+        Until::Y(v) => Some((p2(0.0, v), p2(1.0, v))),
+        Until::Line(a, b) => Some((a, b)),
+        _ => None,
+    }
+}
+
+fn key(p: P2) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+/// Is line (c, d) the line (a, b)? Exact (both points on it).
+fn same_line(a: P2, b: P2, (c, d): (P2, P2)) -> bool {
+    orient_i(a, b, c) == 0 && orient_i(a, b, d) == 0
+}
+
+impl World {
+    /// Remember that x, a rounded point, lies on edge `edge` of `solid` and on `line`.
+    /// Points exactly on the edge's line need no record.
+    pub(super) fn note_placed(&mut self, x: P2, solid: usize, edge: (P2, P2), line: Option<(P2, P2)>) {
+        if orient_i(edge.0, edge.1, x) != 0 || line.is_some_and(|(a, b)| orient_i(a, b, x) != 0) {
+            self.placed.insert(key(x), Placed { solid, edge, line });
+        }
+    }
+
+    pub(super) fn placed_at(&self, x: P2) -> Option<Placed> {
+        self.placed.get(&key(x)).copied()
+    }
+
+    /// Does x lie on the line (a, b), exactly or by feature (placed on that edge's or that
+    /// motion's line)?
+    pub(super) fn on_line_by_feature(&self, x: P2, a: P2, b: P2) -> bool {
+        if orient_i(a, b, x) == 0 {
+            return true;
+        }
+        match self.placed_at(x) {
+            Some(pl) => same_line(a, b, pl.edge) || pl.line.is_some_and(|l| same_line(a, b, l)),
+            None => false,
+        }
+    }
+
+    /// The line of a straight motion p→q: when p was placed on a line through q (a hit point
+    /// of the motion along that line, going on towards its end), that line; else p→q.
+    pub(super) fn motion_line(&self, p: P2, q: P2) -> (P2, P2) {
+        match self.placed_at(p).and_then(|pl| pl.line) {
+            Some((a, b)) if orient_i(a, b, q) == 0 && (a != b) => (a, b),
+            _ => (p, q),
+        }
+    }
+
+    /// Is pt, by feature, on the piece x→z that runs along the line from→to (walked towards
+    /// `to`)? Its parameter on the piece: 0 when it is x, 1 when it is z (by the exact order
+    /// along the line), else the projection, kept inside (0, 1).
+    pub(super) fn point_on_piece(&self, x: P2, z: P2, from: P2, to: P2, pt: P2) -> Option<f64> {
+        if pt == x {
+            return Some(0.0);
+        }
+        if pt == z {
+            return Some(1.0);
+        }
+        if !self.on_line_by_feature(pt, from, to) && !self.strategy_point_near(pt, x, z) {
+            return None;
+        }
+        match (dot_sign(x, pt, from, to), dot_sign(pt, z, from, to)) {
+            (Ordering::Less, _) | (_, Ordering::Less) => None,
+            (Ordering::Equal, _) => Some(0.0),
+            (_, Ordering::Equal) => Some(1.0),
+            _ => {
+                let t = crate::geom::project_param(x, z, pt);
+                Some(t.clamp(f64::MIN_POSITIVE, 1.0f64.next_down()))
+            }
+        }
+    }
+
+    /// The one place the allowance remains: a point a *strategy* computed (bug1's leave point
+    /// L, interpolated on an oblique piece of its lap) carries no feature, the world never
+    /// placed it. Such a point, and only such a point, is taken to be on the piece x→z when it
+    /// lies within [`super::ROUNDING`]·|pt| of it. A point the world placed is decided by its
+    /// feature alone.
+    fn strategy_point_near(&self, pt: P2, x: P2, z: P2) -> bool {
+        self.placed_at(pt).is_none() && crate::geom::dist_point_segment(x, z, pt) <= super::rounding_at(pt)
+    }
+
+    /// Are x and pt the same point, by feature (equal, or both on the line of the edge one of
+    /// them was placed on, at the same place along it)?
+    pub(super) fn same_point(&self, x: P2, pt: P2) -> bool {
+        if x == pt {
+            return true;
+        }
+        if self.placed_at(pt).is_none() && self.placed_at(x).is_none() && x.dist(pt) <= super::rounding_at(pt) && !(x.x == pt.x || x.y == pt.y) {
+            // A strategy's own point (see `strategy_point_near`), off every axis-parallel line.
+            return true;
+        }
+        for (a, b) in [(x, pt), (pt, x)] {
+            if let Some(pl) = self.placed_at(a) {
+                let (e0, e1) = pl.edge;
+                if self.on_line_by_feature(b, e0, e1) && dot_sign(a, b, e0, e1) == Ordering::Equal {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Is condition `u` met at point x by feature (x on its line: a crossing there is x itself)?
+    pub(super) fn met_at_by_feature(&self, u: &Until, x: P2) -> bool {
+        line_of(u).is_some_and(|(a, b)| self.on_line_by_feature(x, a, b))
+    }
+}
