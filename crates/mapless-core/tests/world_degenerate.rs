@@ -614,3 +614,38 @@ fn a_follow_stopped_at_a_point_a_hair_inside_stops_on_the_boundary() {
     let t: Vec<(f64, f64)> = w.trace().iter().map(|p| (p.x, p.y)).collect();
     assert!(common::penetration(&s, &t, 1e-9).is_none(), "{:?}", w.trace());
 }
+
+#[test]
+fn a_point_stop_a_hair_inside_keeps_the_line_the_follow_began_on() {
+    // Found by room-angled (angled-room aspect_max 20, n=20, seed 8, tactile): the robot met a
+    // steep oblique edge on y = 3 and followed it to `Point(q)`, q = the strategy's rounded
+    // crossing of y = 3 with the far edge, a hair inside. Nudged off the interior in both
+    // coordinates, the stop was (7.845833333333333, 3.0000000000000004): the next motion "along
+    // y = 3" ran a hair above the line and met the next obstacle a rounding up its edge beside
+    // the lowest vertex (10.875, 3), which the strategy's model passes exactly; the tactile
+    // robot then learned a sliver vertex there and relearned the obstacle without end. The
+    // rule (world/follow.rs `stop_point`): q's coordinate shared with the follow's start stays
+    // exact; the other one moves off the interior.
+    let a = r#"{"kind":"polygon","vertices":[[4.65625,1.78125],[7.9375,2.65625],[7.1875,5.46875],[3.90625,4.59375]]}"#;
+    let b = r#"{"kind":"polygon","vertices":[[10.875,3.0],[13.875,5.75],[13.1875,6.5],[10.1875,3.75]]}"#;
+    let s = scene(&format!("{a},{b}"), [3.0, 3.0], [30.0, 30.0], r#","bounds":{"min":[0,0],"max":[40,40]}"#);
+    for sensor in [SensorKind::Vision, SensorKind::Tactile] {
+        let mut w = world(&s, sensor);
+        let st = w.move_to(p2(20.0, 3.0));
+        assert!(matches!(st, Stop::Contact(_)), "{st:?}");
+        assert_eq!(w.position(), p2(4.33125, 3.0));
+        let q = p2(7.845833333333333, 3.0);
+        // The test's premise: q is a rounding inside the first obstacle.
+        assert_eq!(mapless_core::geom::point_in_polygon(&s.obstacles[0].outline(), q), Some(true));
+        let st = w.follow(Side::Left, &[Until::Point(q), Until::Distance(100.0)]);
+        assert!(matches!(st, Stop::Met(0, _)), "{st:?}");
+        let y = w.position();
+        assert_eq!(y.y, 3.0, "{y:?}");
+        assert!(y.x > q.x && y.x - q.x < 1e-14, "{y:?}");
+        assert!(mapless_core::geom::point_in_polygon(&s.obstacles[0].outline(), y) != Some(true), "{y:?}");
+        // Along y = 3 exactly: the motion grazes the second obstacle's lowest vertex and goes on.
+        let st = w.move_to(p2(20.0, 3.0));
+        assert!(matches!(st, Stop::Arrived), "{st:?} at {:?}", w.position());
+        no_penetration(&s, &w);
+    }
+}

@@ -420,14 +420,14 @@ impl World {
             }
         }
         if let Some((i, u)) = stop_what {
-            let y = self.stop_point(f, x, z, stop_t, u);
+            let (y, line) = self.stop_point(f, x, z, stop_t, u);
             if self.budget_cut(x, y, &mut f.dist, side) {
                 return Some(Stop::Budget);
             }
-            if y != z && !matches!(u, Until::Point(_) | Until::FullLoop) {
-                // A rounded stop: on this piece's edge, and on the condition's line.
+            if y != z && !matches!(u, Until::FullLoop) {
+                // A rounded stop: on this piece's edge, and on the line the stop kept.
                 let edge = if ray.solid_left { (ray.from, ray.to) } else { (ray.to, ray.from) };
-                self.note_placed(y, ray.solid, edge, super::placed::line_of(&u));
+                self.note_placed(y, ray.solid, edge, line);
             }
             self.walk_to(y);
             self.update_follow_contact(x, y, z, z_feature, side, ray.solid);
@@ -443,27 +443,104 @@ impl World {
         None
     }
 
-    /// Where condition `u`, met at parameter t of the piece x→z, stops the robot.
-    fn stop_point(&self, f: &Follow, x: P2, z: P2, t: f64, u: Until) -> P2 {
+    /// Where condition `u`, met at parameter t of the piece x→z, stops the robot, and the line
+    /// the stop lies on exactly (for the world's record of rounded points, [`super::placed`]).
+    ///
+    /// The one rule for a stop on an oblique piece (issue 9): the stop is the point the condition
+    /// names — the crossing of `X(v)`/`Y(v)` with that coordinate exactly v, the point of
+    /// `Point(q)` itself, the interpolated point for a `Line` or a `Distance` — unless that float
+    /// point is strictly inside the followed solid (exact test; it is a rounding off the edge's
+    /// line). Then the robot stops at the nearest float point that is not inside, reached by
+    /// moving one coordinate only, by whole units in the last place ([`World::nudge_keeping`]),
+    /// and the coordinate kept is the one the condition fixes: x = v for `X(v)`, y = v for
+    /// `Y(v)`; for `Point(q)`, the coordinate q shares exactly with the point where the follow
+    /// began (a strategy goes round an obstacle from where its line met it to where that line
+    /// leaves it: room-angled's greedy rays), else the one whose partner needs fewer units in the
+    /// last place. A `Line` or a `Distance` stop fixes no coordinate: the nearest point in both.
+    /// So a strategy that walks on along its axis line from a stop starts exactly on that line;
+    /// nudged both ways, the next "horizontal" motion ran a hair off it and met an obstacle a
+    /// rounding beside the vertex the strategy's own model passes exactly
+    /// (`world_degenerate::a_point_stop_a_hair_inside_keeps_the_line_the_follow_began_on`).
+    fn stop_point(&self, f: &Follow, x: P2, z: P2, t: f64, u: Until) -> (P2, Option<(P2, P2)>) {
         if t >= 1.0 {
-            z
-        } else if let Until::Point(pt) = u {
-            // Met by feature: the robot stops at the point itself when it lies on the boundary;
-            // otherwise (a point computed a rounding off the edge) the interpolated stop, nudged off
-            // the interior like every other stop on a piece.
-            if self.point_on_boundary_ok(pt) { pt } else { self.nudge_on_piece(x, z, t, f.side) }
-        } else if let Until::FullLoop = u {
-            f.start
-        } else {
-            match u {
-                // On an axis-parallel piece the crossing is exact: the piece's own
-                // coordinate and the condition's (no interpolation, so a later motion
-                // along that line does not start a hair off it).
-                Until::Y(v) if x.x == z.x => p2(x.x, v),
-                Until::X(v) if x.y == z.y => p2(v, x.y),
-                _ => self.nudge_on_piece(x, z, t, f.side),
+            return (z, None);
+        }
+        let hline = |v: f64| Some((p2(0.0, v), p2(1.0, v)));
+        let vline = |v: f64| Some((p2(v, 0.0), p2(v, 1.0)));
+        match u {
+            Until::FullLoop => (f.start, None),
+            Until::Point(pt) => {
+                if self.point_on_boundary_ok(pt) {
+                    return (pt, None);
+                }
+                let kx = self.nudge_keeping(pt, Keep::X, x, z, f.side);
+                let ky = self.nudge_keeping(pt, Keep::Y, x, z, f.side);
+                let pick = match (kx, ky) {
+                    (Some(a), Some(b)) => {
+                        let (sx, sy) = (pt.x == f.start.x, pt.y == f.start.y);
+                        if sx != sy {
+                            if sx { Keep::X } else { Keep::Y }
+                        } else if a.1 != b.1 {
+                            if a.1 < b.1 { Keep::X } else { Keep::Y }
+                        } else if a.0.dist_2(pt) <= b.0.dist_2(pt) {
+                            Keep::X
+                        } else {
+                            Keep::Y
+                        }
+                    }
+                    (Some(_), None) => Keep::X,
+                    (None, Some(_)) => Keep::Y,
+                    (None, None) => return (self.nudge_on_piece(x, z, t, f.side), None),
+                };
+                match pick {
+                    Keep::X => (kx.unwrap().0, vline(pt.x)),
+                    _ => (ky.unwrap().0, hline(pt.y)),
+                }
+            }
+            // On an axis-parallel piece the crossing is exact: the piece's own coordinate and
+            // the condition's (no interpolation, so a later motion along that line does not
+            // start a hair off it). On an oblique piece: the condition's coordinate exactly.
+            Until::Y(v) if x.x == z.x => (p2(x.x, v), None),
+            Until::X(v) if x.y == z.y => (p2(v, x.y), None),
+            Until::Y(v) => {
+                let c = p2(x.lerp(z, t).x, v);
+                match self.nudge_keeping(c, Keep::Y, x, z, f.side) {
+                    Some((y, _)) => (y, hline(v)),
+                    None => (self.nudge_on_piece(x, z, t, f.side), None),
+                }
+            }
+            Until::X(v) => {
+                let c = p2(v, x.lerp(z, t).y);
+                match self.nudge_keeping(c, Keep::X, x, z, f.side) {
+                    Some((y, _)) => (y, vline(v)),
+                    None => (self.nudge_on_piece(x, z, t, f.side), None),
+                }
+            }
+            _ => (self.nudge_on_piece(x, z, t, f.side), super::placed::line_of(&u)),
+        }
+    }
+
+    /// c itself when it is not strictly inside the followed solid, else the nearest float point
+    /// not inside that keeps `keep`'s coordinate of c exactly, moving the other one by k units in
+    /// the last place (k = 1, 2, …, 64, then doubling to 1024); with k. `None`: none within that.
+    fn nudge_keeping(&self, c: P2, keep: Keep, x: P2, z: P2, side: Side) -> Option<(P2, u32)> {
+        let bad = self.inside_test(x, z, side);
+        if !bad(c) {
+            return Some((c, 0));
+        }
+        let ks = (1u32..=64).chain([128, 256, 512, 1024]);
+        for k in ks {
+            for d in [-(k as i64), k as i64] {
+                let cand = match keep {
+                    Keep::X => p2(c.x, ulp_step(c.y, d)),
+                    Keep::Y => p2(ulp_step(c.x, d), c.y),
+                };
+                if !bad(cand) {
+                    return Some((cand, k));
+                }
             }
         }
+        None
     }
 
     /// Following a zero-width wall, the robot walks exactly on its line on both of its sides;
@@ -508,18 +585,12 @@ impl World {
         false
     }
 
-    /// A rounded point on the boundary piece x→z (which runs along the followed boundary). If
-    /// rounding put it strictly inside the followed solid, move it by a few units in the last
-    /// place to the nearest float point that is not inside (exact test): along the piece would
-    /// not help, every point of it is as close to the boundary.
-    pub(super) fn nudge_on_piece(&self, x: P2, z: P2, t: f64, side: Side) -> P2 {
-        let y = x.lerp(z, t);
-        let solid = match self.contact {
-            Some((i, _)) => self.set.get(i),
-            None => return y,
-        };
+    /// Is a point strictly inside the followed solid (exact)? For a zero-width wall: on the
+    /// other side of its line than the robot walks on, following x→z on `side`.
+    fn inside_test(&self, x: P2, z: P2, side: Side) -> impl Fn(P2) -> bool + '_ {
+        let solid = self.contact.map(|(i, _)| self.set.get(i));
         // For a zero-width wall: the robot must stay on the side it walks on.
-        let wall_side = if let Some((a, b)) = solid.as_segment() {
+        let wall_side = solid.and_then(|solid| solid.as_segment()).and_then(|(a, b)| {
             if orient_i(a, b, x) == 0 && orient_i(a, b, z) == 0 {
                 let along = z.sub(x).dot(b.sub(a)) > 0.0;
                 Some(match (side, along) {
@@ -529,18 +600,26 @@ impl World {
             } else {
                 None
             }
-        } else {
-            None
-        };
-        let bad = |c: P2| -> bool {
-            match wall_side {
-                Some(ws) => {
+        });
+        move |c: P2| -> bool {
+            match (solid, wall_side) {
+                (None, _) => false,
+                (Some(solid), Some(ws)) => {
                     let o = orient_i(solid.verts[0], solid.verts[1], c);
                     o != 0 && o != ws
                 }
-                None => solid.contains_strictly(c),
+                (Some(solid), None) => solid.contains_strictly(c),
             }
-        };
+        }
+    }
+
+    /// A rounded point on the boundary piece x→z (which runs along the followed boundary). If
+    /// rounding put it strictly inside the followed solid, move it by a few units in the last
+    /// place to the nearest float point that is not inside (exact test): along the piece would
+    /// not help, every point of it is as close to the boundary.
+    pub(super) fn nudge_on_piece(&self, x: P2, z: P2, t: f64, side: Side) -> P2 {
+        let y = x.lerp(z, t);
+        let bad = self.inside_test(x, z, side);
         if !bad(y) {
             return y;
         }
@@ -613,6 +692,13 @@ impl World {
             self.contact = Some((ci, f));
         }
     }
+}
+
+/// Which coordinate a stop keeps exactly when it must move off the interior.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Keep {
+    X,
+    Y,
 }
 
 /// `v` moved by `k` units in the last place (towards +inf for k > 0).
