@@ -75,6 +75,12 @@ impl<'w> Robot<'w> {
     pub fn follow(&mut self, side: Side, until: &[Until]) -> Stop {
         self.world.follow(side, until)
     }
+    /// Record a point the strategy computed on a piece a→b of its own trace that ran along a
+    /// boundary, so the world decides a later stop or return there by feature, not by distance
+    /// (issue 9; [`World::place_on_walked_piece`]). False when a→b is not such a piece.
+    pub fn place_on_walked_piece(&mut self, a: P2, b: P2, c: P2) -> bool {
+        self.world.place_on_walked_piece(a, b, c)
+    }
     /// Can the robot start moving towards `q` from here (a local feel; no distance walked)?
     pub fn free_toward(&mut self, q: P2) -> bool {
         self.world.free_toward(q)

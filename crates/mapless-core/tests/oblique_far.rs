@@ -92,3 +92,25 @@ fn free_toward_from_a_rounded_contact_on_an_oblique_edge_far_out() {
         assert!(robot.free_toward(p(3.0, 0.0)), "{name}: away, the triangle 0.75 farther on");
     }
 }
+
+/// bug1's leave point L, interpolated on an oblique edge of its lap half a unit from a right-angled
+/// corner, is placed by the world on that edge (`Robot::place_on_walked_piece`). The return to L
+/// comes round that corner: within 1e-12·|L| (1.1 units at 2^40) the corner itself passed for L,
+/// and the robot left from the corner, one trace point short of the path walked at the origin.
+#[test]
+fn bug1_leave_point_half_a_unit_past_a_corner_far_out() {
+    let sq = vec![[0.0, 0.0], [4.0, 3.0], [1.0, 7.0], [-3.0, 4.0]];
+    let mut base: [Option<RunResult>; 2] = [None, None];
+    for &off in OFFSETS.iter().filter(|&&o| o.abs() < 4503599627370496.0) {
+        // L = (0.6, 6.7) on edge (1,7)→(-3,4); the target 10 units out along its normal.
+        let s = scene([3.5, -5.0], [-5.4, 14.7], &[sq.clone()], off);
+        for (i, sensor) in [SensorKind::Tactile, SensorKind::Vision].into_iter().enumerate() {
+            let name = format!("bug1 off {off}");
+            let r = check(&name, &s, "bug1", sensor, base[i].as_ref());
+            assert!(r.reached, "{name}: {}", r.reason);
+            if base[i].is_none() {
+                base[i] = Some(r);
+            }
+        }
+    }
+}

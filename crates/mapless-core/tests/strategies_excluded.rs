@@ -69,8 +69,9 @@ fn evidence(family: &str, params: Map<String, Value>, range: Option<Excluded>, s
 const SEEDS: u64 = 200;
 /// At most this many of a family's 2·SEEDS room-angled runs may end in the endgame failure (an open
 /// defect of the excluded-range frame, issue 11): measured 4 of 400 on sec6 alone (seeds 47, 65), 10 of 400
-/// after the merge with issue 9's feature-based stops (seeds 47, 65, 83, 107, 137; session 5). Any other
-/// failure fails at once.
+/// on main after the session-5 merge and again with issue 9's feature-based stops and the one stop rule on
+/// oblique pieces (seeds 47, 65, 83, 107, 137, both sensors; session 6, branch ex9). Any other failure fails
+/// at once.
 const ENDGAME_CAP: usize = 12;
 const SIZES: [f64; 3] = [10.0, 16.0, 22.0];
 

@@ -61,7 +61,10 @@ fn goal_dist(robot: &Robot, x: P2) -> f64 {
 
 /// The point of segment a→b closest to the target, exact in the coordinate across an
 /// axis-parallel segment (its own); for a wall target, the nearer end (the distance is linear).
+/// Computed from the segment's ends in a fixed order (the smaller first), so that a segment
+/// walked both ways (a zero-width wall's two sides) gives the same point bit for bit.
 fn closest_on(robot: &Robot, a: P2, b: P2) -> P2 {
+    let (a, b) = if (a.x, a.y) <= (b.x, b.y) { (a, b) } else { (b, a) };
     let Some(t) = robot.target_point() else {
         return if goal_dist(robot, b) < goal_dist(robot, a) { b } else { a };
     };
@@ -120,7 +123,10 @@ impl Strategy for Bug1 {
             // obstacle is on the walk's `side`), so that the way to the target is open there.
             let obstacle_side = if self.side == Side::Left { 1 } else { -1 };
             let open_at = |robot: &Robot, a: P2, b: P2, c: P2| orient_i(a, b, goal_point(robot, c)) != obstacle_side;
+            // Ties are exact: the distances are computed the same way from the same points (a
+            // segment walked both ways gives the same point, `closest_on`), so equal is equal.
             let (mut best, mut best_d, mut best_s, mut best_open, mut s) = (lap[0], goal_dist(robot, lap[0]), 0.0, false, 0.0);
+            let mut best_piece: Option<(P2, P2)> = None;
             for w in lap.windows(2) {
                 if w[0] == w[1] {
                     continue;
@@ -128,13 +134,21 @@ impl Strategy for Bug1 {
                 let c = closest_on(robot, w[0], w[1]);
                 let dc = goal_dist(robot, c);
                 let open = open_at(robot, w[0], w[1], c);
-                let tie = (dc - best_d).abs() <= 1e-12 * (1.0 + c.mag());
-                if (dc < best_d && !tie) || (tie && open && !best_open) || (dc < best_d && open == best_open) {
+                if dc < best_d || (dc == best_d && open && !best_open) {
                     (best, best_d, best_s, best_open) = (c, dc, s + w[0].dist(c), open);
+                    best_piece = Some((w[0], w[1]));
                 }
                 s += w[0].dist(w[1]);
             }
             let perimeter = s;
+            if let Some((a, b)) = best_piece {
+                if best != a && best != b {
+                    // L interpolated on an oblique piece of the lap is a rounding off the edge's
+                    // line: the world records it on that piece's edge, and the return to L below
+                    // is decided by feature (issue 9), not within a distance of it.
+                    robot.place_on_walked_piece(a, b, best);
+                }
+            }
             if best_s > 0.0 {
                 // Back to L the shorter way round (the lap's own direction or the other).
                 let side = if best_s <= perimeter - best_s { self.side } else { self.side.flip() };

@@ -101,11 +101,46 @@ impl World {
         }
     }
 
-    /// The one place the allowance remains: a point a *strategy* computed (bug1's leave point
-    /// L, interpolated on an oblique piece of its lap) carries no feature, the world never
-    /// placed it. Such a point, and only such a point, is taken to be on the piece x→z when it
-    /// lies within [`super::ROUNDING`]·|pt| of it. A point the world placed is decided by its
-    /// feature alone.
+    /// A point c that a strategy computed on a piece of boundary it walked — the piece a→b
+    /// between two consecutive points of its trace, along one edge of a solid — recorded by
+    /// feature like the points the world places itself: c is taken to lie on that edge (and a
+    /// later `Until::Point(c)` is met on it, a return to c is decided, by feature and exact dot
+    /// signs, not by distance). bug1 places its leave point L this way (issue 9). False (and
+    /// nothing recorded) when a→b is not a piece of the trace or runs along no single edge;
+    /// nothing is revealed beyond what the robot's own walk already told it.
+    pub fn place_on_walked_piece(&mut self, a: P2, b: P2, c: P2) -> bool {
+        if a == b || !self.trace.windows(2).rev().any(|w| (w[0] == a && w[1] == b) || (w[0] == b && w[1] == a)) {
+            return false;
+        }
+        let mut near = vec![];
+        self.set.near(&crate::geom::Aabb::of_points(&[a, b]), &mut near);
+        for &i in &near {
+            let s = self.set.get(i);
+            if s.kind == crate::space::SolidKind::Outside {
+                continue;
+            }
+            let v = &s.verts;
+            let n = if s.is_segment() { 1 } else { v.len() };
+            for k in 0..n {
+                let (e0, e1) = (v[k], v[(k + 1) % v.len()]);
+                if self.on_line_by_feature(a, e0, e1) && self.on_line_by_feature(b, e0, e1) {
+                    // Recorded even when c lies exactly on the edge's line: a placed point is
+                    // never matched by distance (`same_point`, `strategy_point_near`).
+                    self.placed.insert(key(c), Placed { solid: i, edge: (e0, e1), line: Some((a, b)) });
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// The one place the allowance remains: a point a *strategy* computed and did not place
+    /// ([`World::place_on_walked_piece`]; bug1's leave point L is placed) carries no feature,
+    /// the world never placed it. Such a point, and only such a point, is taken to be on the
+    /// piece x→z when it lies within [`super::ROUNDING`]·|pt| of it. Left callers (issue 9, open):
+    /// tangent-bug's nearest points on a known outline's edges, room-angled's points computed in
+    /// its frame (`kit/frame.rs` maps them back with rounding). A point the world placed is
+    /// decided by its feature alone.
     fn strategy_point_near(&self, pt: P2, x: P2, z: P2) -> bool {
         self.placed_at(pt).is_none() && crate::geom::dist_point_segment(x, z, pt) <= super::rounding_at(pt)
     }
