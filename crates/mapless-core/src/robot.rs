@@ -81,6 +81,12 @@ impl<'w> Robot<'w> {
     pub fn place_on_walked_piece(&mut self, a: P2, b: P2, c: P2) -> bool {
         self.world.place_on_walked_piece(a, b, c)
     }
+    /// Are two points of the robot's walk the same place by feature: both on the two crossing
+    /// lines (an edge and a motion's or condition's line) one of them was placed on
+    /// ([`World::same_crossing`]; bug2's twin hit point beyond a zero-width wall).
+    pub fn same_crossing(&self, a: P2, b: P2) -> bool {
+        self.world.same_crossing(a, b)
+    }
     /// Can the robot start moving towards `q` from here (a local feel; no distance walked)?
     pub fn free_toward(&mut self, q: P2) -> bool {
         self.world.free_toward(q)

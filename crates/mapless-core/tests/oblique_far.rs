@@ -114,3 +114,30 @@ fn bug1_leave_point_half_a_unit_past_a_corner_far_out() {
         }
     }
 }
+
+/// bug2 meets an oblique zero-width wall, goes round its end and comes back along its far side
+/// to the m-line: that crossing is the hit point's twin (the same wall line, the same m-line:
+/// the same point by feature, `Robot::same_crossing`), a leave point although its rounded
+/// coordinates differ from the hit point's. The m-line axis-parallel (`Until::X`) and oblique
+/// (`Until::Line`); the run walks the same path at every offset.
+#[test]
+fn bug2_twin_hit_point_beyond_an_oblique_zero_width_wall_far_out() {
+    for (start, target) in [([0.0, -10.0], [0.0, 10.0]), ([1.0, -10.0], [-2.0, 10.0])] {
+        let mut base: [Option<RunResult>; 2] = [None, None];
+        for &off in OFFSETS.iter().filter(|&&o| o.abs() < 4503599627370496.0) {
+            let sh = |p: [f64; 2]| json!([p[0] + off, p[1] + off]);
+            let doc = json!({"format": "mapless/scene@1", "dim": 2, "start": sh(start),
+                "target": {"kind": "point", "at": sh(target)},
+                "obstacles": [{"kind": "segment", "from": sh([-5.0, -1.0]), "to": sh([3.0, 2.0])}]});
+            let s = Scene::from_json(&doc.to_string()).unwrap();
+            for (i, sensor) in [SensorKind::Tactile, SensorKind::Vision].into_iter().enumerate() {
+                let name = format!("bug2 wall {start:?} off {off}");
+                let r = check(&name, &s, "bug2", sensor, base[i].as_ref());
+                assert!(r.reached, "{name}: {}", r.reason);
+                if base[i].is_none() {
+                    base[i] = Some(r);
+                }
+            }
+        }
+    }
+}

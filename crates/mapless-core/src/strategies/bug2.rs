@@ -90,8 +90,9 @@ impl Strategy for Bug2 {
                         // Strictly closer, or the hit point's twin on the far side of a
                         // zero-width wall (the same point: the robot went round the wall's end).
                         // The twin is the same point reached again by a rounded crossing of the
-                        // m-line (an oblique wall): equal within its rounding (1e-12·|h|).
-                        let twin = x == h || x.dist(h) <= 1e-12 * h.mag();
+                        // m-line (an oblique wall): the same by feature, both on the wall's line
+                        // and on the m-line, which cross in one point (no distance allowance).
+                        let twin = robot.same_crossing(x, h);
                         let closer = x.dist(t) < dh || twin;
                         // Leave when the way to the target does not run into the boundary being
                         // followed. If another obstacle touches here and blocks the way, the

@@ -166,6 +166,26 @@ impl World {
         false
     }
 
+    /// Are x and y the same point by feature: both on the two crossing lines one of them was
+    /// placed on (its edge's line and the line of the motion or condition that computed it)?
+    /// Two lines that cross meet in one point, so two rounded images of that crossing are the
+    /// same point whatever their distance (bug2's hit point and its twin on the far side of a
+    /// zero-width wall: the same wall line, the same m-line). Exact (`orient_i`), no allowance.
+    pub fn same_crossing(&self, x: P2, y: P2) -> bool {
+        if x == y {
+            return true;
+        }
+        for (a, b) in [(x, y), (y, x)] {
+            if let Some(Placed { edge: (e0, e1), line: Some((l0, l1)), .. }) = self.placed_at(a) {
+                let crossing = l0 != l1 && orient_i(e0, e1, l0) != orient_i(e0, e1, l1);
+                if crossing && self.on_line_by_feature(b, e0, e1) && self.on_line_by_feature(b, l0, l1) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
     /// Is condition `u` met at point x by feature (x on its line: a crossing there is x itself)?
     pub(super) fn met_at_by_feature(&self, u: &Until, x: P2) -> bool {
         line_of(u).is_some_and(|(a, b)| self.on_line_by_feature(x, a, b))
