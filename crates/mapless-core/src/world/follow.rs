@@ -27,14 +27,18 @@ struct Follow<'u> {
     near: Vec<usize>,
 }
 
-/// The tolerance of `Until::Point` and `FullLoop` at p: the world's rounding allowance (axis-
-/// parallel pieces are exact: `point_param`, exact `X`/`Y` crossings).
-#[inline]
-fn tol(p: P2) -> f64 {
-    super::rounding_at(p)
-}
-
 impl World {
+    /// Where pt lies on the piece x→z along `ray`, if on it: on an axis-parallel piece
+    /// exactly (its points are exact coordinates), on an oblique one by feature
+    /// ([`World::point_on_piece`]).
+    fn point_at(&self, x: P2, z: P2, ray: Ray, pt: P2) -> Option<f64> {
+        if x.x == z.x || x.y == z.y {
+            let on = if x.x == z.x { pt.x == x.x && pt.y >= x.y.min(z.y) && pt.y <= x.y.max(z.y) } else { pt.y == x.y && pt.x >= x.x.min(z.x) && pt.x <= x.x.max(z.x) };
+            return on.then(|| if pt == z { 1.0 } else { crate::geom::project_param(x, z, pt).clamp(0.0, 1.0f64.next_down()) });
+        }
+        self.point_on_piece(x, z, ray.from, ray.to, pt)
+    }
+
     /// The solids that a follow motion goes round: the touched one (squeeze), or every solid
     /// (sealed: touching obstacles are one solid).
     pub(super) fn follow_rays(&self, x: P2, rays: &mut Vec<Ray>, wedges: &mut Vec<Wedge>, near: &mut Vec<usize>) {
@@ -227,12 +231,14 @@ impl World {
                 Until::FullLoop => f.start,
                 _ => continue,
             };
-            if x.dist(pt) > tol(pt) {
+            // By feature: the same point, or a rounded twin of it at the same place on its
+            // edge's line (no distance allowance).
+            if !self.same_point(x, pt) {
                 continue;
             }
             let same_heading = |m: &(P2, P2)| same_dir(x, m.1, ray.to);
-            let any_mark = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt));
-            let same = self.marks.iter().any(|m| m.0.dist(pt) <= tol(pt) && same_heading(m));
+            let any_mark = self.marks.iter().any(|m| m.0 == pt);
+            let same = self.marks.iter().any(|m| m.0 == pt && same_heading(m));
             let arrived = f.pieces > 1 && !(matches!(u, Until::FullLoop) && f.dist == 0.0);
             if arrived && (!any_mark || same) {
                 self.settle_contact_at(x);
@@ -308,7 +314,7 @@ impl World {
     /// The first event on the piece x→z: the target (its parameter and point), and the
     /// continuous condition met first (smallest parameter; a return to a point wins within
     /// the tolerance). Returns (target, parameter of the condition, the condition).
-    fn first_event_on_piece(&self, f: &Follow, x: P2, z: P2) -> (Option<(f64, P2)>, f64, Option<(usize, Until)>) {
+    fn first_event_on_piece(&self, f: &Follow, x: P2, z: P2, ray: Ray) -> (Option<(f64, P2)>, f64, Option<(usize, Until)>) {
         let plen = x.dist(z);
         let mut stop_t = f64::INFINITY;
         let mut stop_what: Option<(usize, Until)> = None;
@@ -337,12 +343,13 @@ impl World {
                     }
                 }
                 // A point at the piece's end is judged at the top of the next piece.
-                Until::Point(pt) => point_param(x, z, pt, tol(pt))
-                    .filter(|_| self.same_side_of_wall(x, z, pt, f.side) && z.dist(pt) > tol(pt)),
+                Until::Point(pt) => self
+                    .point_at(x, z, ray, pt)
+                    .filter(|&t| self.same_side_of_wall(x, z, pt, f.side) && t < 1.0),
                 Until::FullLoop => {
                     if f.dist > 0.0 || f.pieces > 1 {
-                        point_param(x, z, f.start, tol(f.start))
-                            .filter(|_| self.same_side_of_wall(x, z, f.start, f.side) && z.dist(f.start) > tol(f.start))
+                        self.point_at(x, z, ray, f.start)
+                            .filter(|&t| self.same_side_of_wall(x, z, f.start, f.side) && t < 1.0)
                     } else {
                         None
                     }
@@ -364,12 +371,25 @@ impl World {
                 // On an axis-parallel piece an `X`/`Y` crossing is exact (a start exactly on
                 // the coordinate gives no crossing at all), so any t > 0 is away; the
                 // relative allowance is for rounded starts on oblique pieces only.
-                let exact_cross = matches!(u, Until::X(_) | Until::Y(_)) && (x.x == z.x || x.y == z.y);
-                let away = f.pieces > 1 || if exact_cross { t > 0.0 } else { t * plen > super::rounding_at(x) };
-                // A return to a point wins over any other condition met within the
-                // tolerance of it (a hit point is also on the line it was hit from).
+                // A condition whose line the start lies on by feature (a rounded hit point on
+                // the m-line it was hit from) is met at the start, not away from it.
+                let away = f.pieces > 1 || (t > 0.0 && !self.met_at_by_feature(u, x));
+                // A return to a point wins over another condition met at that same point (a
+                // hit point is also on the line it was hit from): decided by feature.
                 let is_return = matches!(u, Until::Point(_) | Until::FullLoop);
-                let close = stop_t.is_finite() && (t - stop_t).abs() * plen <= super::ROUNDING * x.mag().max(z.mag());
+                let ret_point = |w: &Until| match w {
+                    Until::Point(p) => Some(*p),
+                    Until::FullLoop => Some(f.start),
+                    _ => None,
+                };
+                let close = match stop_what {
+                    Some((_, w)) if stop_t.is_finite() => match (ret_point(u), ret_point(&w)) {
+                        (Some(p), None) => self.met_at_by_feature(&w, p),
+                        (None, Some(p)) => self.met_at_by_feature(u, p),
+                        _ => false,
+                    },
+                    _ => false,
+                };
                 let cur_return = stop_what.map_or(false, |(_, w)| matches!(w, Until::Point(_) | Until::FullLoop));
                 let better = if close && is_return != cur_return { is_return } else { t < stop_t };
                 if away && (t > 0.0 || (f.pieces > 1 && !is_return)) && better {
@@ -386,7 +406,7 @@ impl World {
     fn walk_piece(&mut self, f: &mut Follow, x: P2, z: P2, z_feature: Option<(usize, Feature)>, ray: Ray) -> Option<Stop> {
         let side = f.side;
         let plen = x.dist(z);
-        let (tgt_hit, stop_t, stop_what) = self.first_event_on_piece(f, x, z);
+        let (tgt_hit, stop_t, stop_what) = self.first_event_on_piece(f, x, z, ray);
         if let Some((tt, tx)) = tgt_hit {
             if tt <= stop_t {
                 let tx = if tt >= 1.0 { z } else { tx };
@@ -400,9 +420,14 @@ impl World {
             }
         }
         if let Some((i, u)) = stop_what {
-            let y = self.stop_point(f, x, z, stop_t, u);
+            let (y, line) = self.stop_point(f, x, z, stop_t, u);
             if self.budget_cut(x, y, &mut f.dist, side) {
                 return Some(Stop::Budget);
+            }
+            if y != z && !matches!(u, Until::FullLoop) {
+                // A rounded stop: on this piece's edge, and on the line the stop kept.
+                let edge = if ray.solid_left { (ray.from, ray.to) } else { (ray.to, ray.from) };
+                self.note_placed(y, ray.solid, edge, line);
             }
             self.walk_to(y);
             self.update_follow_contact(x, y, z, z_feature, side, ray.solid);
@@ -418,26 +443,104 @@ impl World {
         None
     }
 
-    /// Where condition `u`, met at parameter t of the piece x→z, stops the robot.
-    fn stop_point(&self, f: &Follow, x: P2, z: P2, t: f64, u: Until) -> P2 {
+    /// Where condition `u`, met at parameter t of the piece x→z, stops the robot, and the line
+    /// the stop lies on exactly (for the world's record of rounded points, [`super::placed`]).
+    ///
+    /// The one rule for a stop on an oblique piece (issue 9): the stop is the point the condition
+    /// names — the crossing of `X(v)`/`Y(v)` with that coordinate exactly v, the point of
+    /// `Point(q)` itself, the interpolated point for a `Line` or a `Distance` — unless that float
+    /// point is strictly inside the followed solid (exact test; it is a rounding off the edge's
+    /// line). Then the robot stops at the nearest float point that is not inside, reached by
+    /// moving one coordinate only, by whole units in the last place ([`World::nudge_keeping`]),
+    /// and the coordinate kept is the one the condition fixes: x = v for `X(v)`, y = v for
+    /// `Y(v)`; for `Point(q)`, the coordinate q shares exactly with the point where the follow
+    /// began (a strategy goes round an obstacle from where its line met it to where that line
+    /// leaves it: room-angled's greedy rays), else the one whose partner needs fewer units in the
+    /// last place. A `Line` or a `Distance` stop fixes no coordinate: the nearest point in both.
+    /// So a strategy that walks on along its axis line from a stop starts exactly on that line;
+    /// nudged both ways, the next "horizontal" motion ran a hair off it and met an obstacle a
+    /// rounding beside the vertex the strategy's own model passes exactly
+    /// (`world_degenerate::a_point_stop_a_hair_inside_keeps_the_line_the_follow_began_on`).
+    fn stop_point(&self, f: &Follow, x: P2, z: P2, t: f64, u: Until) -> (P2, Option<(P2, P2)>) {
         if t >= 1.0 {
-            z
-        } else if let Until::Point(pt) = u {
-            // Not pt itself when it is inside (a point computed a rounding off the edge): the
-            // interpolated stop, nudged off the interior like every other stop on a piece.
-            if pt.dist(x.lerp(z, t)) <= tol(pt) && self.point_on_boundary_ok(pt) { pt } else { self.nudge_on_piece(x, z, t, f.side) }
-        } else if let Until::FullLoop = u {
-            f.start
-        } else {
-            match u {
-                // On an axis-parallel piece the crossing is exact: the piece's own
-                // coordinate and the condition's (no interpolation, so a later motion
-                // along that line does not start a hair off it).
-                Until::Y(v) if x.x == z.x => p2(x.x, v),
-                Until::X(v) if x.y == z.y => p2(v, x.y),
-                _ => self.nudge_on_piece(x, z, t, f.side),
+            return (z, None);
+        }
+        let hline = |v: f64| Some((p2(0.0, v), p2(1.0, v)));
+        let vline = |v: f64| Some((p2(v, 0.0), p2(v, 1.0)));
+        match u {
+            Until::FullLoop => (f.start, None),
+            Until::Point(pt) => {
+                if self.point_on_boundary_ok(pt) {
+                    return (pt, None);
+                }
+                let kx = self.nudge_keeping(pt, Keep::X, x, z, f.side);
+                let ky = self.nudge_keeping(pt, Keep::Y, x, z, f.side);
+                let pick = match (kx, ky) {
+                    (Some(a), Some(b)) => {
+                        let (sx, sy) = (pt.x == f.start.x, pt.y == f.start.y);
+                        if sx != sy {
+                            if sx { Keep::X } else { Keep::Y }
+                        } else if a.1 != b.1 {
+                            if a.1 < b.1 { Keep::X } else { Keep::Y }
+                        } else if a.0.dist_2(pt) <= b.0.dist_2(pt) {
+                            Keep::X
+                        } else {
+                            Keep::Y
+                        }
+                    }
+                    (Some(_), None) => Keep::X,
+                    (None, Some(_)) => Keep::Y,
+                    (None, None) => return (self.nudge_on_piece(x, z, t, f.side), None),
+                };
+                match pick {
+                    Keep::X => (kx.unwrap().0, vline(pt.x)),
+                    _ => (ky.unwrap().0, hline(pt.y)),
+                }
+            }
+            // On an axis-parallel piece the crossing is exact: the piece's own coordinate and
+            // the condition's (no interpolation, so a later motion along that line does not
+            // start a hair off it). On an oblique piece: the condition's coordinate exactly.
+            Until::Y(v) if x.x == z.x => (p2(x.x, v), None),
+            Until::X(v) if x.y == z.y => (p2(v, x.y), None),
+            Until::Y(v) => {
+                let c = p2(x.lerp(z, t).x, v);
+                match self.nudge_keeping(c, Keep::Y, x, z, f.side) {
+                    Some((y, _)) => (y, hline(v)),
+                    None => (self.nudge_on_piece(x, z, t, f.side), None),
+                }
+            }
+            Until::X(v) => {
+                let c = p2(v, x.lerp(z, t).y);
+                match self.nudge_keeping(c, Keep::X, x, z, f.side) {
+                    Some((y, _)) => (y, vline(v)),
+                    None => (self.nudge_on_piece(x, z, t, f.side), None),
+                }
+            }
+            _ => (self.nudge_on_piece(x, z, t, f.side), super::placed::line_of(&u)),
+        }
+    }
+
+    /// c itself when it is not strictly inside the followed solid, else the nearest float point
+    /// not inside that keeps `keep`'s coordinate of c exactly, moving the other one by k units in
+    /// the last place (k = 1, 2, …, 64, then doubling to 1024); with k. `None`: none within that.
+    fn nudge_keeping(&self, c: P2, keep: Keep, x: P2, z: P2, side: Side) -> Option<(P2, u32)> {
+        let bad = self.inside_test(x, z, side);
+        if !bad(c) {
+            return Some((c, 0));
+        }
+        let ks = (1u32..=64).chain([128, 256, 512, 1024]);
+        for k in ks {
+            for d in [-(k as i64), k as i64] {
+                let cand = match keep {
+                    Keep::X => p2(c.x, ulp_step(c.y, d)),
+                    Keep::Y => p2(ulp_step(c.x, d), c.y),
+                };
+                if !bad(cand) {
+                    return Some((cand, k));
+                }
             }
         }
+        None
     }
 
     /// Following a zero-width wall, the robot walks exactly on its line on both of its sides;
@@ -482,18 +585,12 @@ impl World {
         false
     }
 
-    /// A rounded point on the boundary piece x→z (which runs along the followed boundary). If
-    /// rounding put it strictly inside the followed solid, move it by a few units in the last
-    /// place to the nearest float point that is not inside (exact test): along the piece would
-    /// not help, every point of it is as close to the boundary.
-    pub(super) fn nudge_on_piece(&self, x: P2, z: P2, t: f64, side: Side) -> P2 {
-        let y = x.lerp(z, t);
-        let solid = match self.contact {
-            Some((i, _)) => self.set.get(i),
-            None => return y,
-        };
+    /// Is a point strictly inside the followed solid (exact)? For a zero-width wall: on the
+    /// other side of its line than the robot walks on, following x→z on `side`.
+    fn inside_test(&self, x: P2, z: P2, side: Side) -> impl Fn(P2) -> bool + '_ {
+        let solid = self.contact.map(|(i, _)| self.set.get(i));
         // For a zero-width wall: the robot must stay on the side it walks on.
-        let wall_side = if let Some((a, b)) = solid.as_segment() {
+        let wall_side = solid.and_then(|solid| solid.as_segment()).and_then(|(a, b)| {
             if orient_i(a, b, x) == 0 && orient_i(a, b, z) == 0 {
                 let along = z.sub(x).dot(b.sub(a)) > 0.0;
                 Some(match (side, along) {
@@ -503,18 +600,26 @@ impl World {
             } else {
                 None
             }
-        } else {
-            None
-        };
-        let bad = |c: P2| -> bool {
-            match wall_side {
-                Some(ws) => {
+        });
+        move |c: P2| -> bool {
+            match (solid, wall_side) {
+                (None, _) => false,
+                (Some(solid), Some(ws)) => {
                     let o = orient_i(solid.verts[0], solid.verts[1], c);
                     o != 0 && o != ws
                 }
-                None => solid.contains_strictly(c),
+                (Some(solid), None) => solid.contains_strictly(c),
             }
-        };
+        }
+    }
+
+    /// A rounded point on the boundary piece x→z (which runs along the followed boundary). If
+    /// rounding put it strictly inside the followed solid, move it by a few units in the last
+    /// place to the nearest float point that is not inside (exact test): along the piece would
+    /// not help, every point of it is as close to the boundary.
+    pub(super) fn nudge_on_piece(&self, x: P2, z: P2, t: f64, side: Side) -> P2 {
+        let y = x.lerp(z, t);
+        let bad = self.inside_test(x, z, side);
         if !bad(y) {
             return y;
         }
@@ -589,6 +694,13 @@ impl World {
     }
 }
 
+/// Which coordinate a stop keeps exactly when it must move off the interior.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Keep {
+    X,
+    Y,
+}
+
 /// `v` moved by `k` units in the last place (towards +inf for k > 0).
 fn ulp_step(v: f64, k: i64) -> f64 {
     let mut r = v;
@@ -613,18 +725,4 @@ fn cross_param(a: f64, b: f64) -> Option<f64> {
     }
 }
 
-fn point_param(x: P2, z: P2, pt: P2, tol: f64) -> Option<f64> {
-    // An axis-parallel piece holds pt exactly or not at all (its points are exact coordinates;
-    // the allowance is for rounded points on oblique pieces; 1e-9·|pt| was a whole unit at
-    // |pt| = 1e9).
-    if x.x == z.x || x.y == z.y {
-        let on = if x.x == z.x { pt.x == x.x && pt.y >= x.y.min(z.y) && pt.y <= x.y.max(z.y) } else { pt.y == x.y && pt.x >= x.x.min(z.x) && pt.x <= x.x.max(z.x) };
-        return on.then(|| crate::geom::project_param(x, z, pt).clamp(0.0, 1.0));
-    }
-    if crate::geom::dist_point_segment(x, z, pt) <= tol {
-        Some(crate::geom::project_param(x, z, pt).clamp(0.0, 1.0))
-    } else {
-        None
-    }
-}
 
