@@ -28,7 +28,6 @@ use mapless_core::gen::generate;
 use mapless_core::run::RunConfig;
 use mapless_core::run3::run3;
 use mapless_core::scene::{Scene, Target};
-use mapless_core::sensor::SensorKind;
 use mapless_core::strategies3::registry;
 use serde_json::{json, Map, Value};
 use std::collections::BTreeMap;
