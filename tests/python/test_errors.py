@@ -58,12 +58,13 @@ def test_unsupported_error_from_the_core():
     d = {
         "format": "mapless/scene@1", "dim": 3, "start": [0, 0, 0],
         "target": {"kind": "point", "at": [10, 0, 0]},
-        # The 3-D optimum handles boxes only (session 5): a prism is unsupported.
+        # The 3-D optimum brackets prisms in squeeze scenes only (session 6): sealed with a prism is unsupported.
+        "touching": "sealed",
         "obstacles": [{"kind": "prism", "x": [4, 5], "section": [[1, 1], [2, 1], [2, 2], [1, 2]]}],
     }
     with pytest.raises(UnsupportedError) as ei:
         mapless.optimum(d)
-    assert ei.value.kind == "unsupported" and "box obstacles only" in str(ei.value)
+    assert ei.value.kind == "unsupported" and "prisms in squeeze scenes only" in str(ei.value)
 
 
 def test_catch_all_with_base_class(scene_dict):

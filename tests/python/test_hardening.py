@@ -225,7 +225,12 @@ def test_kill_9_while_writing_leaves_the_old_output_or_the_whole_new_one(kind, s
     subprocess.run([sys.executable, "-m", "mapless", *argv], check=True, capture_output=True, timeout=300)
     whole = open(out, "rb").read()
     landed = 0
-    for trial, settle in enumerate([0.0, 0.0, 0.01, 0.05, 0.2, 0.5]):
+    # the listed settle times, then more immediate kills (up to 30 trials) until three have landed: a
+    # quick writer (the Markdown report) can finish before the kill on a loaded machine
+    settles = [0.0, 0.0, 0.01, 0.05, 0.2, 0.5] + [0.0] * 24
+    for trial, settle in enumerate(settles):
+        if trial >= 6 and landed >= 3:
+            break
         with open(out, "wb") as f:
             f.write(b"OLD")
         landed += _kill_while_writing(argv, out, tmp_path, settle)
