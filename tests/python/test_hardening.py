@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -283,3 +284,61 @@ def test_a_scene_is_parsed_once_per_run(monkeypatch):
 
     again = pickle.loads(pickle.dumps(sc))  # a worker's copy: the dict travels, a handle is made there
     assert again == sc and mapless.run(again, "bug2", sensor="vision").walked == r.walked
+
+
+def _store_variant(src, dst, sql):
+    import sqlite3
+
+    shutil.copy(src, dst)
+    c = sqlite3.connect(dst)
+    c.execute(sql)
+    c.commit()
+    c.close()
+    return dst
+
+
+def test_stores_and_files_at_the_limits_give_their_one_line(small_store, tmp_path):
+    """Issue 19's remaining classes, each pinned to its exact line (exit 2, no traceback): a database
+    path that is a /proc file or under a read-only file system, a run blob that is not zlib, a text
+    ratio, a truncated database, /dev/zero as a scene."""
+    import sqlite3
+
+    t = str(tmp_path)
+    spec = tmp_path / "spec.toml"
+    spec.write_text(_KILL_SPEC)
+    # every run blob broken: the report reads the blobs of the runs it draws (which ones is its choice)
+    blob = _store_variant(small_store, t + "/blob.sqlite", "update runs set run = x'00112233'")
+    text = _store_variant(small_store, t + "/text.sqlite", "update runs set ratio = 'abc'")
+    with open(small_store, "rb") as f, open(t + "/trunc.sqlite", "wb") as g:
+        g.write(f.read(3000))
+    with sqlite3.connect(text) as c:
+        text_first = c.execute("select min(id) from runs where ratio = 'abc'").fetchone()[0]
+    cases = [
+        (["bench", str(spec), "--db", "/proc/version"],
+         "/proc/version: cannot open or write the database (unable to open database file; is the folder writable?)"),
+        (["bench", str(spec), "--db", "/proc/sys/results.sqlite"],
+         "/proc/sys/results.sqlite: cannot open or write the database (unable to open database file; is the folder writable?)"),
+        (["report", blob, "-o", t + "/r.html"],
+         re.compile(re.escape(f"{blob}: cannot read the store (runs.run of id ") + r"\d+" + re.escape(
+             ": not a compressed JSON blob (Error -3 while decompressing data: incorrect header check))"))),
+        (["report", text, "-o", t + "/r.md"],
+         f"{text}: cannot read the store (runs.ratio of run {text_first}: expected a number, got str)"),
+        (["export", text, "--parquet", t + "/o.parquet"],
+         f"{t}/o.parquet: runs.ratio of run {text_first}: expected a number, got str"),
+        (["export", text, "--csv", t + "/o.csv"], f"{t}/o.csv: runs.ratio of run {text_first}: expected a number, got str"),
+        (["export", t + "/trunc.sqlite", "--csv", t + "/o2.csv"],
+         f"{t}/trunc.sqlite: not a mapless results database (database disk image is malformed)"),
+        (["bench", str(spec), "--db", t + "/trunc.sqlite"],
+         f"{t}/trunc.sqlite: not a mapless results database (database disk image is malformed)"),
+        (["validate", "/dev/zero"], "/dev/zero: scene is larger than 536870912 bytes (MAX_FILE_BYTES)"),
+    ]
+    for argv, line in cases:
+        p = subprocess.run([sys.executable, "-m", "mapless", *argv], capture_output=True, text=True, timeout=120)
+        assert p.returncode == 2, (argv, p.stderr)
+        if isinstance(line, str):
+            assert p.stderr.strip() == "mapless: error: " + line, (argv, p.stderr)
+        else:
+            assert p.stderr.count("\n") == 1 and line.fullmatch(p.stderr.strip()[len("mapless: error: "):]), (argv, p.stderr)
+        assert "Traceback" not in p.stderr
+    # nothing written where the input was refused
+    assert not os.path.exists(t + "/o.parquet") and not os.path.exists(t + "/o.csv")
