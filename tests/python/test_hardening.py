@@ -342,3 +342,26 @@ def test_stores_and_files_at_the_limits_give_their_one_line(small_store, tmp_pat
         assert "Traceback" not in p.stderr
     # nothing written where the input was refused
     assert not os.path.exists(t + "/o.parquet") and not os.path.exists(t + "/o.csv")
+
+
+def test_reports_of_damaged_experiment_rows_and_non_positive_ratios(small_store, tmp_path):
+    """Found by `bench/fuzz/hostile.py --seconds 300 --seed 2` (session 6): an experiments table
+    without a column (KeyError), a blob in one of its text columns (TypeError in the Markdown table),
+    and every ratio ≤ 0 (matplotlib refused the log axis). The first two are one line, exit 2; the
+    third reports (such runs stay in the tables, out of the log plots)."""
+    t = str(tmp_path)
+    nocol = _store_variant(small_store, t + "/nocol.sqlite", "ALTER TABLE experiments DROP COLUMN started")
+    blobname = _store_variant(small_store, t + "/blobname.sqlite", "update experiments set name = x'0102'")
+    neg = _store_variant(small_store, t + "/neg.sqlite", "update runs set ratio = -1.0")
+    for db, out, line in [
+        (nocol, "r.html", f"{nocol}: cannot read the store (experiments: no column started (not the mapless results schema))"),
+        (blobname, "r.md", f"{blobname}: cannot read the store (experiments.name of experiment 1: expected text, got bytes)"),
+    ]:
+        p = subprocess.run([sys.executable, "-m", "mapless", "report", db, "-o", t + "/" + out],
+                           capture_output=True, text=True, timeout=120)
+        assert p.returncode == 2 and p.stderr.strip() == "mapless: error: " + line, p.stderr
+        assert not os.path.exists(t + "/" + out)
+    p = subprocess.run([sys.executable, "-m", "mapless", "report", neg, "-o", t + "/neg.html"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert os.path.getsize(t + "/neg.html") > 1000

@@ -40,6 +40,12 @@ THEOREMS: Dict[str, Tuple[str, str]] = {
 }
 
 
+def _drawable(v: Any) -> bool:
+    """A ratio a log axis can show: a finite number > 0 (a foreign or damaged store may hold 0,
+    a negative number or inf; those runs stay in the tables and are left out of the plots)."""
+    return v is not None and math.isfinite(v) and v > 0
+
+
 def fit_exponent(ns: List[float], ratios: List[float]) -> Optional[Dict[str, float]]:
     """Least squares of log(ratio) on log(n): ``{slope, lo, hi, intercept, points}`` (95% CI on
     the slope; :func:`mapless.experiments.fit.fit_points`, as growth fits), or None with fewer
@@ -166,7 +172,7 @@ def _growth_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]], fits: Dict[st
     for i, lab in enumerate(sorted(cells)):
         by_n: Dict[int, List[float]] = {}
         for r in cells[lab]:
-            if r["ratio"] is not None and r["ratio"] > 0:
+            if _drawable(r["ratio"]):
                 by_n.setdefault(r["n"], []).append(r["ratio"])
         if not by_n:
             continue
@@ -225,8 +231,8 @@ def _log_y(ax: Any) -> None:
 def _box_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]]) -> Optional[str]:
     import matplotlib.pyplot as plt
 
-    labs = [lab for lab in sorted(cells) if any(r["ratio"] for r in cells[lab])]
-    ns = sorted({r["n"] for lab in labs for r in cells[lab] if r["ratio"]})
+    labs = [lab for lab in sorted(cells) if any(_drawable(r["ratio"]) for r in cells[lab])]
+    ns = sorted({r["n"] for lab in labs for r in cells[lab] if _drawable(r["ratio"])})
     if not labs or not ns:
         return None
     fig, ax = plt.subplots(figsize=(max(6.4, 0.5 * len(ns) * len(labs) + 2), 4.2))
@@ -235,7 +241,7 @@ def _box_plot(fam: str, cells: Dict[str, List[Dict[str, Any]]]) -> Optional[str]
     for i, lab in enumerate(labs):
         data, pos = [], []
         for j, n in enumerate(ns):
-            xs = [r["ratio"] for r in cells[lab] if r["n"] == n and r["ratio"]]
+            xs = [r["ratio"] for r in cells[lab] if r["n"] == n and _drawable(r["ratio"])]
             if xs:
                 data.append(xs)
                 pos.append(j + (i - (len(labs) - 1) / 2) * width)

@@ -319,7 +319,15 @@ class Store:
         self.conn.execute("UPDATE experiments SET ended = ? WHERE id = ?", (now(), exp_id))
 
     def experiments(self) -> List[Dict[str, Any]]:
-        return [dict(r) for r in self.conn.execute("SELECT * FROM experiments ORDER BY id")]
+        """The experiments, each row checked against the schema's columns and types (StoreError
+        naming the column and the experiment, never a KeyError or TypeError in a reader later)."""
+        rows = [dict(r) for r in self.conn.execute("SELECT * FROM experiments ORDER BY id")]
+        for d in rows:
+            for c in EXPERIMENT_COLUMNS:
+                if c not in d:
+                    raise StoreError(f"experiments: no column {c} (not the mapless results schema)")
+            _check_row(d, EXPERIMENT_COLUMNS, table="experiments")
+        return rows
 
     # -- runs -------------------------------------------------------------------------------------
     def keys(self, keys: Optional[Iterable[str]] = None) -> Set[str]:
@@ -535,7 +543,15 @@ def _db_errors() -> Iterator[None]:
 JSON_COLUMNS = ("params", "family_params", "budget")
 
 
-def _check_row(d: Dict[str, Any], declared: Dict[str, Tuple[str, bool]]) -> None:
+#: The ``experiments`` table's columns: (declared type, NOT NULL), as in SCHEMA.
+EXPERIMENT_COLUMNS: Dict[str, Tuple[str, bool]] = {
+    "id": ("INTEGER", True), "name": ("TEXT", True), "spec": ("TEXT", True), "spec_hash": ("TEXT", True),
+    "host": ("TEXT", True), "executor": ("TEXT", False), "started": ("TEXT", True), "ended": ("TEXT", False),
+    "version": ("TEXT", True), "git_commit": ("TEXT", True), "planned": ("INTEGER", False),
+}
+
+
+def _check_row(d: Dict[str, Any], declared: Dict[str, Tuple[str, bool]], table: str = "runs") -> None:
     """A row read back holds what its declared column types say (SQLite would store anything a
     foreign writer put there): StoreError naming the column and the run, never a TypeError in a
     reader later."""
@@ -543,7 +559,7 @@ def _check_row(d: Dict[str, Any], declared: Dict[str, Tuple[str, bool]]) -> None
         if c == "experiment":
             continue
         kind, not_null = declared.get(c, ("", False))
-        where = f"runs.{c} of run {d.get('id', '?')}"
+        where = f"{table}.{c} of {'run' if table == 'runs' else 'experiment'} {d.get('id', '?')}"
         if v is None:
             if not_null:
                 raise StoreError(f"{where}: null in a NOT NULL column")
